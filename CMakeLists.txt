@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(odomice VERSION 1.0.0 LANGUAGES C CXX
+        DESCRIPTION "Dead-reckoning odometry from several optical mice")
+
+include(GNUInstallDirs)
+include(FeatureSummary)
+
+option(ODOMICE_BUILD_GUI "Build odomice-gui and the ui library (needs Qt 6 Widgets + QCustomPlot)" ON)
+option(ODOMICE_BUILD_TESTS "Build the Qt Test suites" ON)
+option(ODOMICE_BUILD_BENCHMARKS "Build the benchmarks (label bench, not run in CI)" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings are a property of our own targets, not a global flag.
+add_library(odomice_warnings INTERFACE)
+target_compile_options(odomice_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEVDEV REQUIRED IMPORTED_TARGET libevdev)
+pkg_check_modules(LIBUDEV REQUIRED IMPORTED_TARGET libudev)
+
+add_subdirectory(core)
+
+find_package(CLI11 2.1 REQUIRED)
+add_subdirectory(app/cli)
+
+if(ODOMICE_BUILD_GUI OR ODOMICE_BUILD_TESTS)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Core)
+endif()
+if(ODOMICE_BUILD_GUI)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Gui Widgets PrintSupport)
+  find_package(QCustomPlotQt6 REQUIRED)
+  add_subdirectory(ui)
+  add_subdirectory(app/gui)
+endif()
+
+if(ODOMICE_BUILD_TESTS)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Test)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+add_subdirectory(packaging)
+
+feature_summary(WHAT ALL FATAL_ON_MISSING_REQUIRED_PACKAGES)

@@ -1,0 +1,62 @@
+// odomice/mouse_model.hpp — one calibrated mouse and the whole calibration.
+//
+// Conventions (DESIGN.md §2): θ is the angle of the mouse's nose from the
+// robot x axis (CCW), position_m the sensor in the robot frame, and
+// counts_per_m the resolution along REL_X and REL_Y. evdev's axes are
+// mirrored w.r.t. the robot frame (REL_X right, REL_Y backwards), so counts
+// (Δx, Δy) move the sensor by  d = R(θ) · [−Δy / c_y, −Δx / c_x]ᵀ.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "odomice/error.hpp"
+#include "odomice/frame.hpp"
+
+namespace odomice {
+
+struct Vec2 {
+  double x = 0.0;
+  double y = 0.0;
+  friend bool operator==(const Vec2&, const Vec2&) = default;
+};
+
+// Which physical device a calibrated mouse is (matched by port, node, order).
+struct DeviceRef {
+  std::string port;
+  std::string name;
+  std::string node;
+  friend bool operator==(const DeviceRef&, const DeviceRef&) = default;
+};
+
+struct MouseModel {
+  DeviceRef device;
+  double theta_rad = 0.0;
+  Vec2 position_m;
+  Vec2 counts_per_m{1.0, 1.0};  // along REL_X, REL_Y
+
+  // Sensor displacement in the robot frame, metres, for counts (dx, dy).
+  Vec2 displacement_m(double dx_counts, double dy_counts) const noexcept;
+
+  // Inverse of displacement_m: the (fractional) counts a displacement produces.
+  Vec2 counts_for(const Vec2& displacement_m) const noexcept;
+};
+
+struct Calibration {
+  std::string surface;
+  std::vector<MouseModel> mice;
+  // Every key of the file we do not model (top level and per mouse), kept as
+  // serialized JSON so a rewrite preserves it. Owned by calibration_file.
+  std::string preserved_json;
+};
+
+// For each device of a source, the index of its calibrated mouse. Devices are
+// matched to mice by port, then by node, then by order (DESIGN.md §5); order
+// is used only where the device or the mouse has no port to compare. A device
+// that matches no mouse is an error (Errc::device_mismatch) naming it; a
+// calibrated mouse without a device is allowed (it is simply never heard).
+Result<std::vector<int>> match_devices(const Calibration& calibration,
+                                       const std::vector<DeviceInfo>& devices);
+
+}  // namespace odomice

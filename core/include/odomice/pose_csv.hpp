@@ -1,0 +1,39 @@
+// odomice/pose_csv.hpp — poses as CSV (DESIGN.md §5).
+//
+// Header `t_s,x_m,y_m,phi_rad` first; the estimator's rows add the fitted
+// twist and, per calibrated mouse i, `residual_m_i` and `outlier_i`. One row
+// per step; the last row is the final pose. Truth files (simulator) carry
+// only the first four columns.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "odomice/error.hpp"
+#include "odomice/estimator.hpp"
+#include "odomice/pose.hpp"
+
+namespace odomice {
+
+// Streams estimator steps as CSV rows to an open FILE* (not owned).
+class PoseCsvWriter {
+ public:
+  PoseCsvWriter(std::FILE* out, std::size_t mouse_count);
+  void write_header();
+  void write(const Step& step);
+  bool failed() const { return std::ferror(out_) != 0; }
+
+ private:
+  std::FILE* out_;
+  std::size_t mouse_count_;
+};
+
+// Writes t_s,x_m,y_m,phi_rad rows (e.g. the simulator's truth) atomically.
+Status write_pose_csv(const std::string& path, const std::vector<TimedPose>& poses);
+
+// Reads the first four columns of a pose CSV; the header must start with
+// t_s,x_m,y_m,phi_rad. Errors name the file and line.
+Result<std::vector<TimedPose>> read_pose_csv(const std::string& path);
+
+}  // namespace odomice

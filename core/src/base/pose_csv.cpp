@@ -1,0 +1,69 @@
+#include "odomice/pose_csv.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "odomice/calibration_file.hpp"
+
+namespace odomice {
+
+PoseCsvWriter::PoseCsvWriter(std::FILE* out, std::size_t mouse_count)
+    : out_(out), mouse_count_(mouse_count) {}
+
+void PoseCsvWriter::write_header() {
+  std::fputs("t_s,x_m,y_m,phi_rad,vx_m,vy_m,omega_rad", out_);
+  for (std::size_t i = 0; i < mouse_count_; ++i) std::fprintf(out_, ",residual_m_%zu", i);
+  for (std::size_t i = 0; i < mouse_count_; ++i) std::fprintf(out_, ",outlier_%zu", i);
+  std::fputc('\n', out_);
+}
+
+void PoseCsvWriter::write(const Step& s) {
+  // %.9g keeps sub-micrometre detail without 17-digit noise.
+  std::fprintf(out_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", s.t_s, s.pose.x_m, s.pose.y_m,
+               s.pose.phi_rad, s.twist.vx_m, s.twist.vy_m, s.twist.omega_rad);
+  for (std::size_t i = 0; i < mouse_count_; ++i)
+    std::fprintf(out_, ",%.4g", i < s.residual_m.size() ? s.residual_m[i] : 0.0);
+  for (std::size_t i = 0; i < mouse_count_; ++i)
+    std::fprintf(out_, ",%d", i < s.outlier.size() ? int(s.outlier[i]) : 0);
+  std::fputc('\n', out_);
+}
+
+Status write_pose_csv(const std::string& path, const std::vector<TimedPose>& poses) {
+  std::string text = "t_s,x_m,y_m,phi_rad\n";
+  char line[160];
+  for (const auto& p : poses) {
+    std::snprintf(line, sizeof line, "%.6f,%.9g,%.9g,%.9g\n", p.t_s, p.pose.x_m, p.pose.y_m,
+                  p.pose.phi_rad);
+    text += line;
+  }
+  return write_file_atomically(path, text);
+}
+
+Result<std::vector<TimedPose>> read_pose_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Error{Errc::not_found, path + ": cannot open pose CSV"};
+  std::string line;
+  if (!std::getline(in, line) || !line.starts_with("t_s,x_m,y_m,phi_rad"))
+    return Error{Errc::parse_error, path + ":1: header must start with t_s,x_m,y_m,phi_rad"};
+  std::vector<TimedPose> poses;
+  std::size_t line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    double v[4];
+    const char* p = line.data();
+    const char* end = line.data() + line.size();
+    for (int i = 0; i < 4; ++i) {
+      auto [next, ec] = std::from_chars(p, end, v[i]);
+      if (ec != std::errc{} || (i < 3 && (next == end || *next != ',')))
+        return Error{Errc::parse_error,
+                     path + ":" + std::to_string(line_no) + ": expected 4 numbers"};
+      p = next + 1;
+    }
+    poses.push_back(TimedPose{v[0], Pose2{v[1], v[2], v[3]}});
+  }
+  return poses;
+}
+
+}  // namespace odomice

@@ -1,0 +1,1 @@
+# Sources of the estimator area; owned by that area (target_sources on odomice_core).

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package odomice needs to build, run and test.
+# Idempotent: packages already present are skipped by apt.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config ccache git
+  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev
+  libqcustomplot-dev
+  libeigen3-dev nlohmann-json3-dev libcli11-dev
+  libevdev-dev libudev-dev
+  umockdev libumockdev-dev
+  libbenchmark-dev libyaml-cpp-dev
+  libinput-tools python3-libevdev python3-yaml
+  xvfb xauth imagemagick
+)
+
+if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

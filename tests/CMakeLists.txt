@@ -1,0 +1,36 @@
+# Test tiers are CTest labels (DESIGN.md §7): unit, cli, gui, device, bench.
+#
+# odomice_add_qtest(NAME SOURCES a.cpp... LABELS unit... [LIBS ...] [TIMEOUT s])
+# builds one Qt Test executable linked to odomice_core and registers it.
+function(odomice_add_qtest name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LABELS;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE odomice::core odomice_warnings Qt6::Core Qt6::Test ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    QT_NO_CAST_FROM_ASCII QT_NO_FOREACH
+    ODOMICE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    ODOMICE_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
+    ODOMICE_CLI="$<TARGET_FILE:odomice>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  add_test(NAME ${name} COMMAND ${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+# One file per area, so parallel work does not collide here.
+include(unit/base.cmake)
+include(unit/estimator.cmake)
+include(unit/simulator.cmake)
+include(unit/recording.cmake)
+include(cli/cli.cmake)
+if(ODOMICE_BUILD_GUI)
+  include(gui/gui.cmake)
+endif()
+if(ODOMICE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  include(bench/bench.cmake)
+endif()

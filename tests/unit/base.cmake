@@ -1,0 +1,2 @@
+odomice_add_qtest(tst_calibration_file SOURCES unit/tst_calibration_file.cpp LABELS unit)
+odomice_add_qtest(tst_pose SOURCES unit/tst_pose.cpp LABELS unit)

@@ -1,0 +1,1 @@
+# Tests of this area: odomice_add_qtest(...)
