@@ -1,4 +1,10 @@
 add_executable(odomice
-  main.cpp)
-target_link_libraries(odomice PRIVATE odomice::core odomice_warnings CLI11::CLI11)
+  main.cpp
+  cli_support.cpp
+  recording_summary.cpp
+  cmd_simulate.cpp
+  cmd_info.cpp
+  cmd_track.cpp)
+target_link_libraries(odomice PRIVATE odomice::core odomice_warnings CLI11::CLI11
+                                      nlohmann_json::nlohmann_json)
 install(TARGETS odomice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,9 +1,13 @@
 // Calibration JSON: round trip, unknown keys kept, every bad field named,
 // atomic save never touching the previous file on failure.
+#include <QDir>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <sstream>
 
@@ -95,8 +99,14 @@ class TestCalibrationFile : public QObject {
     QVERIFY(!cal.ok());
     QCOMPARE(cal.error().code, Errc::parse_error);
     const QString msg = QString::fromStdString(cal.error().message);
-    QVERIFY2(msg.startsWith(QStringLiteral("bad.json: ")), qPrintable(msg));
+    QVERIFY2(msg.startsWith(QStringLiteral("bad.json:")), qPrintable(msg));
     QVERIFY2(msg.contains(expected), qPrintable(msg));
+  }
+
+  void syntax_error_names_line_and_column() {
+    auto cal = parse_calibration("{\n  \"format\": \"odomice-calibration\",\n  \"version\": NaN\n}", "nan.json");
+    QVERIFY(!cal.ok());
+    QCOMPARE(QString::fromStdString(cal.error().message), QStringLiteral("nan.json:3:14: not valid JSON"));
   }
 
   void missing_file_is_not_found() {
@@ -116,15 +126,23 @@ class TestCalibrationFile : public QObject {
     auto loaded = load_calibration(path.toStdString());
     QVERIFY(loaded.ok());
     QCOMPARE(loaded->mice[0].counts_per_m.y, 64200.0);
-    // A directory where the temp file cannot be created: the save fails, the
-    // error says so, and the previous file is byte-identical.
-    QVERIFY(QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::ExeOwner));
-    cal->mice[0].theta_rad = 0.0;
+    // Disk full mid-write (RLIMIT_FSIZE; works as root too): the save fails,
+    // the error says so, the previous file is byte-identical, no temp left.
+    for (int i = 0; i < 200; ++i) cal->mice.push_back(cal->mice[0]);
+    for (std::size_t i = 0; i < cal->mice.size(); ++i) cal->mice[i].device.port = "p" + std::to_string(i);
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit old{};
+    getrlimit(RLIMIT_FSIZE, &old);
+    rlimit small = old;
+    small.rlim_cur = 4096;
+    QCOMPARE(setrlimit(RLIMIT_FSIZE, &small), 0);
     const Status st = save_calibration(*cal, path.toStdString());
-    QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
-    if (st.ok()) QSKIP("running as root: directory permissions are not enforced");
+    setrlimit(RLIMIT_FSIZE, &old);
+    QVERIFY(!st.ok());
     QCOMPARE(st.error().code, Errc::io_error);
-    QVERIFY(st.error().message.find("previous file is unchanged") != std::string::npos);
+    QVERIFY2(st.error().message.find("previous file is unchanged") != std::string::npos,
+             st.error().message.c_str());
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("cal.json")});
     QCOMPARE(read_all(path), before);
   }
 };

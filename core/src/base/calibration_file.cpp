@@ -1,5 +1,6 @@
 #include "odomice/calibration_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -94,8 +95,14 @@ Result<Calibration> parse_calibration(const std::string& json_text, const std::s
       const json unused = json::parse(json_text);
       (void)unused;
     } catch (const json::parse_error& e) {
-      return Error{Errc::parse_error,
-                   origin + ": not valid JSON (at byte " + std::to_string(e.byte) + ")"};
+      // nlohmann reports a byte offset; people read files by line.
+      const std::size_t end = std::min<std::size_t>(e.byte, json_text.size());
+      std::size_t line = 1, column = 1;
+      for (std::size_t i = 0; i + 1 < end; ++i) {
+        if (json_text[i] == '\n') { ++line; column = 1; } else { ++column; }
+      }
+      return Error{Errc::parse_error, origin + ":" + std::to_string(line) + ":" +
+                                          std::to_string(column) + ": not valid JSON"};
     }
     return Error{Errc::parse_error, origin + ": not valid JSON"};
   }

@@ -1,0 +1,81 @@
+// odomice track: the robot's path from a recording (or, later, live mice).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "odomice/calibration_file.hpp"
+#include "odomice/estimator.hpp"
+#include "odomice/pose_csv.hpp"
+#include "odomice/recording.hpp"
+
+namespace odomice::cli {
+namespace {
+
+struct TrackArgs {
+  std::string params;
+  double period_ms = kDefaultPeriodS * 1e3;
+  std::string method = "twist";
+  bool no_outliers = false;
+  std::string recording;
+  std::string output;
+};
+
+int run_track(const TrackArgs& args) {
+  auto calibration = load_calibration(args.params);
+  if (!calibration) return report(calibration.error());
+  if (args.recording.empty())
+    return report(Error{Errc::unsupported,
+                        "track: no recording given, and live tracking from mice is not in this "
+                        "build yet; pass a recording (REC.yaml, .evemu or .events)"});
+  auto source = open_recording(args.recording);
+  if (!source) return report(source.error());
+  auto device_to_mouse = match_devices(*calibration, (*source)->devices());
+  if (!device_to_mouse)
+    return report(Error{device_to_mouse.error().code,
+                        args.recording + ": " + device_to_mouse.error().message + " in " + args.params});
+
+  EstimatorOptions options;
+  options.period_s = args.period_ms * 1e-3;
+  options.method = args.method == "paper" ? Method::paper : Method::twist;
+  options.reject_outliers = !args.no_outliers;
+  Estimator estimator(calibration->mice, *device_to_mouse, options);
+
+  OutputFile out(args.output);
+  if (!out.ok()) return report(Error{Errc::io_error, args.output + ": cannot open for writing"});
+  PoseCsvWriter csv(out.get(), calibration->mice.size());
+  csv.write_header();
+  const StepCallback on_step = [&csv](const Step& step) { csv.write(step); };
+
+  std::vector<Frame> frames(8192);
+  for (;;) {
+    auto n = (*source)->read(frames);
+    if (!n) return report(n.error());
+    if (*n == 0) break;
+    for (std::size_t i = 0; i < *n; ++i) estimator.push(frames[i], on_step);
+  }
+  estimator.finish(on_step);
+  if (!out.close())
+    return report(Error{Errc::io_error, (args.output.empty() ? std::string("stdout") : args.output) +
+                                            ": write failed"});
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_track(CLI::App& app) {
+  auto args = std::make_shared<TrackArgs>();
+  auto* sub = app.add_subcommand("track", "Estimate the robot's path from a recording");
+  sub->add_option("--params", args->params, "Calibration JSON")->required();
+  sub->add_option("--period-ms", args->period_ms, "Step length in milliseconds (1-100)")
+      ->capture_default_str()->check(CLI::Range(1.0, 100.0));
+  sub->add_option("--method", args->method, "twist (default) or paper (Lu-Milios + Eq. 1)")
+      ->capture_default_str()->check(CLI::IsMember({"twist", "paper"}));
+  sub->add_flag("--no-outliers", args->no_outliers, "Disable leave-one-out outlier rejection");
+  sub->add_option("recording", args->recording, "Recording to track (omit for live mice)");
+  sub->add_option("-o,--output", args->output, "Pose CSV to write (default: stdout)");
+  return [args] { return run_track(*args); };
+}
+
+}  // namespace odomice::cli
