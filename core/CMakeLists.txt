@@ -23,12 +23,14 @@ target_sources(odomice_core PRIVATE
   src/base/mouse_model.cpp
   src/base/calibration_file.cpp
   src/base/atomic_file.cpp
-  src/base/pose_csv.cpp)
+  src/base/pose_csv.cpp
+  src/base/paced_reader.cpp)
 
 # Each area lists its own sources, so parallel work does not collide here.
 include(src/estimator/sources.cmake)
 include(src/simulator/sources.cmake)
 include(src/recording/sources.cmake)
+include(src/live/sources.cmake)
 
 install(TARGETS odomice_core EXPORT odomiceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

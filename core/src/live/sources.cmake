@@ -1,0 +1,1 @@
+# Sources of the live-mice area (target_sources on odomice_core).

@@ -1,0 +1,1 @@
+# Device tests (label device), umockdev.
