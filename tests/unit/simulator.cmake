@@ -1,1 +1,2 @@
-# Tests of this area: odomice_add_qtest(...)
+# Tests of the simulator area.
+odomice_add_qtest(tst_simulator SOURCES unit/tst_simulator.cpp LABELS unit)

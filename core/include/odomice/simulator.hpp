@@ -9,6 +9,29 @@
 // at 125/500/1000 Hz with a random phase and jitter, no frame when a mouse did
 // not move, count noise growing with distance, a surface scale factor, and
 // faulty mice (wrong scale, dropouts).
+//
+// Motion: every scenario is a chain of primitives (idle, straight, sideways,
+// turn in place, circular arc), each with a constant body-twist direction and
+// a trapezoidal speed profile from rest to rest, so the truth is exact (the
+// SE(2) exponential of the distance done so far) and so is each mouse's
+// robot-frame displacement. 0.2 s of idle open and close every scenario.
+//
+// Count noise (per mouse, per evdev axis): a random walk whose variance grows
+// with the sensor's path length: after a path of L metres the accumulated
+// error has std-dev noise_fraction · sqrt(L · 1 m), in metres along each axis
+// (i.e. 1e-3 gives 1 mm after 1 m, 3.2 mm after 10 m). It is drawn per poll,
+// so a mouse that does not move gets no noise (and sends nothing).
+// SimulationOptions::noise = false removes the count noise only: polling
+// jitter, scale_error, dropouts and surface_scale are properties of the robot
+// and stay (set them to 0 / 1 in the mice file for a perfectly ideal mouse).
+//
+// Timing: mouse i is polled at t0 + phaseᵢ + k / poll_hz (phase uniform in one
+// period, t0 = 1 s), each report stamped with Gaussian jitter (clamped to
+// ±0.45 period, so a mouse's reports stay in order); the counts reported are
+// the rounded cumulative counts up to that stamp minus those already
+// reported, so no count is ever lost to quantisation. A dropped report loses
+// its counts. Streams lazily: memory is constant in the simulated duration
+// (except truth(), ~100 poses per second, computed on demand).
 #pragma once
 
 #include <cstdint>
@@ -47,11 +70,22 @@ struct SimulationOptions {
   double distance_m = 0.55;       // forward / lateral push length
   double turns = 1.0;             // spin: signed full turns (CCW > 0)
   double side_m = 0.5;            // square / umbmark side
-  double speed_m_s = 0.05;        // square / forward linear speed
-  double turn_rate_rad_s = 0.05;  // square turn rate
+  double speed_m_s = 0.05;        // square / umbmark linear speed
+  double turn_rate_rad_s = 0.05;  // square / umbmark turn rate
   double duration_s = 0.0;        // arcs: 0 = default length (~2.5 m of arcs)
-  bool noise = true;              // false: ideal mice (only quantisation)
+  bool noise = true;              // false: no count noise (see above)
+  // Added by the simulator area (defaults as the paper's experiments):
+  double push_speed_m_s = 0.1;    // forward / lateral push speed
+  double spin_rate_rad_s = 0.5;   // spin turn rate
+  double arcs_speed_m_s = 0.2;    // arcs: typical linear speed
+  double accel_m_s2 = 0.25;       // linear acceleration of every profile
+  double angular_accel_rad_s2 = 1.0;  // angular acceleration of every profile
+  double idle_s = 0.2;            // still time at the start and at the end
+  double truth_period_s = 0.01;   // spacing of truth() poses (plus the end)
 };
+
+// The stream's clock starts here: truth()'s t_s == Frame::t_us / 1e6.
+inline constexpr std::int64_t kSimulationStartUs = 1'000'000;
 
 // The default robot: 3–4 mice laid out like the paper's Table 1.
 SimulatedRobot default_simulated_robot();
@@ -59,7 +93,18 @@ SimulatedRobot default_simulated_robot();
 // Reads mice from a calibration-schema JSON file; per-mouse "simulation"
 // objects may set poll_hz, jitter_us, noise_fraction, scale_error,
 // dropout_probability; a top-level "simulation" may set surface_scale.
+// Bad values give Errc::parse_error naming the file and the field. Device
+// fields left empty are filled as devices() reports them: port "sim-N", name
+// "odomice simulated mouse N", node "/dev/input/sim-N" (N from 1).
 Result<SimulatedRobot> load_simulated_robot(const std::string& path);
+Result<SimulatedRobot> parse_simulated_robot(const std::string& json_text,
+                                             const std::string& origin);
+
+// The calibration a perfect calibration procedure would find: the true mice.
+Calibration calibration_of(const SimulatedRobot& robot);
+
+// Invalid options (non-finite or non-positive speeds, no mice) do not fail
+// here: the returned source's read() reports Errc::invalid_argument.
 
 std::unique_ptr<Source> make_simulator(const SimulatedRobot& robot,
                                        const SimulationOptions& options);

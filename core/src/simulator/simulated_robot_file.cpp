@@ -1,0 +1,97 @@
+// Mice files: the calibration schema plus optional "simulation" objects.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "odomice/calibration_file.hpp"
+#include "odomice/simulator.hpp"
+#include "simulated_device.hpp"
+
+namespace odomice {
+namespace {
+
+using nlohmann::json;
+
+struct FieldError {
+  std::string path;
+  std::string expected;
+};
+
+// Reads an optional number key of `obj` into `value`, checking its range.
+template <class Valid>
+void read_number(const json& obj, const std::string& path, const char* key, double& value,
+                 Valid valid, const char* expected) {
+  auto it = obj.find(key);
+  if (it == obj.end()) return;
+  if (!it->is_number()) throw FieldError{path + key, "must be a number"};
+  const double v = it->get<double>();
+  if (!std::isfinite(v) || !valid(v)) throw FieldError{path + key, expected};
+  value = v;
+}
+
+const json* simulation_object(const json& obj, const std::string& path) {
+  auto it = obj.find("simulation");
+  if (it == obj.end()) return nullptr;
+  if (!it->is_object()) throw FieldError{path + "simulation", "must be an object"};
+  return &*it;
+}
+
+void read_simulation_keys(const json& doc, SimulatedRobot& robot) {
+  if (const json* sim = simulation_object(doc, "")) {
+    read_number(*sim, "simulation.", "surface_scale", robot.surface_scale,
+                [](double v) { return v >= 0.5 && v <= 2.0; }, "must be a number in [0.5, 2]");
+  }
+  const json& mice = doc.at("mice");  // validated by parse_calibration
+  for (std::size_t i = 0; i < robot.mice.size(); ++i) {
+    const std::string path = "mice[" + std::to_string(i) + "].";
+    const json* sim = simulation_object(mice[i], path);
+    if (!sim) continue;
+    const std::string p = path + "simulation.";
+    SimulatedMouse& m = robot.mice[i];
+    read_number(*sim, p, "poll_hz", m.poll_hz, [](double v) { return v >= 1.0 && v <= 8000.0; },
+                "must be a polling rate in [1, 8000] Hz");
+    read_number(*sim, p, "jitter_us", m.jitter_us, [](double v) { return v >= 0.0; },
+                "must be a number >= 0 (microseconds)");
+    read_number(*sim, p, "noise_fraction", m.noise_fraction,
+                [](double v) { return v >= 0.0 && v <= 0.1; }, "must be a number in [0, 0.1]");
+    read_number(*sim, p, "scale_error", m.scale_error,
+                [](double v) { return v >= 0.1 && v <= 10.0; }, "must be a number in [0.1, 10]");
+    read_number(*sim, p, "dropout_probability", m.dropout_probability,
+                [](double v) { return v >= 0.0 && v < 1.0; }, "must be a probability in [0, 1)");
+  }
+}
+
+}  // namespace
+
+Result<SimulatedRobot> parse_simulated_robot(const std::string& json_text,
+                                             const std::string& origin) {
+  auto calibration = parse_calibration(json_text, origin);
+  if (!calibration) return calibration.error();
+  SimulatedRobot robot;
+  for (std::size_t i = 0; i < calibration->mice.size(); ++i) {
+    SimulatedMouse m;
+    m.truth = calibration->mice[i];
+    m.truth.device = sim::device_ref_for(m.truth, i);
+    robot.mice.push_back(std::move(m));
+  }
+  try {
+    read_simulation_keys(json::parse(json_text), robot);
+  } catch (const FieldError& e) {
+    return Error{Errc::parse_error, origin + ": field " + e.path + " " + e.expected};
+  } catch (const json::exception& e) {
+    return Error{Errc::parse_error, origin + ": " + e.what()};
+  }
+  return robot;
+}
+
+Result<SimulatedRobot> load_simulated_robot(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{Errc::not_found, path + ": cannot open mice file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_simulated_robot(text.str(), path);
+}
+
+}  // namespace odomice

@@ -1,0 +1,592 @@
+// The simulator against the truth it claims: trajectories end where the
+// geometry says, every mouse's summed counts equal counts_for() of its
+// sensor's integrated robot-frame displacement (only quantisation when noise
+// is off), polling, determinism, faults, the mice files.
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "odomice/calibration_file.hpp"
+#include "odomice/simulator.hpp"
+
+using namespace odomice;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::string mice_file(const char* name) {
+  return std::string(ODOMICE_RESOURCES_DIR) + "/mice/" + name;
+}
+
+SimulatedRobot load_robot(const char* name) {
+  auto robot = load_simulated_robot(mice_file(name));
+  if (!robot) qFatal("%s", robot.error().message.c_str());
+  return std::move(robot).value();
+}
+
+struct Run {
+  std::vector<Frame> frames;
+  std::vector<TimedPose> truth;
+  std::vector<DeviceInfo> devices;
+};
+
+Run run(const SimulatedRobot& robot, const SimulationOptions& options) {
+  auto source = make_simulator(robot, options);
+  Run r;
+  r.devices = source->devices();
+  std::vector<Frame> buffer(1000);
+  for (;;) {
+    auto n = source->read(buffer);
+    if (!n) qFatal("read failed: %s", n.error().message.c_str());
+    if (*n == 0) break;
+    r.frames.insert(r.frames.end(), buffer.begin(), buffer.begin() + static_cast<long>(*n));
+  }
+  if (!source->at_end()) qFatal("read returned 0 before the end");
+  r.truth = source->truth();
+  return r;
+}
+
+struct Sum {
+  std::int64_t x = 0, y = 0;
+  std::size_t frames = 0;
+};
+
+std::vector<Sum> sums(const Run& r) {
+  std::vector<Sum> s(r.devices.size());
+  for (const Frame& f : r.frames) {
+    s[f.device].x += f.dx;
+    s[f.device].y += f.dy;
+    ++s[f.device].frames;
+  }
+  return s;
+}
+
+// The counts a mouse must report for a robot-frame body motion (V, Ω): its
+// sensor moves by V + Ω·J·m (DESIGN.md §3), times the scale factors.
+Vec2 expected_counts(const SimulatedMouse& m, double surface_scale, Vec2 v, double omega) {
+  const Vec2 d{v.x - omega * m.truth.position_m.y, v.y + omega * m.truth.position_m.x};
+  const Vec2 c = m.truth.counts_for(d);
+  const double gain = surface_scale * m.scale_error;
+  return Vec2{gain * c.x, gain * c.y};
+}
+
+// Quantisation only: the reports are differences of the rounded cumulative
+// count, so their sum is the true count rounded — off by at most 0.5.
+constexpr double kQuantisationCounts = 1.0;
+
+void verify_sums(const Run& r, const SimulatedRobot& robot, Vec2 v, double omega) {
+  const auto s = sums(r);
+  QCOMPARE(s.size(), robot.mice.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec2 e = expected_counts(robot.mice[i], robot.surface_scale, v, omega);
+    QVERIFY2(std::abs(static_cast<double>(s[i].x) - e.x) <= kQuantisationCounts &&
+                 std::abs(static_cast<double>(s[i].y) - e.y) <= kQuantisationCounts,
+             qPrintable(QStringLiteral("mouse %1: sums (%2, %3), expected (%4, %5)")
+                            .arg(i).arg(s[i].x).arg(s[i].y).arg(e.x, 0, 'f', 2).arg(e.y, 0, 'f', 2)));
+  }
+}
+
+bool near(double a, double b, double tol) { return std::abs(a - b) <= tol; }
+
+QString pose_text(const Pose2& p) {
+  return QStringLiteral("(%1, %2, %3)").arg(p.x_m, 0, 'g', 12).arg(p.y_m, 0, 'g', 12).arg(p.phi_rad, 0, 'g', 12);
+}
+
+// The truth is analytic: only floating-point rounding separates it from the geometry.
+constexpr double kExact = 1e-9;
+
+SimulationOptions ideal(Scenario scenario) {
+  SimulationOptions o;
+  o.scenario = scenario;
+  o.noise = false;
+  return o;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+class TestSimulator : public QObject {
+  Q_OBJECT
+ private slots:
+  void forward_sums_match_geometry_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<double>("distance_m");
+    QTest::newRow("default 0.55 m") << QStringLiteral("default.json") << 0.55;
+    QTest::newRow("three ideal 0.55 m") << QStringLiteral("three-ideal-125hz.json") << 0.55;
+    QTest::newRow("default backwards 0.3 m") << QStringLiteral("default.json") << -0.3;
+  }
+  void forward_sums_match_geometry() {
+    QFETCH(QString, file);
+    QFETCH(double, distance_m);
+    const SimulatedRobot robot = load_robot(qPrintable(file));
+    SimulationOptions o = ideal(Scenario::forward);
+    o.distance_m = distance_m;
+    const Run r = run(robot, o);
+    verify_sums(r, robot, Vec2{distance_m, 0.0}, 0.0);
+    const Pose2 end = r.truth.back().pose;
+    QVERIFY2(near(end.x_m, distance_m, kExact) && near(end.y_m, 0, kExact) && near(end.phi_rad, 0, kExact),
+             qPrintable(pose_text(end)));
+    QCOMPARE(r.truth.front().t_s, 1.0);
+    QCOMPARE(r.truth.front().pose.x_m, 0.0);
+  }
+
+  void lateral_sums_match_geometry() {
+    const SimulatedRobot robot = default_simulated_robot();
+    SimulationOptions o = ideal(Scenario::lateral);
+    o.distance_m = 0.4;
+    const Run r = run(robot, o);
+    verify_sums(r, robot, Vec2{0.0, 0.4}, 0.0);
+    const Pose2 end = r.truth.back().pose;
+    QVERIFY2(near(end.x_m, 0, kExact) && near(end.y_m, 0.4, kExact), qPrintable(pose_text(end)));
+  }
+
+  void spin_data() {
+    QTest::addColumn<double>("turns");
+    QTest::newRow("1 CCW") << 1.0;
+    QTest::newRow("2 CW") << -2.0;
+    QTest::newRow("3.25 CCW") << 3.25;
+  }
+  void spin() {
+    QFETCH(double, turns);
+    const SimulatedRobot robot = default_simulated_robot();
+    SimulationOptions o = ideal(Scenario::spin);
+    o.turns = turns;
+    const Run r = run(robot, o);
+    const Pose2 end = r.truth.back().pose;
+    const double expected_phi = std::remainder(2 * kPi * turns, 2 * kPi);
+    QVERIFY2(near(end.x_m, 0, kExact) && near(end.y_m, 0, kExact) &&
+                 near(std::remainder(end.phi_rad - expected_phi, 2 * kPi), 0, kExact),
+             qPrintable(pose_text(end)));
+    // In place: the origin never moves.
+    for (const TimedPose& p : r.truth) QVERIFY(near(p.pose.x_m, 0, kExact) && near(p.pose.y_m, 0, kExact));
+    verify_sums(r, robot, Vec2{}, 2 * kPi * turns);
+  }
+
+  void square_returns_to_start() {
+    const SimulatedRobot robot = load_robot("three-ideal-125hz.json");
+    SimulationOptions o = ideal(Scenario::square);
+    const Run r = run(robot, o);
+    const Pose2 end = r.truth.back().pose;
+    QVERIFY2(near(end.x_m, 0, kExact) && near(end.y_m, 0, kExact) && near(end.phi_rad, 0, kExact),
+             qPrintable(pose_text(end)));
+    // Turn first (left), then move: the first side goes along +y, the square spans side_m.
+    double max_x = -1, max_y = -1, min_x = 1;
+    for (const TimedPose& p : r.truth) {
+      max_x = std::max(max_x, p.pose.x_m);
+      min_x = std::min(min_x, p.pose.x_m);
+      max_y = std::max(max_y, p.pose.y_m);
+    }
+    QVERIFY2(near(max_y, 0.5, kExact) && near(min_x, -0.5, kExact) && near(max_x, 0, kExact),
+             qPrintable(QStringLiteral("x in [%1, %2], max y %3").arg(min_x).arg(max_x).arg(max_y)));
+    // Each side at 0.05 m/s and each 90° turn at 0.05 rad/s: over 4·(10 + 31.4) s.
+    QVERIFY(r.truth.back().t_s - r.truth.front().t_s > 4 * (0.5 / 0.05 + (kPi / 2) / 0.05));
+    // Net motion in the body frame: 4 sides forward, one full turn.
+    verify_sums(r, robot, Vec2{4 * 0.5, 0.0}, 2 * kPi);
+  }
+
+  void umbmark_turns_the_right_way_data() {
+    QTest::addColumn<int>("scenario");
+    QTest::addColumn<double>("sign");
+    QTest::newRow("cw") << static_cast<int>(Scenario::umbmark_cw) << -1.0;
+    QTest::newRow("ccw") << static_cast<int>(Scenario::umbmark_ccw) << 1.0;
+  }
+  void umbmark_turns_the_right_way() {
+    QFETCH(int, scenario);
+    QFETCH(double, sign);
+    const SimulatedRobot robot = load_robot("three-ideal-125hz.json");
+    SimulationOptions o = ideal(static_cast<Scenario>(scenario));
+    o.side_m = 1.0;
+    const Run r = run(robot, o);
+    const Pose2 end = r.truth.back().pose;
+    QVERIFY2(near(end.x_m, 0, kExact) && near(end.y_m, 0, kExact) && near(end.phi_rad, 0, kExact),
+             qPrintable(pose_text(end)));
+    // Move first along +x, then the turn: CW (right turns) visits y < 0 only.
+    double extreme_y = 0;
+    for (const TimedPose& p : r.truth)
+      if (std::abs(p.pose.y_m) > std::abs(extreme_y)) extreme_y = p.pose.y_m;
+    QVERIFY2(near(extreme_y, sign * 1.0, kExact), qPrintable(QString::number(extreme_y)));
+    verify_sums(r, robot, Vec2{4.0, 0.0}, sign * 2 * kPi);
+  }
+
+  void arcs_drive_about_2_5_m() {
+    const SimulatedRobot robot = default_simulated_robot();
+    const Run r = run(robot, ideal(Scenario::arcs));
+    double length = 0, min_dphi = 0, max_dphi = 0;
+    for (std::size_t i = 1; i < r.truth.size(); ++i) {
+      const Pose2& a = r.truth[i - 1].pose;
+      const Pose2& b = r.truth[i].pose;
+      length += std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+      const double dphi = std::remainder(b.phi_rad - a.phi_rad, 2 * kPi);
+      min_dphi = std::min(min_dphi, dphi);
+      max_dphi = std::max(max_dphi, dphi);
+    }
+    // The pattern: straights 0.25 + 0.15 m, arcs r 0.4 m 90° left, r 0.25 m
+    // 120° right, r 0.6 m 60° left, r 0.35 m 60° right.
+    const double pattern_m = 0.25 + 0.4 * kPi / 2 + 0.25 * 2 * kPi / 3 + 0.15 + 0.6 * kPi / 3 + 0.35 * kPi / 3;
+    const double net_turn = kPi / 2 - 2 * kPi / 3 + kPi / 3 - kPi / 3;
+    // Chords of 10 ms samples at ≤ 0.2 m/s on radii ≥ 0.25 m shorten an arc by
+    // < 1e-6 relative: 0.1 mm covers it.
+    QVERIFY2(near(length, pattern_m, 1e-4), qPrintable(QString::number(length)));
+    QVERIFY2(near(length, 2.5, 0.1), "about 2.5 m of path by default");
+    QVERIFY2(min_dphi < 0 && max_dphi > 0, "turns both ways");
+    QVERIFY(near(std::remainder(r.truth.back().pose.phi_rad - net_turn, 2 * kPi), 0, kExact));
+    verify_sums(r, robot, Vec2{pattern_m, 0.0}, net_turn);
+  }
+
+  void arcs_duration_extends_the_drive() {
+    SimulationOptions o = ideal(Scenario::arcs);
+    o.duration_s = 120;
+    const Run r = run(load_robot("three-ideal-125hz.json"), o);
+    const double span = r.truth.back().t_s - r.truth.front().t_s;
+    // Whole arcs are added until the duration is reached: at most one more piece (< 10 s).
+    QVERIFY2(span >= 120 && span < 130, qPrintable(QString::number(span)));
+    // About 100 truth poses per second, plus the end.
+    QVERIFY(near(static_cast<double>(r.truth.size()), span * 100, 2));
+  }
+
+  void idle_at_start_and_end() {
+    const SimulatedRobot robot = default_simulated_robot();
+    const Run r = run(robot, ideal(Scenario::forward));
+    const double t0 = r.truth.front().t_s, t1 = r.truth.back().t_s;
+    QVERIFY(!r.frames.empty());
+    // Silent 0.2 s: no frame before t0 + 0.2 s; the last frame at most one
+    // poll (8 ms at 125 Hz, plus its clamped jitter) after the motion stops.
+    QVERIFY2(static_cast<double>(r.frames.front().t_us) * 1e-6 > t0 + 0.2, "mice silent at the start");
+    QVERIFY2(static_cast<double>(r.frames.back().t_us) * 1e-6 <= t1 - 0.2 + 1.45 / 125.0, "mice silent at the end");
+    QVERIFY(near(r.truth[r.truth.size() - 2].pose.x_m, 0.55, kExact));
+    QVERIFY(near(r.truth[20].pose.x_m, 0, kExact));  // at 0.2 s the robot has not moved
+  }
+
+  void polling_and_order() {
+    const SimulatedRobot robot = default_simulated_robot();  // 125, 500, 1000, 500 Hz
+    SimulationOptions o;
+    o.scenario = Scenario::arcs;
+    const Run r = run(robot, o);
+    for (std::size_t i = 1; i < r.frames.size(); ++i)
+      QVERIFY2(r.frames[i - 1].t_us <= r.frames[i].t_us, "frames in time order across mice");
+    std::vector<std::vector<double>> gaps(robot.mice.size());
+    std::vector<std::int64_t> last(robot.mice.size(), -1);
+    for (const Frame& f : r.frames) {
+      QCOMPARE(f.kind, FrameKind::motion);
+      QVERIFY2(f.dx != 0 || f.dy != 0, "no (0, 0) frame");
+      QVERIFY(f.device < robot.mice.size());
+      if (last[f.device] >= 0) gaps[f.device].push_back(static_cast<double>(f.t_us - last[f.device]));
+      last[f.device] = f.t_us;
+    }
+    for (std::size_t i = 0; i < robot.mice.size(); ++i) {
+      const double period_us = 1e6 / robot.mice[i].poll_hz;
+      const double jitter_us = robot.mice[i].jitter_us;
+      // While moving, the mouse reports at every poll: the median gap is the
+      // period (gap jitter is symmetric); 1 µs for the stamps' resolution.
+      const double med = median(gaps[i]);
+      QVERIFY2(near(med, period_us, jitter_us / 4 + 1),
+               qPrintable(QStringLiteral("mouse %1: median gap %2 µs, period %3 µs").arg(i).arg(med).arg(period_us)));
+      // Consecutive polls differ by the difference of two jitters: std-dev
+      // √2·σ. The estimate over > 1000 gaps is good to a few per cent; ±30 %.
+      double sum = 0, sum2 = 0;
+      std::size_t n = 0;
+      for (double g : gaps[i]) {
+        if (std::abs(g - period_us) > 0.5 * period_us) continue;  // a skipped poll
+        sum += g;
+        sum2 += g * g;
+        ++n;
+      }
+      QVERIFY(n > 1000);
+      const double sd = std::sqrt(sum2 / n - (sum / n) * (sum / n));
+      QVERIFY2(near(sd, std::sqrt(2.0) * jitter_us, 0.3 * std::sqrt(2.0) * jitter_us),
+               qPrintable(QStringLiteral("mouse %1: gap std-dev %2 µs, jitter %3 µs").arg(i).arg(sd).arg(jitter_us)));
+    }
+  }
+
+  void deterministic_for_a_seed() {
+    const SimulatedRobot robot = default_simulated_robot();
+    SimulationOptions o;
+    o.scenario = Scenario::arcs;
+    o.seed = 42;
+    const Run a = run(robot, o), b = run(robot, o);
+    QVERIFY(a.frames == b.frames);
+    QVERIFY(!a.frames.empty());
+    o.seed = 43;
+    const Run c = run(robot, o);
+    QVERIFY2(a.frames != c.frames, "another seed gives other frames");
+    // The truth does not depend on the seed.
+    QCOMPARE(a.truth.size(), c.truth.size());
+    QCOMPARE(a.truth.back().pose.x_m, c.truth.back().pose.x_m);
+  }
+
+  void read_in_small_chunks_gives_the_same_stream() {
+    const SimulatedRobot robot = default_simulated_robot();
+    SimulationOptions o;
+    o.scenario = Scenario::forward;
+    const Run whole = run(robot, o);
+    auto source = make_simulator(robot, o);
+    std::vector<Frame> frames;
+    Frame one[3];
+    for (;;) {
+      auto n = source->read(std::span<Frame>(one, 3));
+      QVERIFY(n.ok());
+      if (*n == 0) break;
+      frames.insert(frames.end(), one, one + *n);
+    }
+    QVERIFY(frames == whole.frames);
+    auto again = source->read(std::span<Frame>(one, 3));
+    QVERIFY(again.ok() && *again == 0 && source->at_end());
+  }
+
+  void remainder_carried_on_a_slow_drive() {
+    // 1 m at 2 mm/s: a 1 kHz mouse sees 0.13 counts per poll, so nearly every
+    // report is a single count made of carried fractions.
+    const SimulatedRobot robot = default_simulated_robot();
+    SimulationOptions o = ideal(Scenario::forward);
+    o.distance_m = 1.0;
+    o.push_speed_m_s = 0.002;
+    const Run r = run(robot, o);
+    verify_sums(r, robot, Vec2{1.0, 0.0}, 0.0);
+    std::size_t single = 0, of_mouse3 = 0;
+    for (const Frame& f : r.frames) {
+      if (f.device != 2) continue;
+      ++of_mouse3;
+      if (std::abs(f.dx) + std::abs(f.dy) == 1) ++single;
+    }
+    QVERIFY2(single > of_mouse3 * 9 / 10, qPrintable(QStringLiteral("%1 of %2").arg(single).arg(of_mouse3)));
+  }
+
+  void noise_grows_with_sqrt_distance() {
+    // With noise on, the error of the summed counts after a push of L metres
+    // has std-dev noise_fraction·√(L·1 m)·c per axis (simulator.hpp). Over 60
+    // seeds the std-dev estimate is good to ±9 % (1/√(2·60)); assert ±30 %.
+    SimulatedRobot robot = load_robot("three-ideal-125hz.json");
+    robot.mice.resize(1);
+    robot.mice[0].noise_fraction = 1e-3;
+    SimulationOptions o;
+    o.scenario = Scenario::forward;
+    o.distance_m = 0.64;
+    const Vec2 e = expected_counts(robot.mice[0], 1.0, Vec2{0.64, 0.0}, 0.0);
+    double sx = 0, sy = 0;
+    const int runs = 60;
+    for (int seed = 1; seed <= runs; ++seed) {
+      o.seed = static_cast<std::uint64_t>(seed);
+      const auto s = sums(run(robot, o));
+      sx += std::pow(static_cast<double>(s[0].x) - e.x, 2);
+      sy += std::pow(static_cast<double>(s[0].y) - e.y, 2);
+    }
+    const double expected_sd = 1e-3 * std::sqrt(0.64) * 64200.0;  // 51 counts
+    const double sd_x = std::sqrt(sx / runs), sd_y = std::sqrt(sy / runs);
+    QVERIFY2(near(sd_x, expected_sd, 0.3 * expected_sd) && near(sd_y, expected_sd, 0.3 * expected_sd),
+             qPrintable(QStringLiteral("sd (%1, %2), expected %3").arg(sd_x).arg(sd_y).arg(expected_sd)));
+  }
+
+  void faulty_mouse_scale() {
+    const SimulatedRobot robot = load_robot("four-one-faulty.json");
+    QCOMPARE(robot.mice[2].scale_error, 1.2);
+    const Run r = run(robot, ideal(Scenario::forward));
+    verify_sums(r, robot, Vec2{0.55, 0.0}, 0.0);  // with its 1.2
+    // And against a healthy mouse 3: 1.2× within 1 %.
+    SimulatedMouse healthy = robot.mice[2];
+    healthy.scale_error = 1.0;
+    const Vec2 e = expected_counts(healthy, 1.0, Vec2{0.55, 0.0}, 0.0);
+    const auto s = sums(r);
+    const double ratio = static_cast<double>(s[2].y) / e.y;
+    QVERIFY2(near(ratio, 1.2, 0.012), qPrintable(QString::number(ratio)));
+  }
+
+  void surface_scale_stretches_every_mouse() {
+    SimulatedRobot robot = default_simulated_robot();
+    robot.surface_scale = 0.97;
+    const Run r = run(robot, ideal(Scenario::forward));
+    verify_sums(r, robot, Vec2{0.55, 0.0}, 0.0);
+    QVERIFY(std::abs(sums(r)[0].y) < std::llround(0.55 * 64200 * 0.98));
+  }
+
+  void dropouts_lose_reports() {
+    SimulatedRobot robot = default_simulated_robot();
+    SimulationOptions o = ideal(Scenario::arcs);
+    const Run clean = run(robot, o);
+    robot.mice[1].dropout_probability = 0.2;
+    const Run lossy = run(robot, o);
+    const auto a = sums(clean), b = sums(lossy);
+    // Same seed, noise off: the same polls carry the same counts, and each
+    // is lost with p = 0.2. Over ~8000 reports the kept fraction has
+    // std-dev 0.0045: ±0.025 is > 5σ.
+    const double kept = static_cast<double>(b[1].frames) / static_cast<double>(a[1].frames);
+    QVERIFY2(a[1].frames > 5000, qPrintable(QString::number(a[1].frames)));
+    QVERIFY2(near(kept, 0.8, 0.025), qPrintable(QString::number(kept)));
+    // Lost reports take their counts with them (the path is ~2.5 m forward).
+    QVERIFY2(std::abs(b[1].y) < std::abs(a[1].y) * 0.85, "counts lost");
+    for (std::size_t i : {0u, 2u, 3u}) QCOMPARE(b[i].frames, a[i].frames);  // the others untouched
+  }
+
+  void devices_match_the_calibration() {
+    const SimulatedRobot robot = default_simulated_robot();
+    auto source = make_simulator(robot, SimulationOptions{});
+    const auto devices = source->devices();
+    QCOMPARE(devices.size(), std::size_t{4});
+    QCOMPARE(devices[1].name, std::string("odomice simulated mouse 2"));
+    QCOMPARE(devices[1].port, std::string("sim-2"));
+    QCOMPARE(devices[1].node, std::string("/dev/input/sim-2"));
+    auto from_file = load_calibration(mice_file("default.json"));
+    QVERIFY(from_file.ok());
+    for (const Calibration& cal : {calibration_of(robot), *from_file}) {
+      auto match = match_devices(cal, devices);
+      QVERIFY2(match.ok(), match.ok() ? "" : match.error().message.c_str());
+      QCOMPARE(*match, (std::vector<int>{0, 1, 2, 3}));
+    }
+    // Mice without device fields get the same defaults.
+    SimulatedRobot bare = robot;
+    for (auto& m : bare.mice) m.truth.device = {};
+    auto bare_devices = make_simulator(bare, SimulationOptions{})->devices();
+    QVERIFY(bare_devices == devices);
+    QVERIFY(match_devices(calibration_of(bare), devices).ok());
+  }
+
+  void default_robot_is_the_default_file() {
+    const SimulatedRobot a = default_simulated_robot();
+    const SimulatedRobot b = load_robot("default.json");
+    QCOMPARE(a.mice.size(), std::size_t{4});
+    QCOMPARE(a.mice.size(), b.mice.size());
+    QCOMPARE(a.surface_scale, b.surface_scale);
+    for (std::size_t i = 0; i < a.mice.size(); ++i) {
+      const SimulatedMouse &x = a.mice[i], &y = b.mice[i];
+      QVERIFY(x.truth.device == y.truth.device);
+      QCOMPARE(x.truth.theta_rad, y.truth.theta_rad);
+      QVERIFY(x.truth.position_m == y.truth.position_m);
+      QVERIFY(x.truth.counts_per_m == y.truth.counts_per_m);
+      QCOMPARE(x.poll_hz, y.poll_hz);
+      QCOMPARE(x.jitter_us, y.jitter_us);
+      QCOMPARE(x.noise_fraction, y.noise_fraction);
+      QCOMPARE(x.scale_error, y.scale_error);
+      QCOMPARE(x.dropout_probability, y.dropout_probability);
+    }
+    // The paper's Table 1: θ 179.7°, 179.6°, 179.8°; (7.82, −12.94) cm, 642 units/cm in y.
+    QVERIFY(near(a.mice[0].truth.theta_rad * 180 / kPi, 179.7, 1e-5));
+    QVERIFY(near(a.mice[2].truth.position_m.y, 0.1910, 1e-12));
+    QCOMPARE(a.mice[0].truth.counts_per_m.y, 64200.0);
+    std::vector<double> rates;
+    for (const auto& m : a.mice) rates.push_back(m.poll_hz);
+    QVERIFY(std::count(rates.begin(), rates.end(), 125.0) && std::count(rates.begin(), rates.end(), 1000.0));
+  }
+
+  void shipped_files_load() {
+    const SimulatedRobot ideal3 = load_robot("three-ideal-125hz.json");
+    QCOMPARE(ideal3.mice.size(), std::size_t{3});
+    for (const auto& m : ideal3.mice) {
+      QCOMPARE(m.poll_hz, 125.0);
+      QCOMPARE(m.noise_fraction, 0.0);
+      QCOMPARE(m.jitter_us, 0.0);
+    }
+    const SimulatedRobot faulty = load_robot("four-one-faulty.json");
+    QCOMPARE(faulty.mice.size(), std::size_t{4});
+    QCOMPARE(std::count_if(faulty.mice.begin(), faulty.mice.end(),
+                           [](const SimulatedMouse& m) { return m.scale_error != 1.0; }),
+             std::ptrdiff_t{1});
+  }
+
+  void bad_mice_files_name_the_field_data() {
+    QTest::addColumn<QString>("simulation");  // replaces mice[1]'s "simulation" object
+    QTest::addColumn<QString>("top");         // the top-level "simulation" object
+    QTest::addColumn<QString>("field");
+    const QString ok = QStringLiteral("{}");
+    QTest::newRow("poll_hz negative") << QStringLiteral(R"({"poll_hz": -5})") << ok << QStringLiteral("mice[1].simulation.poll_hz");
+    QTest::newRow("poll_hz string") << QStringLiteral(R"({"poll_hz": "fast"})") << ok << QStringLiteral("mice[1].simulation.poll_hz");
+    QTest::newRow("jitter negative") << QStringLiteral(R"({"jitter_us": -1})") << ok << QStringLiteral("mice[1].simulation.jitter_us");
+    QTest::newRow("noise huge") << QStringLiteral(R"({"noise_fraction": 3})") << ok << QStringLiteral("mice[1].simulation.noise_fraction");
+    QTest::newRow("scale zero") << QStringLiteral(R"({"scale_error": 0})") << ok << QStringLiteral("mice[1].simulation.scale_error");
+    QTest::newRow("dropout 1") << QStringLiteral(R"({"dropout_probability": 1})") << ok << QStringLiteral("mice[1].simulation.dropout_probability");
+    QTest::newRow("not an object") << QStringLiteral("[1]") << ok << QStringLiteral("mice[1].simulation");
+    QTest::newRow("surface_scale") << ok << QStringLiteral(R"({"surface_scale": null})") << QStringLiteral("simulation.surface_scale");
+    QTest::newRow("top not an object") << ok << QStringLiteral("7") << QStringLiteral("field simulation must");
+  }
+  void bad_mice_files_name_the_field() {
+    QFETCH(QString, simulation);
+    QFETCH(QString, top);
+    QFETCH(QString, field);
+    const QString text = QStringLiteral(
+        R"({"format": "odomice-calibration", "version": 1, "simulation": %1, "mice": [
+          {"device": {"port": "a"}, "theta_rad": 0, "position_m": [0, 0.1], "counts_per_m": [60000, 60000]},
+          {"device": {"port": "b"}, "theta_rad": 0, "position_m": [0, -0.1], "counts_per_m": [60000, 60000],
+           "simulation": %2}]})").arg(top, simulation);
+    auto robot = parse_simulated_robot(text.toStdString(), "bad.json");
+    QVERIFY(!robot.ok());
+    QCOMPARE(robot.error().code, Errc::parse_error);
+    const QString message = QString::fromStdString(robot.error().message);
+    QVERIFY2(message.startsWith(QStringLiteral("bad.json: ")) && message.contains(field), qPrintable(message));
+  }
+
+  void bad_calibration_part_and_missing_file() {
+    auto robot = parse_simulated_robot(R"({"format": "odomice-calibration", "version": 1, "mice": [
+        {"device": {}, "position_m": [0, 0], "counts_per_m": [60000, 60000]}]})", "m.json");
+    QVERIFY(!robot.ok());
+    QVERIFY2(robot.error().message.find("mice[0].theta_rad") != std::string::npos, robot.error().message.c_str());
+    auto missing = load_simulated_robot("/nonexistent/mice.json");
+    QVERIFY(!missing.ok());
+    QCOMPARE(missing.error().code, Errc::not_found);
+    QVERIFY(missing.error().message.find("/nonexistent/mice.json") != std::string::npos);
+  }
+
+  void invalid_options_fail_in_read() {
+    SimulationOptions o;
+    o.push_speed_m_s = 0;
+    o.scenario = Scenario::forward;
+    auto source = make_simulator(default_simulated_robot(), o);
+    Frame f[4];
+    auto n = source->read(f);
+    QVERIFY(!n.ok());
+    QCOMPARE(n.error().code, Errc::invalid_argument);
+    QVERIFY(n.error().message.find("push_speed_m_s") != std::string::npos);
+    QVERIFY(!source->read(f).ok());  // and keeps failing
+    auto empty = make_simulator(SimulatedRobot{}, SimulationOptions{});
+    QVERIFY(!empty->read(f).ok());
+  }
+
+  void scenario_names_round_trip() {
+    for (Scenario s : {Scenario::forward, Scenario::lateral, Scenario::spin, Scenario::square,
+                       Scenario::umbmark_cw, Scenario::umbmark_ccw, Scenario::arcs}) {
+      auto parsed = parse_scenario(to_string(s));
+      QVERIFY(parsed.ok());
+      QCOMPARE(*parsed, s);
+    }
+    QCOMPARE(std::string(to_string(Scenario::umbmark_cw)), std::string("umbmark-cw"));
+    auto bad = parse_scenario("circle");
+    QVERIFY(!bad.ok());
+    QVERIFY(bad.error().message.find("circle") != std::string::npos);
+  }
+
+  void long_run_is_fast_and_lazy() {
+    // 10 simulated minutes of 4 mice at 1 kHz: 2.4 M polls. Drained through
+    // a fixed buffer (memory stays constant); the bench measures an hour.
+    SimulatedRobot robot = default_simulated_robot();
+    for (auto& m : robot.mice) m.poll_hz = 1000;
+    SimulationOptions o;
+    o.scenario = Scenario::arcs;
+    o.duration_s = 600;
+    auto source = make_simulator(robot, o);
+    std::vector<Frame> buffer(4096);
+    std::size_t frames = 0;
+    QElapsedTimer timer;
+    timer.start();
+    for (;;) {
+      auto n = source->read(buffer);
+      QVERIFY(n.ok());
+      if (*n == 0) break;
+      frames += *n;
+    }
+    const double s = timer.nsecsElapsed() * 1e-9;
+    qInfo("10 min of 4 mice at 1 kHz: %zu frames in %.3f s (%.1f M frames/s)", frames, s, frames / s * 1e-6);
+    // Moving most of the time, every poll reports: > 80 % of 2.4 M polls.
+    QVERIFY2(frames > 1'900'000, qPrintable(QString::number(frames)));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestSimulator)
+#include "tst_simulator.moc"
