@@ -141,6 +141,43 @@ class TestSimulator : public QObject {
     QCOMPARE(r.truth.front().pose.x_m, 0.0);
   }
 
+  void counts_follow_the_truth_in_time() {
+    // Every report carries the counts up to its own stamp: the cumulative
+    // counts at each frame equal counts_for(truth at that instant). Truth at
+    // 1 ms, linearly interpolated: at ≤ 0.25 m/s² the interpolation is off
+    // by < ⅛·a·dt² = 3e-8 m (0.002 counts); quantisation allows 1 count.
+    const SimulatedRobot robot = default_simulated_robot();
+    SimulationOptions o = ideal(Scenario::forward);
+    o.truth_period_s = 0.001;
+    const Run r = run(robot, o);
+    auto x_at = [&](double t) {
+      auto it = std::lower_bound(r.truth.begin(), r.truth.end(), t,
+                                 [](const TimedPose& p, double v) { return p.t_s < v; });
+      if (it == r.truth.begin()) return it->pose.x_m;
+      const TimedPose &b = *it, &a = *(it - 1);
+      return a.pose.x_m + (b.pose.x_m - a.pose.x_m) * (t - a.t_s) / (b.t_s - a.t_s);
+    };
+    std::vector<Sum> cum(robot.mice.size());
+    double worst = 0;
+    for (const Frame& f : r.frames) {
+      cum[f.device].x += f.dx;
+      cum[f.device].y += f.dy;
+      const Vec2 e = expected_counts(robot.mice[f.device], 1.0, Vec2{x_at(static_cast<double>(f.t_us) * 1e-6), 0}, 0);
+      worst = std::max({worst, std::abs(static_cast<double>(cum[f.device].x) - e.x),
+                        std::abs(static_cast<double>(cum[f.device].y) - e.y)});
+    }
+    QVERIFY2(worst <= kQuantisationCounts, qPrintable(QStringLiteral("worst %1 counts").arg(worst)));
+  }
+
+  void nothing_to_drive() {
+    SimulationOptions o = ideal(Scenario::forward);
+    o.distance_m = 0;
+    o.idle_s = 0;
+    const Run r = run(default_simulated_robot(), o);
+    QVERIFY(r.frames.empty());
+    QCOMPARE(r.truth.size(), std::size_t{1});
+  }
+
   void lateral_sums_match_geometry() {
     const SimulatedRobot robot = default_simulated_robot();
     SimulationOptions o = ideal(Scenario::lateral);

@@ -54,6 +54,7 @@ MouseStream::MouseStream(const SimulatedMouse& mouse, double surface_scale,
 
   phase_s_ = period_s_ * uniform_(timing_rng_);
   t_first_s_ = trajectory.t_start_s() + phase_s_;
+  if (segments_.empty()) return;  // nothing to drive: the mouse is done (kDone)
   schedule_next();
 }
 

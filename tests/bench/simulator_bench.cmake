@@ -1,0 +1,2 @@
+# Benchmarks of the simulator area.
+odomice_add_benchmark(bench_simulator SOURCES bench/bench_simulator.cpp)
