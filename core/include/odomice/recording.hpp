@@ -12,8 +12,20 @@
 // `libinput replay` / `libinput analyze recording`; flushable while recording.
 //
 // Errors name the file and the line: "run.yaml:42: event value out of range".
+//
+// Multi-device layout (as libinput's own): each device has its own `events:`
+// section. The reader pre-scans the headers once, then streams every
+// section with its own cursor and merges them by timestamp (ties: lower
+// device index first); memory is bounded by kMaxDevices buffers, never by
+// the file's length. The writer streams device 0 straight into the file and
+// spools devices 1.. to sidecar files `PATH.devN.part` (flushed with the main
+// file) that close() appends, so a crash leaves `cat PATH PATH.dev*.part` as
+// the recovered recording. device_added / device_removed markers are written
+// as comments `# odomice: device_removed at SEC.USEC` that libinput's tools
+// ignore and our reader turns back into markers.
 #pragma once
 
+#include <cstddef>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -24,6 +36,10 @@
 #include "odomice/source.hpp"
 
 namespace odomice {
+
+// Bounds that keep a hostile or corrupt file from sizing any allocation.
+inline constexpr std::size_t kRecordingMaxLineBytes = 64 * 1024;  // longer line: parse_error
+inline constexpr std::size_t kRecordingMaxDevices = 64;           // more devices: parse_error
 
 // Opens any supported recording, detecting the format from its contents and
 // name. The returned Source reads lazily.

@@ -1,0 +1,420 @@
+// libinput_reader.cpp — streaming reader of `libinput record` YAML, version 1.
+//
+// Deliberately NOT a general YAML parser (nor a YAML library): a recording
+// is a few header keys followed by millions of `- [sec, usec, type, code,
+// value]` lines, and a DOM of it costs gigabytes and runs two orders of
+// magnitude slower (see tests/bench/bench_recording_load.cpp). Instead:
+//  1. a pre-scan reads the file once, line by line, tracking only the
+//     indentation structure libinput writes (top-level keys, the `devices:`
+//     list, each device's keys), collecting each device's header fields and
+//     the byte range of its `events:` section (libinput writes one section
+//     per device: the first streamed live, the others appended on exit);
+//  2. one cursor per device (own file handle and buffer) parses its section
+//     lazily; MergedSource merges them by timestamp.
+// Memory is a fixed buffer per device, whatever the file's length. Unknown
+// keys, comments, `hid:` / `libinput:` entries are skipped by indentation.
+#include <array>
+#include <cstring>
+
+#include "frame_assembler.hpp"
+#include "line_reader.hpp"
+#include "merged_source.hpp"
+#include "odomice/log.hpp"
+#include "odomice/recording.hpp"
+#include "readers.hpp"
+#include "text_scan.hpp"
+
+namespace odomice::recording {
+namespace {
+
+constexpr std::size_t npos = std::string_view::npos;
+
+bool is_item(std::string_view rest) { return rest == "-" || rest.starts_with("- "); }
+
+struct DeviceSection {
+  DeviceInfo info;
+  std::string device_group;  // udev LIBINPUT_DEVICE_GROUP
+  bool has_events = false;
+  std::uint64_t events_begin = 0;
+  std::uint64_t events_end = LineReader::kToEof;
+  std::uint64_t events_line = 0;
+};
+
+Error parse_error(const std::string& path, std::uint64_t line, std::string_view what) {
+  return Error{Errc::parse_error, at_line(path, line, what)};
+}
+
+std::optional<std::array<std::uint16_t, 4>> parse_id(std::string_view v) {
+  v = trim(v);
+  if (v.size() < 2 || v.front() != '[') return std::nullopt;
+  const char* p = v.data() + 1;
+  const char* end = v.data() + v.size();
+  std::array<std::uint16_t, 4> id{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    skip_spaces(p, end);
+    auto n = parse_int<std::int64_t>(p, end);
+    if (!n || *n < 0 || *n > 0xffff) return std::nullopt;
+    id[i] = static_cast<std::uint16_t>(*n);
+    skip_spaces(p, end);
+    if (p == end || *p != (i < 3 ? ',' : ']')) return std::nullopt;
+    ++p;
+  }
+  return id;
+}
+
+// ---- pass 1: headers and section offsets ---------------------------------
+
+Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
+  auto opened = LineReader::open(path);
+  if (!opened) return std::move(opened).error();
+  LineReader& reader = **opened;
+
+  std::optional<std::int64_t> ndevices;
+  std::uint64_t ndevices_line = 0;
+  bool have_version = false;
+  std::vector<DeviceSection> devs;
+  enum class Top { none, devices, other } top = Top::none;
+  enum class Sub { none, evdev, udev, events, other } sub = Sub::none;
+  bool in_dev = false;
+  std::size_t di = 0, dk = 0, sub_col = npos;
+  bool in_props = false;
+
+  Line ln;
+  while (reader.next(ln)) {
+    std::string_view s = ln.text;
+    std::size_t col = leading_spaces(s);
+    std::string_view rest = s.substr(col);
+    // Fast path: lines inside an events section are only checked for where
+    // the section ends (a line back at the device's key column).
+    if (sub == Sub::events) {
+      if (rest.empty() || rest[0] == '#' || col > dk || (col == dk && is_item(rest))) continue;
+      devs.back().events_end = ln.offset;
+      sub = Sub::none;
+    }
+    if (rest.empty() || rest[0] == '#') continue;
+    if (rest[0] == '\t') return parse_error(path, ln.number, "tab used for indentation (not valid YAML)");
+    if (std::memchr(s.data(), '\0', s.size()))
+      return parse_error(path, ln.number, "binary data (not a libinput recording)");
+
+    if (col == 0 && !is_item(rest)) {  // a top-level key
+      if (rest == "---" || rest.starts_with("--- ")) continue;
+      if (rest == "...") break;
+      in_dev = false;
+      const auto kv = split_key(rest);
+      if (!kv) return parse_error(path, ln.number, "expected a top-level 'key: value' line");
+      const auto value = yaml_scalar(kv->value).value_or(std::string());
+      top = Top::other;
+      if (kv->key == "version") {
+        const auto v = parse_whole_int<std::int64_t>(value);
+        if (!v) return parse_error(path, ln.number, "'version' is not an integer");
+        if (*v != 1)
+          return Error{Errc::unsupported, at_line(path, ln.number, "recording format version " +
+                                                                      std::to_string(*v) +
+                                                                      " is not supported (only version 1)")};
+        have_version = true;
+      } else if (kv->key == "ndevices") {
+        ndevices = parse_whole_int<std::int64_t>(value);
+        ndevices_line = ln.number;
+        if (!ndevices || *ndevices < 0) return parse_error(path, ln.number, "'ndevices' is not a count");
+        if (static_cast<std::uint64_t>(*ndevices) > kRecordingMaxDevices)
+          return parse_error(path, ln.number, "ndevices " + std::to_string(*ndevices) + " exceeds the limit of " +
+                                                  std::to_string(kRecordingMaxDevices));
+      } else if (kv->key == "devices") {
+        if (!value.empty() && value != "[]")
+          return parse_error(path, ln.number, "'devices' must be a block list");
+        top = Top::devices;
+      }
+      continue;
+    }
+    if (top != Top::devices) continue;  // inside an ignored top-level key
+
+    if (is_item(rest) && (!in_dev || col == di)) {  // "- node: ..." starts a device
+      if (devs.size() == kRecordingMaxDevices)
+        return parse_error(path, ln.number,
+                           "more than " + std::to_string(kRecordingMaxDevices) + " devices in one recording");
+      devs.emplace_back();
+      in_dev = true;
+      di = col;
+      std::size_t k = 1;
+      while (k < rest.size() && rest[k] == ' ') ++k;
+      dk = col + k;
+      col = dk;
+      rest = rest.substr(k);
+      sub = Sub::none;
+      if (rest.empty()) continue;
+    }
+    if (!in_dev || col < dk) continue;
+    DeviceSection& dev = devs.back();
+
+    if (col == dk) {  // a key of the device
+      const auto kv = split_key(rest);
+      sub = Sub::other;
+      sub_col = npos;
+      in_props = false;
+      if (!kv) continue;  // e.g. the closing "]" of a multi-line hid: list
+      if (kv->key == "node") {
+        dev.info.node = yaml_scalar(kv->value).value_or(std::string());
+      } else if (kv->key == "evdev") {
+        sub = Sub::evdev;
+      } else if (kv->key == "udev") {
+        sub = Sub::udev;
+      } else if (kv->key == "events") {
+        const auto value = yaml_scalar(kv->value).value_or("?");
+        if (value == "[]") continue;
+        if (!value.empty())
+          return parse_error(path, ln.number, "'events' must be a block list as libinput writes it");
+        sub = Sub::events;
+        dev.has_events = true;
+        dev.events_begin = ln.end;
+        dev.events_line = ln.number + 1;
+      }
+      continue;
+    }
+
+    // col > dk: inside a device key
+    if (sub == Sub::evdev) {
+      if (sub_col == npos) sub_col = col;
+      if (col != sub_col) continue;
+      const auto kv = split_key(rest);
+      if (!kv) continue;
+      if (kv->key == "name" || kv->key == "phys") {
+        auto v = yaml_scalar(kv->value);
+        if (!v) return parse_error(path, ln.number, "unterminated quoted string in evdev '" +
+                                                        std::string(kv->key) + "'");
+        (kv->key == "name" ? dev.info.name : dev.info.phys) = std::move(*v);
+      } else if (kv->key == "id") {
+        const auto id = parse_id(kv->value);
+        if (!id) return parse_error(path, ln.number, "evdev 'id' must be [bustype, vendor, product, version]");
+        dev.info.bustype = (*id)[0];
+        dev.info.vendor = (*id)[1];
+        dev.info.product = (*id)[2];
+        dev.info.version = (*id)[3];
+      }
+    } else if (sub == Sub::udev) {
+      if (sub_col == npos) sub_col = col;
+      if (col == sub_col && !is_item(rest)) {
+        const auto kv = split_key(rest);
+        in_props = kv && kv->key == "properties" && kv->value.empty();
+      } else if (in_props && is_item(rest)) {
+        const auto prop = yaml_scalar(rest.substr(1)).value_or(std::string());
+        const auto eq = prop.find('=');
+        if (eq == std::string::npos) continue;
+        const std::string_view key(prop.data(), eq);
+        const std::string_view value = std::string_view(prop).substr(eq + 1);
+        if (key == "LIBINPUT_DEVICE_GROUP") {
+          dev.device_group = std::string(value);
+        } else if (key == "MOUSE_DPI") {
+          dev.info.mouse_dpi = parse_mouse_dpi(value);
+          if (!dev.info.mouse_dpi)
+            log_warning(at_line(path, ln.number, "cannot parse MOUSE_DPI '" + std::string(value) + "'; ignored"));
+        }
+      }
+    }
+  }
+  if (reader.failed()) return reader.error();
+
+  if (!have_version) return parse_error(path, 1, "missing 'version:' (not a libinput recording)");
+  if (!ndevices) return parse_error(path, 1, "missing 'ndevices:'");
+  if (static_cast<std::size_t>(*ndevices) != devs.size())
+    return parse_error(path, ndevices_line,
+                       "ndevices is " + std::to_string(*ndevices) + " but the file lists " +
+                           std::to_string(devs.size()) + " device(s)");
+  for (auto& d : devs) {
+    d.info.port = port_from_phys(d.info.phys);
+    if (d.info.port.empty()) d.info.port = port_from_device_group(d.device_group);
+  }
+  return devs;
+}
+
+// ---- pass 2: one cursor per device's events section ----------------------
+
+// Parses "sec, usec, type, code, value]" (after "- [") with an optional
+// trailing "# comment"; returns why it is wrong, or nullptr.
+const char* parse_event(std::string_view s, EvdevEvent& ev) {
+  const char* p = s.data();
+  const char* end = p + s.size();
+  std::int64_t v[5];
+  for (int i = 0; i < 5; ++i) {
+    skip_spaces(p, end);
+    const auto n = parse_int<std::int64_t>(p, end);
+    if (!n) return "malformed event line (expected [sec, usec, type, code, value])";
+    v[i] = *n;
+    skip_spaces(p, end);
+    if (p == end || *p != (i < 4 ? ',' : ']')) return "malformed event line (expected [sec, usec, type, code, value])";
+    ++p;
+  }
+  skip_spaces(p, end);
+  if (p != end && *p != '#') return "unexpected text after an event";
+  if (const char* why = invalid_event_reason(v[0], v[1], v[2], v[3], v[4])) return why;
+  ev.sec = v[0];
+  ev.usec = v[1];
+  ev.type = static_cast<std::uint16_t>(v[2]);
+  ev.code = static_cast<std::uint16_t>(v[3]);
+  ev.value = static_cast<std::int32_t>(v[4]);
+  return nullptr;
+}
+
+// "# odomice: device_removed at 12.345678" (written by RecordingWriter).
+std::optional<std::pair<FrameKind, std::int64_t>> parse_marker(std::string_view rest) {
+  constexpr std::string_view prefix = "# odomice: ";
+  if (!rest.starts_with(prefix)) return std::nullopt;
+  rest.remove_prefix(prefix.size());
+  FrameKind kind;
+  if (rest.starts_with("device_added at "))
+    kind = FrameKind::device_added, rest.remove_prefix(16);
+  else if (rest.starts_with("device_removed at "))
+    kind = FrameKind::device_removed, rest.remove_prefix(18);
+  else
+    return std::nullopt;
+  const char* p = rest.data();
+  const char* end = p + rest.size();
+  const auto sec = parse_int<std::int64_t>(p, end);
+  if (!sec || p == end || *p != '.') return std::nullopt;
+  ++p;
+  const auto usec = parse_int<std::int64_t>(p, end);
+  if (!usec || invalid_event_reason(*sec, *usec, 0, 0, 0)) return std::nullopt;
+  return std::pair{kind, *sec * 1'000'000 + *usec};
+}
+
+class LibinputCursor final : public FrameCursor {
+ public:
+  LibinputCursor(std::unique_ptr<LineReader> reader, DeviceIndex device)
+      : reader_(std::move(reader)), asm_(device), device_(device) {}
+
+  Result<bool> next(Frame& out) override {
+    if (done_) return false;
+    Line ln;
+    while (reader_->next(ln)) {
+      const std::string_view s = ln.text;
+      const std::size_t col = leading_spaces(s);
+      const std::string_view rest = s.substr(col);
+      if (rest.empty()) continue;
+      if (rest[0] == '-') {
+        if (rest.size() >= 3 && rest[1] == ' ' && rest[2] == '[') {
+          if (!in_evdev_) continue;
+          EvdevEvent ev;
+          if (const char* why = parse_event(rest.substr(3), ev)) {
+            if (!ln.has_newline) return cut_off(out, ln.number, true);
+            return parse_error(reader_->path(), ln.number, why);
+          }
+          if (auto f = asm_.push(ev)) return emit(out, *f, ln.number);
+          continue;
+        }
+        // An entry of the events list: "- evdev:", "- libinput:", "- hid:".
+        if (item_col_ == npos) item_col_ = col;
+        if (col == item_col_) in_evdev_ = rest == "- evdev:" || rest.starts_with("- evdev: ");
+        continue;
+      }
+      if (rest[0] == '#') {
+        if (const auto m = parse_marker(rest)) return emit(out, asm_.marker(m->first, m->second), ln.number);
+        continue;
+      }
+      // A second key of the current entry (libinput writes "libinput:" beside
+      // "evdev:" in one entry when it records libinput events).
+      if (item_col_ != npos && col == item_col_ + 2)
+        in_evdev_ = rest == "evdev:" || rest.starts_with("evdev: ");
+    }
+    if (reader_->failed()) return reader_->error();
+    return cut_off(out, ln.number, false);
+  }
+
+ private:
+  Result<bool> emit(Frame& out, const Frame& f, std::uint64_t line) {
+    if (asm_.backwards() && !warned_backwards_) {
+      warned_backwards_ = true;
+      log_warning(at_line(reader_->path(), line,
+                          "timestamps of device " + std::to_string(device_) +
+                              " go backwards; clamped to keep time order"));
+    }
+    out = f;
+    return true;
+  }
+
+  Result<bool> cut_off(Frame& out, std::uint64_t line, bool cut_line) {
+    done_ = true;
+    const auto f = asm_.finish(cut_line);
+    if (!f) return false;
+    log_warning(at_line(reader_->path(), line,
+                        "recording ends in the middle of a frame of device " + std::to_string(device_) +
+                            "; that frame is dropped"));
+    out = *f;
+    return true;
+  }
+
+  std::unique_ptr<LineReader> reader_;
+  FrameAssembler asm_;
+  DeviceIndex device_;
+  std::size_t item_col_ = npos;
+  bool in_evdev_ = false;
+  bool done_ = false;
+  bool warned_backwards_ = false;
+};
+
+class EmptyCursor final : public FrameCursor {
+ public:
+  Result<bool> next(Frame&) override { return false; }
+};
+
+}  // namespace
+
+Result<std::unique_ptr<Source>> open_libinput_recording(const std::string& path) {
+  auto scanned = scan_headers(path);
+  if (!scanned) return std::move(scanned).error();
+  std::vector<DeviceInfo> infos;
+  std::vector<std::unique_ptr<FrameCursor>> cursors;
+  // Smaller buffers when there are many devices keep the total bounded
+  // (64 devices × 256 KiB = 16 MiB at most).
+  const std::size_t buffer_bytes = scanned->size() <= 8 ? (1u << 20) : (256u << 10);
+  for (std::size_t i = 0; i < scanned->size(); ++i) {
+    DeviceSection& d = (*scanned)[i];
+    infos.push_back(d.info);
+    if (!d.has_events || d.events_end <= d.events_begin) {
+      cursors.push_back(std::make_unique<EmptyCursor>());
+      continue;
+    }
+    auto reader = LineReader::open(path, d.events_begin, d.events_end, d.events_line, buffer_bytes);
+    if (!reader) return std::move(reader).error();
+    cursors.push_back(std::make_unique<LibinputCursor>(std::move(*reader), static_cast<DeviceIndex>(i)));
+  }
+  return std::unique_ptr<Source>(
+      new MergedSource(std::move(infos), std::move(cursors), "recording " + base_name(path)));
+}
+
+std::optional<int> parse_mouse_dpi(std::string_view value) {
+  const char* p = value.data();
+  const char* end = p + value.size();
+  std::optional<int> dpi;
+  while (p < end) {
+    if (*p == ' ') {
+      ++p;
+      continue;
+    }
+    bool is_default = false;
+    if (*p == '*') {
+      is_default = true;
+      ++p;
+    }
+    const auto d = parse_int<int>(p, end);
+    if (!d || *d <= 0) return std::nullopt;
+    if (p < end && *p == '@') {  // "@rate": validated, not used
+      ++p;
+      const auto rate = parse_int<int>(p, end);
+      if (!rate || *rate <= 0) return std::nullopt;
+    }
+    if (p < end && *p != ' ') return std::nullopt;
+    dpi = *d;
+    if (is_default) break;
+  }
+  return dpi;
+}
+
+std::string at_line(const std::string& path, std::uint64_t line, std::string_view what) {
+  return path + ":" + std::to_string(line) + ": " + std::string(what);
+}
+
+std::string base_name(const std::string& path) {
+  const auto slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace odomice::recording

@@ -1,0 +1,69 @@
+// line_reader.hpp — buffered, bounded line reader over a byte range of a file.
+//
+// The recording parsers are line-oriented on purpose (no YAML library: a
+// DOM of a 200 MB recording would cost gigabytes and be far too slow). This
+// reader hands out one line at a time from big read(2)s, so memory is one
+// fixed buffer whatever the file's length, and no line may exceed
+// kRecordingMaxLineBytes (a binary or corrupt file cannot make us grow).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "odomice/error.hpp"
+
+namespace odomice::recording {
+
+struct Line {
+  std::string_view text;     // without '\n' (and without a trailing '\r')
+  std::uint64_t number = 0;  // 1-based line number in the file
+  std::uint64_t offset = 0;  // byte offset of the line's first character
+  std::uint64_t end = 0;     // byte offset just after the line (after its '\n')
+  bool has_newline = false;  // false only for a final line cut off at EOF
+};
+
+class LineReader {
+ public:
+  static constexpr std::uint64_t kToEof = UINT64_MAX;
+
+  // Opens `path` and positions at `begin` (byte offset of a line start whose
+  // number is `first_line`); reads stop at `end` (exclusive).
+  static Result<std::unique_ptr<LineReader>> open(const std::string& path, std::uint64_t begin = 0,
+                                                  std::uint64_t end = kToEof,
+                                                  std::uint64_t first_line = 1,
+                                                  std::size_t buffer_bytes = 1 << 20);
+  ~LineReader();
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
+
+  // Next line into `out`: returns true, or false at the end of the range or
+  // on error (then error() is set). The view stays valid until the next call.
+  bool next(Line& out);
+  bool failed() const { return failed_; }
+  const Error& error() const { return error_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  LineReader() = default;
+  bool fill();  // reads more bytes; false at end of range or error
+
+  std::string path_;
+  int fd_ = -1;
+  std::unique_ptr<char[]> buf_;
+  std::size_t cap_ = 0;
+  std::size_t pos_ = 0;   // next unread byte in buf_
+  std::size_t len_ = 0;   // valid bytes in buf_
+  std::uint64_t buf_offset_ = 0;  // file offset of buf_[0]
+  std::uint64_t end_ = kToEof;
+  std::uint64_t line_no_ = 1;
+  bool eof_ = false;
+  bool failed_ = false;
+  Error error_;
+};
+
+// An io/not_found/permission error for `path` from errno.
+Error file_error(const std::string& path, int errno_value, std::string_view what);
+
+}  // namespace odomice::recording
