@@ -542,6 +542,8 @@ class TestSimulator : public QObject {
     QTest::newRow("dropout 1") << QStringLiteral(R"({"dropout_probability": 1})") << ok << QStringLiteral("mice[1].simulation.dropout_probability");
     QTest::newRow("not an object") << QStringLiteral("[1]") << ok << QStringLiteral("mice[1].simulation");
     QTest::newRow("surface_scale") << ok << QStringLiteral(R"({"surface_scale": null})") << QStringLiteral("simulation.surface_scale");
+    QTest::newRow("misspelt key") << QStringLiteral(R"({"poll_rate": 500})") << ok << QStringLiteral("mice[1].simulation.poll_rate is not a simulation key");
+    QTest::newRow("misspelt top key") << ok << QStringLiteral(R"({"surface": 1})") << QStringLiteral("simulation.surface is not");
     QTest::newRow("top not an object") << ok << QStringLiteral("7") << QStringLiteral("field simulation must");
   }
   void bad_mice_files_name_the_field() {
@@ -584,6 +586,13 @@ class TestSimulator : public QObject {
     QVERIFY(!source->read(f).ok());  // and keeps failing
     auto empty = make_simulator(SimulatedRobot{}, SimulationOptions{});
     QVERIFY(!empty->read(f).ok());
+    // Robots built in code are checked like the files.
+    SimulatedRobot robot = default_simulated_robot();
+    robot.mice[3].poll_hz = 0;
+    auto zero_rate = make_simulator(robot, SimulationOptions{})->read(f);
+    QVERIFY(!zero_rate.ok());
+    QVERIFY2(zero_rate.error().message.find("mouse 3: poll_hz") != std::string::npos,
+             zero_rate.error().message.c_str());
   }
 
   void scenario_names_round_trip() {

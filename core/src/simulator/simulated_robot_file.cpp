@@ -1,6 +1,7 @@
 // Mice files: the calibration schema plus optional "simulation" objects.
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -38,8 +39,23 @@ const json* simulation_object(const json& obj, const std::string& path) {
   return &*it;
 }
 
+// A misspelt key would silently leave its default: refuse it instead.
+void reject_unknown_keys(const json& sim, const std::string& path,
+                         std::initializer_list<const char*> known) {
+  for (auto it = sim.begin(); it != sim.end(); ++it) {
+    bool found = false;
+    std::string list;
+    for (const char* k : known) {
+      found = found || it.key() == k;
+      list += list.empty() ? k : std::string(", ") + k;
+    }
+    if (!found) throw FieldError{path + it.key(), "is not a simulation key (expected " + list + ")"};
+  }
+}
+
 void read_simulation_keys(const json& doc, SimulatedRobot& robot) {
   if (const json* sim = simulation_object(doc, "")) {
+    reject_unknown_keys(*sim, "simulation.", {"surface_scale"});
     read_number(*sim, "simulation.", "surface_scale", robot.surface_scale,
                 [](double v) { return v >= 0.5 && v <= 2.0; }, "must be a number in [0.5, 2]");
   }
@@ -50,6 +66,8 @@ void read_simulation_keys(const json& doc, SimulatedRobot& robot) {
     if (!sim) continue;
     const std::string p = path + "simulation.";
     SimulatedMouse& m = robot.mice[i];
+    reject_unknown_keys(*sim, p, {"poll_hz", "jitter_us", "noise_fraction", "scale_error",
+                                  "dropout_probability"});
     read_number(*sim, p, "poll_hz", m.poll_hz, [](double v) { return v >= 1.0 && v <= 8000.0; },
                 "must be a polling rate in [1, 8000] Hz");
     read_number(*sim, p, "jitter_us", m.jitter_us, [](double v) { return v >= 0.0; },

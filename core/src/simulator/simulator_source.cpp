@@ -1,6 +1,7 @@
 // The simulator as a Source: merges the mice's report streams in time order.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -22,20 +23,42 @@ constexpr std::array<std::pair<Scenario, const char*>, 7> kScenarioNames{{
     {Scenario::arcs, "arcs"},
 }};
 
+// Robots built in code skip the file's checks: the same limits here.
+std::optional<Error> check_robot(const SimulatedRobot& robot) {
+  auto bad = [](std::string what) {
+    return Error{Errc::invalid_argument, "simulator: " + std::move(what)};
+  };
+  if (robot.mice.empty()) return bad("the robot has no mice");
+  if (robot.mice.size() > 256) return bad("more than 256 mice");
+  if (!std::isfinite(robot.surface_scale) || !(robot.surface_scale > 0.0))
+    return bad("surface_scale must be finite and > 0");
+  for (std::size_t i = 0; i < robot.mice.size(); ++i) {
+    const SimulatedMouse& m = robot.mice[i];
+    const std::string me = "mouse " + std::to_string(i) + ": ";
+    const MouseModel& t = m.truth;
+    if (!std::isfinite(t.theta_rad) || !std::isfinite(t.position_m.x) || !std::isfinite(t.position_m.y))
+      return bad(me + "theta_rad and position_m must be finite");
+    if (!std::isfinite(t.counts_per_m.x) || !std::isfinite(t.counts_per_m.y) ||
+        !(t.counts_per_m.x > 0.0) || !(t.counts_per_m.y > 0.0))
+      return bad(me + "counts_per_m must be finite and > 0");
+    if (!(m.poll_hz >= 1.0 && m.poll_hz <= 8000.0)) return bad(me + "poll_hz must be in [1, 8000]");
+    if (!(m.jitter_us >= 0.0) || !std::isfinite(m.jitter_us)) return bad(me + "jitter_us must be >= 0");
+    if (!(m.noise_fraction >= 0.0) || !std::isfinite(m.noise_fraction))
+      return bad(me + "noise_fraction must be >= 0");
+    if (!(m.scale_error > 0.0) || !std::isfinite(m.scale_error)) return bad(me + "scale_error must be > 0");
+    if (!(m.dropout_probability >= 0.0 && m.dropout_probability < 1.0))
+      return bad(me + "dropout_probability must be in [0, 1)");
+  }
+  return std::nullopt;
+}
+
 class SimulatorSource final : public Source {
  public:
   SimulatorSource(const SimulatedRobot& robot, const SimulationOptions& options)
       : options_(options), trajectory_(kSimulationStartUs * 1e-6) {
     for (std::size_t i = 0; i < robot.mice.size(); ++i)
       devices_.push_back(sim::device_info_for(robot.mice[i].truth, i));
-    if (robot.mice.empty()) {
-      error_ = Error{Errc::invalid_argument, "simulator: the robot has no mice"};
-      return;
-    }
-    if (robot.mice.size() > 256) {
-      error_ = Error{Errc::invalid_argument, "simulator: more than 256 mice"};
-      return;
-    }
+    if ((error_ = check_robot(robot))) return;
     auto trajectory = sim::build_trajectory(options, kSimulationStartUs * 1e-6);
     if (!trajectory) {
       error_ = trajectory.error();
