@@ -268,10 +268,10 @@ class TestSimulator : public QObject {
       min_dphi = std::min(min_dphi, dphi);
       max_dphi = std::max(max_dphi, dphi);
     }
-    // The pattern: straights 0.25 + 0.15 m, arcs r 0.4 m 90° left, r 0.25 m
-    // 120° right, r 0.6 m 60° left, r 0.35 m 60° right.
-    const double pattern_m = 0.25 + 0.4 * kPi / 2 + 0.25 * 2 * kPi / 3 + 0.15 + 0.6 * kPi / 3 + 0.35 * kPi / 3;
-    const double net_turn = kPi / 2 - 2 * kPi / 3 + kPi / 3 - kPi / 3;
+    // The pattern: straights 0.2 + 0.15 m, 90° arcs: left r 0.4 m, right
+    // r 0.25 m, left r 0.45 m, left r 0.3 m.
+    const double pattern_m = 0.2 + 0.15 + (0.4 + 0.25 + 0.45 + 0.3) * kPi / 2;
+    const double net_turn = kPi;
     // Chords of 10 ms samples at ≤ 0.2 m/s on radii ≥ 0.25 m shorten an arc by
     // < 1e-6 relative: 0.1 mm covers it.
     QVERIFY2(near(length, pattern_m, 1e-4), qPrintable(QString::number(length)));
@@ -290,6 +290,24 @@ class TestSimulator : public QObject {
     QVERIFY2(span >= 120 && span < 130, qPrintable(QString::number(span)));
     // About 100 truth poses per second, plus the end.
     QVERIFY(near(static_cast<double>(r.truth.size()), span * 100, 2));
+  }
+
+  void long_arcs_close_every_2_passes() {
+    // Each pass of the pattern is one rigid motion turning 180°: two of them
+    // are the identity, so a long drive stays on the table.
+    const SimulatedRobot robot = load_robot("three-ideal-125hz.json");
+    const Run one = run(robot, ideal(Scenario::arcs));
+    const double pass_s = one.truth.back().t_s - one.truth.front().t_s - 0.4;  // minus the idles
+    SimulationOptions o = ideal(Scenario::arcs);
+    o.duration_s = 2 * pass_s + 0.4 - 0.01;  // just short of 2 passes: no 13th piece
+    const Run twelve = run(robot, o);
+    const Pose2 end = twelve.truth.back().pose;
+    QVERIFY2(near(end.x_m, 0, kExact) && near(end.y_m, 0, kExact) && near(end.phi_rad, 0, kExact),
+             qPrintable(pose_text(end)));
+    double farthest = 0;
+    for (const TimedPose& p : twelve.truth) farthest = std::max(farthest, std::hypot(p.pose.x_m, p.pose.y_m));
+    // The loop spans x −0.30…1.45 m, y 0…1.40 m (computed offline): ≤ 1.89 m away.
+    QVERIFY2(farthest < 1.9, qPrintable(QString::number(farthest)));
   }
 
   void idle_at_start_and_end() {

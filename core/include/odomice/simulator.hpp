@@ -30,8 +30,11 @@
 // ±0.45 period, so a mouse's reports stay in order); the counts reported are
 // the rounded cumulative counts up to that stamp minus those already
 // reported, so no count is ever lost to quantisation. A dropped report loses
-// its counts. Streams lazily: memory is constant in the simulated duration
-// (except truth(), ~100 poses per second, computed on demand).
+// its counts. Streams lazily: frames are made in read(); memory grows only
+// with the trajectory's segments (one per ~3 s of driving, ~50 bytes per
+// mouse each), and truth() (~100 poses per second) is computed on demand.
+// Free driving (arcs) repeats a 2.55 m pattern that turns 180° per pass, so
+// a long drive closes on itself every 2 passes, within a 1.75 m × 1.4 m box.
 #pragma once
 
 #include <cstdint>

@@ -57,14 +57,16 @@ struct ArcPiece {
   double curvature_1_m;  // > 0 turns left
 };
 
-// Mixed radii, both directions, some straight: 2.547 m per pass.
+// Mixed radii, both directions, some straight: 2.549 m per pass, turning
+// 180° net, so two passes close the loop within a 1.75 m × 1.4 m box (a
+// long drive stays on a EUROBOT table).
 constexpr ArcPiece kArcsPattern[] = {
-    {0.25, 0.0},                         // straight
-    {0.4 * kPi / 2, 1.0 / 0.4},          // left, r 0.40 m, 90°
-    {0.25 * 2 * kPi / 3, -1.0 / 0.25},   // right, r 0.25 m, 120°
+    {0.20, 0.0},                         // straight
+    {0.40 * kPi / 2, 1.0 / 0.40},        // left, r 0.40 m, 90°
+    {0.25 * kPi / 2, -1.0 / 0.25},       // right, r 0.25 m, 90°
     {0.15, 0.0},                         // straight
-    {0.6 * kPi / 3, 1.0 / 0.6},          // left, r 0.60 m, 60°
-    {0.35 * kPi / 3, -1.0 / 0.35},       // right, r 0.35 m, 60°
+    {0.45 * kPi / 2, 1.0 / 0.45},        // left, r 0.45 m, 90°
+    {0.30 * kPi / 2, 1.0 / 0.30},        // left, r 0.30 m, 90°
 };
 
 }  // namespace
