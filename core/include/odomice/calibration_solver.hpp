@@ -1,0 +1,153 @@
+// odomice/calibration_solver.hpp — from recorded maneuvers to a calibration.
+//
+// DESIGN.md §4. A maneuver is what the mice counted during one recorded
+// motion of known kind: a forward push of measured length, a lateral push, a
+// spin of N turns about the robot origin, or a free drive. Its summed counts
+// per mouse obey, over ANY motion in between (each mouse integrates in its
+// own rotating frame, DESIGN.md §3),
+//     d_i(θ_i, c_i; counts) = V + Ω·J·m_i
+// with (V, Ω) the integrated body twist: ((d, 0), 0) for a push, ((0, d), 0)
+// for a lateral push, ((0, 0), 2πN) for a spin. A free drive's twist is not
+// known, but it is one twist for all mice in each step (a rigid body), so
+// each time-aligned step adds the constraint that the mice agree.
+//
+//  - CalibrationMethod::paper: Eq. 6–9 of the paper in our conventions: θ and
+//    ONE resolution per mouse from the first forward push, the position from
+//    the first spin. Other maneuvers are only scored (residuals).
+//  - CalibrationMethod::joint: weighted nonlinear least squares
+//    (Levenberg–Marquardt) over every maneuver for every mouse's
+//    (θ, mx, my, c_x, c_y), free drives through variable projection (each
+//    step's twist fitted in closed form). Without a lateral push c_x = c_y is
+//    enforced: a common stretch of the lateral axis is then (nearly)
+//    unobservable, DESIGN.md §4. Weights follow the count-noise model of the
+//    simulator and estimator: σ² = (5e-4 m/√m)²·path + (1 count)².
+// Both report a 1σ uncertainty per parameter (residual variance × (JᵀWJ)⁻¹;
+// with no redundancy, the a-priori noise model alone) and the residual of
+// each maneuver, and warn (CalibrationResult::warnings, also log_warning())
+// about 2 mice, a collinear layout, silent mice, crooked pushes and a spin
+// that disagrees with the reference calibration.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "odomice/error.hpp"
+#include "odomice/frame.hpp"
+#include "odomice/mouse_model.hpp"
+#include "odomice/source.hpp"
+
+namespace odomice {
+
+enum class ManeuverKind { forward, lateral, spin, drive };
+const char* to_string(ManeuverKind kind) noexcept;
+
+enum class CalibrationMethod { joint, paper };
+const char* to_string(CalibrationMethod method) noexcept;
+Result<CalibrationMethod> parse_calibration_method(const std::string& name);
+
+// Step length used to cut free drives into rigid-body constraints: long
+// enough that quantisation (±1 count per boundary) is small against the
+// motion, short enough that a minute of driving gives hundreds of steps.
+inline constexpr double kCalibrationStepS = 0.1;
+
+struct CountSum {
+  double dx = 0.0;  // REL_X counts
+  double dy = 0.0;  // REL_Y counts
+};
+
+struct Maneuver {
+  ManeuverKind kind = ManeuverKind::forward;
+  double distance_m = 0.0;  // forward (> 0 ahead) / lateral (> 0 to the left)
+  double turns = 0.0;       // spin: signed full turns, > 0 counter-clockwise
+  std::string origin;       // where it came from, for messages ("push.yaml")
+  std::vector<CountSum> total;               // per mouse: summed counts
+  std::vector<double> path_counts;           // per mouse: Σ(|dx| + |dy|) of its frames
+  std::vector<std::vector<CountSum>> steps;  // [step][mouse], time-aligned
+  double duration_s = 0.0;
+};
+
+// Collects frames of one maneuver. Frames of devices mapped to -1 and
+// markers other than `dropped` are ignored; a dropped marker makes finish()
+// fail (counts were lost, so the sums are wrong). Time alignment as the
+// estimator's: a frame's counts accrued over (t − p, t] (p the mouse's
+// median report gap, clamped to 1–8.5 ms) and not before its previous frame.
+class ManeuverRecorder {
+ public:
+  ManeuverRecorder(std::size_t mouse_count, std::vector<int> device_to_mouse,
+                   double step_s = kCalibrationStepS);
+  void push(const Frame& frame);
+  // Live sums so far, per mouse (what a wizard shows while recording).
+  const std::vector<CountSum>& totals() const noexcept { return totals_; }
+  double duration_s() const noexcept;
+  std::size_t frames() const noexcept { return frames_.size(); }
+  // Builds the maneuver; `value` is distance_m (forward/lateral) or turns (spin).
+  Result<Maneuver> finish(ManeuverKind kind, double value, const std::string& origin) const;
+
+ private:
+  std::size_t mouse_count_;
+  std::vector<int> device_to_mouse_;
+  double step_s_;
+  std::vector<Frame> frames_;  // motion frames, mouse index in Frame::device
+  std::vector<CountSum> totals_;
+  std::vector<double> path_counts_;
+  std::int64_t dropped_at_us_ = -1;
+};
+
+// Reads a whole source into a maneuver (batch: recordings, the simulator).
+Result<Maneuver> record_maneuver(Source& source, const std::vector<int>& device_to_mouse,
+                                 std::size_t mouse_count, ManeuverKind kind, double value,
+                                 const std::string& origin);
+
+struct CalibrationInput {
+  std::vector<DeviceRef> mice;                // one per calibrated mouse
+  std::vector<std::optional<int>> mouse_dpi;  // udev MOUSE_DPI per mouse (may be empty)
+  std::vector<Maneuver> maneuvers;            // at least one forward and one spin
+  std::string surface = "unnamed surface";
+  // A previous calibration of the same mice, when there is one: used to
+  // check the spin's angle (its own counts cannot tell, see solver.cpp).
+  std::optional<Calibration> reference;
+};
+
+// 1σ uncertainty of one mouse's parameters.
+struct MouseSigma {
+  double theta_rad = 0.0;
+  Vec2 position_m;
+  Vec2 counts_per_m;
+};
+
+struct ManeuverResidual {
+  ManeuverKind kind = ManeuverKind::forward;
+  std::string origin;
+  double rms_m = 0.0;              // RMS over mice (drives: over mice and steps)
+  std::vector<double> per_mouse_m; // RMS per mouse
+};
+
+struct CalibrationResult {
+  Calibration calibration;
+  CalibrationMethod method = CalibrationMethod::joint;
+  std::vector<MouseSigma> sigma;
+  std::vector<ManeuverResidual> residuals;
+  std::vector<std::string> warnings;
+  bool axes_tied = false;  // c_x = c_y was enforced
+  int iterations = 0;      // Levenberg–Marquardt iterations (0 for paper)
+};
+
+// Errors: Errc::invalid_argument naming the maneuver (missing forward or
+// spin, zero distance / turns, a mouse silent during the forward push, count
+// vectors of the wrong size).
+Result<CalibrationResult> solve_calibration(const CalibrationInput& input,
+                                            CalibrationMethod method = CalibrationMethod::joint);
+
+// Per-parameter difference new − old for mice matched by port (then order).
+struct MouseDifference {
+  std::size_t mouse = 0;   // index in `now`
+  int previous = -1;       // index in `before`, -1 when it has no match
+  double theta_rad = 0.0;
+  Vec2 position_m;
+  Vec2 counts_per_m_rel;   // (new − old) / old
+};
+std::vector<MouseDifference> compare_calibrations(const Calibration& now, const Calibration& before);
+
+}  // namespace odomice

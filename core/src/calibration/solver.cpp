@@ -1,0 +1,403 @@
+// solve_calibration: checks the maneuvers, runs the chosen method, derives
+// uncertainties and residuals, and says what the user should worry about.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "odomice/calibration_solver.hpp"
+#include "odomice/estimator.hpp"
+#include "odomice/log.hpp"
+#include "odomice/pose.hpp"
+#include "paper_method.hpp"
+#include "problem.hpp"
+
+namespace odomice {
+namespace {
+
+using calib::Problem;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A push counts as crooked when, tracked with the solved calibration, the
+// robot turned more than this or left the straight line by more than the
+// larger of 5 mm and 2 % of the push. Noise alone (0.5 mm/√m per sensor on
+// a ~0.2 m baseline) stays an order of magnitude below both.
+constexpr double kCrookedHeadingRad = 1.0 * kDeg;
+constexpr double kCrookedOffsetM = 5e-3;
+constexpr double kCrookedOffsetFraction = 0.02;
+
+// A mouse is "silent" in a maneuver when its path is below this fraction of
+// the median of the other mice's (a lifted or unplugged mouse sends ~0).
+constexpr double kSilentFraction = 0.05;
+// In the forward push, raw counts are compared (resolutions unknown yet);
+// mice of 400 and 3200 DPI differ by 8x, so the bar is lower.
+constexpr double kSilentForwardFraction = 0.01;
+
+// The spin disagrees with the reference when the angle the reference
+// calibration measures is this far from 2πN (5 %, at least 10°).
+constexpr double kSpinMismatchFraction = 0.05;
+constexpr double kSpinMismatchMinRad = 10.0 * kDeg;
+
+// udev's MOUSE_DPI is a nominal value; sensors on a real surface differ by
+// several per cent, a wrong --distance unit (cm for m) by 100x.
+constexpr double kDpiMismatchFraction = 0.25;
+
+// A layout is nearly collinear when the smaller principal spread of the
+// sensor positions is below 1 % of the larger (variance ratio 1e-4).
+constexpr double kCollinearRatio = 1e-2;
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string mouse_name(const CalibrationInput& in, std::size_t i) {
+  std::string s = "mouse " + std::to_string(i + 1);
+  const DeviceRef& d = in.mice[i];
+  if (!d.port.empty()) s += " (" + d.port + ")";
+  else if (!d.node.empty()) s += " (" + d.node + ")";
+  return s;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+Status validate(const CalibrationInput& in) {
+  const std::size_t k = in.mice.size();
+  if (k == 0) return Error{Errc::invalid_argument, "calibration: no mice to calibrate"};
+  if (!in.mouse_dpi.empty() && in.mouse_dpi.size() != k)
+    return Error{Errc::invalid_argument, "calibration: mouse_dpi must be empty or one per mouse"};
+  for (const Maneuver& m : in.maneuvers) {
+    const std::string where = m.origin + " (" + to_string(m.kind) + ")";
+    if (m.total.size() != k || m.path_counts.size() != k)
+      return Error{Errc::invalid_argument, where + ": counts for " + std::to_string(m.total.size()) +
+                                               " mice, expected " + std::to_string(k)};
+    for (const auto& s : m.steps)
+      if (s.size() != k) return Error{Errc::invalid_argument, where + ": a step has the wrong mouse count"};
+    if ((m.kind == ManeuverKind::forward || m.kind == ManeuverKind::lateral) &&
+        !(std::isfinite(m.distance_m) && m.distance_m != 0.0))
+      return Error{Errc::invalid_argument, where + ": the measured distance must be finite and non-zero"};
+    if (m.kind == ManeuverKind::spin && !(std::isfinite(m.turns) && m.turns != 0.0))
+      return Error{Errc::invalid_argument, where + ": the number of turns must be finite and non-zero"};
+  }
+  auto has = [&](ManeuverKind kind) {
+    return std::any_of(in.maneuvers.begin(), in.maneuvers.end(),
+                       [kind](const Maneuver& m) { return m.kind == kind; });
+  };
+  if (!has(ManeuverKind::forward))
+    return Error{Errc::invalid_argument, "calibration: a forward push of measured length is required"};
+  if (!has(ManeuverKind::spin))
+    return Error{Errc::invalid_argument, "calibration: a spin of N turns about the robot origin is required"};
+  return {};
+}
+
+const Maneuver& first(const CalibrationInput& in, ManeuverKind kind) {
+  return *std::find_if(in.maneuvers.begin(), in.maneuvers.end(),
+                       [kind](const Maneuver& m) { return m.kind == kind; });
+}
+
+class Warnings {
+ public:
+  explicit Warnings(std::vector<std::string>& out) : out_(out) {}
+  void operator()(std::string message) {
+    log_warning(message);
+    out_.push_back(std::move(message));
+  }
+
+ private:
+  std::vector<std::string>& out_;
+};
+
+// Levenberg–Marquardt on the weighted residuals; returns the iterations.
+int levenberg_marquardt(const Problem& problem, Eigen::VectorXd& p) {
+  Eigen::VectorXd r, rn;
+  problem.residuals(p, r);
+  double cost = r.squaredNorm();
+  double lambda = 1e-3;
+  int it = 0;
+  for (; it < 100; ++it) {
+    const Eigen::MatrixXd jac = problem.jacobian(p);
+    const Eigen::MatrixXd a = jac.transpose() * jac;
+    const Eigen::VectorXd g = jac.transpose() * r;
+    bool improved = false, converged = false;
+    for (int tries = 0; tries < 12 && !improved; ++tries) {
+      Eigen::MatrixXd damped = a;
+      damped.diagonal() += lambda * a.diagonal().cwiseMax(1e-12);
+      const Eigen::VectorXd delta = damped.ldlt().solve(-g);
+      const Eigen::VectorXd pn = p + delta;
+      problem.residuals(pn, rn);
+      const double cn = rn.squaredNorm();
+      if (std::isfinite(cn) && cn <= cost) {
+        converged = cost - cn <= 1e-12 * cost || delta.norm() <= 1e-12;
+        p = pn;
+        r = rn;
+        cost = cn;
+        lambda = std::max(lambda * 0.1, 1e-12);
+        improved = true;
+      } else {
+        lambda *= 10.0;
+      }
+    }
+    if (!improved || converged) break;
+  }
+  return it + 1;
+}
+
+// 1σ from s² · (JᵀJ)⁻¹ (J of the weighted residuals). s² is the residual
+// variance when the fit has redundancy, else 1 (the weights' noise model).
+std::vector<MouseSigma> uncertainties(const Problem& problem, const Eigen::VectorXd& p,
+                                      bool& singular) {
+  Eigen::VectorXd r;
+  problem.residuals(p, r);
+  const Eigen::MatrixXd jac = problem.jacobian(p);
+  const Eigen::MatrixXd a = jac.transpose() * jac;
+  const auto dof = static_cast<double>(problem.residual_count() - problem.parameter_count()) -
+                   static_cast<double>(problem.eliminated_count());
+  const double s2 = dof >= 1.0 ? r.squaredNorm() / dof : 1.0;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
+  singular = !lu.isInvertible();
+  const Eigen::MatrixXd cov = singular ? Eigen::MatrixXd::Constant(a.rows(), a.cols(), NAN)
+                                       : Eigen::MatrixXd(s2 * lu.inverse());
+  std::vector<MouseSigma> out(problem.mouse_count());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    auto sd = [&](int k) {
+      const Eigen::Index j = problem.index(i, k);
+      return std::sqrt(std::max(0.0, cov(j, j)));
+    };
+    // c = c_ref / u  ⇒  σ_c = c_ref · σ_u / u².
+    auto sd_c = [&](int k) {
+      const double u = p[problem.index(i, k)];
+      return problem.c_ref(i) * sd(k) / (u * u);
+    };
+    out[i] = MouseSigma{sd(0), Vec2{sd(1), sd(2)}, Vec2{sd_c(3), sd_c(4)}};
+  }
+  return out;
+}
+
+// Tracks a push with the solved mice and warns when it was not straight.
+void check_straight(const CalibrationInput& in, const Maneuver& m, const std::vector<MouseModel>& mice,
+                    const std::vector<bool>& active, Warnings& warn) {
+  std::vector<Vec2> pos, disp;
+  for (std::size_t i = 0; i < mice.size(); ++i)
+    if (active[i]) pos.push_back(mice[i].position_m);
+  if (pos.size() < 2) return;
+  disp.resize(pos.size());
+  Pose2 pose;
+  double max_heading = 0.0, max_offset = 0.0;
+  for (const auto& step : m.steps) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < mice.size(); ++i) {
+      if (!active[i]) continue;
+      disp[n++] = mice[i].displacement_m(step[i].dx, step[i].dy);
+    }
+    pose = integrate_se2(pose, fit_twist(pos.data(), disp.data(), nullptr, n));
+    max_heading = std::max(max_heading, std::abs(pose.phi_rad));
+    max_offset = std::max(max_offset, std::abs(m.kind == ManeuverKind::forward ? pose.y_m : pose.x_m));
+  }
+  (void)in;
+  const double offset_limit = std::max(kCrookedOffsetM, kCrookedOffsetFraction * std::abs(m.distance_m));
+  if (max_heading > kCrookedHeadingRad || max_offset > offset_limit)
+    warn(m.origin + ": the " + to_string(m.kind) + " was not straight: the robot turned up to " +
+         fmt("%.2f", max_heading / kDeg) + " deg and left the line by up to " +
+         fmt("%.1f", max_offset * 1e3) + " mm; the calibration assumes a straight push, so push it again along a ruler");
+}
+
+// With a previous calibration, the spin's angle can be measured; its own
+// counts cannot tell: scaling every position by s and Ω by 1/s fits a spin
+// (and any drive) equally well, so N is taken on trust.
+void check_spin(const CalibrationInput& in, const Maneuver& m, Warnings& warn) {
+  if (!in.reference) return;
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < in.mice.size(); ++i) {
+    const MouseModel* ref = nullptr;
+    for (const MouseModel& r : in.reference->mice)
+      if (!r.device.port.empty() && r.device.port == in.mice[i].port) ref = &r;
+    if (!ref && i < in.reference->mice.size() && in.mice[i].port.empty()) ref = &in.reference->mice[i];
+    if (!ref) continue;
+    const Vec2 d = ref->displacement_m(m.total[i].dx, m.total[i].dy);
+    num += ref->position_m.x * d.y - ref->position_m.y * d.x;
+    den += ref->position_m.x * ref->position_m.x + ref->position_m.y * ref->position_m.y;
+  }
+  if (den <= 0.0) return;
+  const double measured = num / den, given = 2.0 * std::numbers::pi * m.turns;
+  if (std::abs(measured - given) > std::max(kSpinMismatchFraction * std::abs(given), kSpinMismatchMinRad))
+    warn(m.origin + ": the previous calibration measures this spin as " +
+         fmt("%.3f", measured / (2.0 * std::numbers::pi)) + " turns, not " + fmt("%g", m.turns) +
+         "; positions scale with the turns given, so check --turns and the laser mark");
+}
+
+}  // namespace
+
+const char* to_string(CalibrationMethod method) noexcept {
+  return method == CalibrationMethod::paper ? "paper" : "joint";
+}
+
+Result<CalibrationMethod> parse_calibration_method(const std::string& name) {
+  if (name == "joint") return CalibrationMethod::joint;
+  if (name == "paper") return CalibrationMethod::paper;
+  return Error{Errc::invalid_argument, "unknown calibration method '" + name + "' (joint or paper)"};
+}
+
+Result<CalibrationResult> solve_calibration(const CalibrationInput& in, CalibrationMethod method) {
+  if (auto s = validate(in); !s) return s.error();
+  const std::size_t k = in.mice.size();
+  CalibrationResult result;
+  result.method = method;
+  Warnings warn(result.warnings);
+  const Maneuver& forward = first(in, ManeuverKind::forward);
+  const Maneuver& spin = first(in, ManeuverKind::spin);
+
+  // A mouse silent in the forward push has no θ: nothing to calibrate.
+  for (std::size_t i = 0; i < k; ++i) {
+    std::vector<double> others;
+    for (std::size_t o = 0; o < k; ++o)
+      if (o != i) others.push_back(forward.path_counts[o]);
+    const double typical = others.empty() ? 1e300 : median(others);
+    if (std::hypot(forward.total[i].dx, forward.total[i].dy) < 1.0 ||
+        (!others.empty() && forward.path_counts[i] < kSilentForwardFraction * typical))
+      return Error{Errc::invalid_argument,
+                   forward.origin + ": " + mouse_name(in, i) +
+                       " sent (almost) no counts during the forward push (lifted? unplugged?); record it again"};
+  }
+
+  const std::vector<MouseModel> start = calib::paper_solution(forward, spin);
+
+  // Silent mice elsewhere: left out of lateral pushes and drives; kept in a
+  // spin (a sensor at the centre of rotation legitimately barely moves).
+  std::vector<std::vector<bool>> active(in.maneuvers.size(), std::vector<bool>(k, true));
+  for (std::size_t j = 0; j < in.maneuvers.size(); ++j) {
+    const Maneuver& m = in.maneuvers[j];
+    if (m.kind == ManeuverKind::forward) continue;
+    std::vector<double> path(k);
+    for (std::size_t i = 0; i < k; ++i) path[i] = m.path_counts[i] / start[i].counts_per_m.x;
+    for (std::size_t i = 0; i < k; ++i) {
+      std::vector<double> others;
+      for (std::size_t o = 0; o < k; ++o)
+        if (o != i) others.push_back(path[o]);
+      if (others.empty() || path[i] >= kSilentFraction * median(others) || median(others) < 0.01) continue;
+      if (m.kind == ManeuverKind::spin) {
+        warn(m.origin + ": " + mouse_name(in, i) + " barely moved during the spin (" +
+             fmt("%.1f", path[i] * 1e3) + " mm): it is at the centre of rotation, or it was lifted");
+      } else {
+        active[j][i] = false;
+        warn(m.origin + ": " + mouse_name(in, i) + " was silent during the " + to_string(m.kind) +
+             " (lifted? unplugged?); its counts there are not used");
+      }
+    }
+  }
+
+  const bool has_lateral = std::any_of(in.maneuvers.begin(), in.maneuvers.end(), [](const Maneuver& m) {
+    return m.kind == ManeuverKind::lateral;
+  });
+  std::vector<MouseModel> mice = start;
+  bool singular = false;
+  if (method == CalibrationMethod::paper) {
+    result.axes_tied = true;
+    // Uncertainty of the exactly determined push + spin system.
+    const std::vector<Maneuver> used{forward, spin};
+    std::vector<std::vector<bool>> used_active(2, std::vector<bool>(k, true));
+    const Problem problem(used, used_active, mice, /*tied=*/true);
+    result.sigma = uncertainties(problem, problem.pack(mice), singular);
+    const Problem all(in.maneuvers, active, mice, /*tied=*/true);
+    result.residuals = all.maneuver_residuals(mice);
+  } else {
+    result.axes_tied = !has_lateral;
+    if (result.axes_tied)
+      warn("no lateral push: c_x = c_y is enforced for every mouse, because a common stretch of the robot's "
+           "lateral axis is (nearly) invisible to a robot that never moves sideways (DESIGN.md §4); "
+           "record a lateral push (--lateral) to fit both axes");
+    const Problem problem(in.maneuvers, active, start, result.axes_tied);
+    Eigen::VectorXd p = problem.pack(start);
+    result.iterations = levenberg_marquardt(problem, p);
+    problem.unpack(p, mice);
+    result.sigma = uncertainties(problem, p, singular);
+    result.residuals = problem.maneuver_residuals(mice);
+  }
+  for (MouseModel& m : mice) m.theta_rad = wrap_angle(m.theta_rad);
+  if (singular) warn("some parameters are not determined by these maneuvers; their uncertainty is unknown (NaN)");
+
+  for (std::size_t i = 0; i < k; ++i) mice[i].device = in.mice[i];
+  result.calibration.surface = in.surface;
+  result.calibration.mice = mice;
+
+  // Layout and geometry warnings.
+  if (k == 1)
+    warn("only 1 mouse: the robot's rotation cannot be measured while tracking; mount at least 2 (3 to detect faults)");
+  if (k == 2)
+    warn("2 mice: a scale error of one mouse is indistinguishable from yaw, so a faulty mouse cannot be "
+         "detected; mount a third mouse");
+  if (k >= 3) {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const MouseModel& m : mice) mean += Eigen::Vector2d(m.position_m.x, m.position_m.y);
+    mean /= double(k);
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (const MouseModel& m : mice) {
+      const Eigen::Vector2d a = Eigen::Vector2d(m.position_m.x, m.position_m.y) - mean;
+      scatter += a * a.transpose();
+    }
+    const Eigen::Vector2d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvalues();
+    if (ev[1] > 0 && std::sqrt(std::max(0.0, ev[0]) / ev[1]) < kCollinearRatio)
+      warn("the mice are (nearly) on one line: outliers along that line cannot be told from rotation; "
+           "spread the mice over the robot's underside");
+  }
+  for (std::size_t j = 0; j < in.maneuvers.size(); ++j) {
+    const Maneuver& m = in.maneuvers[j];
+    if (m.kind == ManeuverKind::forward || m.kind == ManeuverKind::lateral)
+      check_straight(in, m, mice, active[j], warn);
+    if (m.kind == ManeuverKind::spin) check_spin(in, m, warn);
+  }
+  for (std::size_t i = 0; i < k && i < in.mouse_dpi.size(); ++i) {
+    if (!in.mouse_dpi[i] || *in.mouse_dpi[i] <= 0) continue;
+    const double nominal = *in.mouse_dpi[i] / 0.0254;  // counts per metre
+    const double fitted = 0.5 * (mice[i].counts_per_m.x + mice[i].counts_per_m.y);
+    if (std::abs(fitted / nominal - 1.0) > kDpiMismatchFraction)
+      warn(mouse_name(in, i) + ": fitted resolution " + fmt("%.0f", fitted) + " counts/m is " +
+           fmt("%.0f", 100.0 * (fitted / nominal - 1.0)) + " % off udev's MOUSE_DPI (" +
+           std::to_string(*in.mouse_dpi[i]) + " dpi = " + fmt("%.0f", nominal) +
+           " counts/m); check --distance (metres) and the push");
+  }
+  return result;
+}
+
+std::vector<MouseDifference> compare_calibrations(const Calibration& now, const Calibration& before) {
+  std::vector<MouseDifference> out;
+  std::vector<bool> taken(before.mice.size(), false);
+  std::vector<int> match(now.mice.size(), -1);
+  for (std::size_t i = 0; i < now.mice.size(); ++i)
+    for (std::size_t j = 0; j < before.mice.size(); ++j)
+      if (!taken[j] && !now.mice[i].device.port.empty() && now.mice[i].device.port == before.mice[j].device.port) {
+        match[i] = static_cast<int>(j);
+        taken[j] = true;
+        break;
+      }
+  for (std::size_t i = 0; i < now.mice.size(); ++i) {
+    if (match[i] >= 0) continue;
+    for (std::size_t j = 0; j < before.mice.size(); ++j)
+      if (!taken[j] && (now.mice[i].device.port.empty() || before.mice[j].device.port.empty())) {
+        match[i] = static_cast<int>(j);
+        taken[j] = true;
+        break;
+      }
+  }
+  for (std::size_t i = 0; i < now.mice.size(); ++i) {
+    MouseDifference d;
+    d.mouse = i;
+    d.previous = match[i];
+    if (match[i] >= 0) {
+      const MouseModel& a = now.mice[i];
+      const MouseModel& b = before.mice[static_cast<std::size_t>(match[i])];
+      d.theta_rad = wrap_angle(a.theta_rad - b.theta_rad);
+      d.position_m = Vec2{a.position_m.x - b.position_m.x, a.position_m.y - b.position_m.y};
+      d.counts_per_m_rel = Vec2{a.counts_per_m.x / b.counts_per_m.x - 1.0, a.counts_per_m.y / b.counts_per_m.y - 1.0};
+    }
+    out.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace odomice
