@@ -31,6 +31,7 @@ include(src/estimator/sources.cmake)
 include(src/simulator/sources.cmake)
 include(src/recording/sources.cmake)
 include(src/live/sources.cmake)
+include(src/calibration/sources.cmake)
 
 install(TARGETS odomice_core EXPORT odomiceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

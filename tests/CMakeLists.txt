@@ -7,8 +7,11 @@ function(odomice_add_qtest name)
   add_executable(${name} ${T_SOURCES})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE odomice::core odomice_warnings Qt6::Core Qt6::Test ${T_LIBS})
+  if(NOT odomice_ui IN_LIST T_LIBS)  # qcustomplot.h itself uses foreach
+    target_compile_definitions(${name} PRIVATE QT_NO_FOREACH)
+  endif()
   target_compile_definitions(${name} PRIVATE
-    QT_NO_CAST_FROM_ASCII QT_NO_FOREACH
+    QT_NO_CAST_FROM_ASCII
     ODOMICE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     ODOMICE_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
     ODOMICE_CLI="$<TARGET_FILE:odomice>")
@@ -26,6 +29,7 @@ include(unit/base.cmake)
 include(unit/estimator.cmake)
 include(unit/simulator.cmake)
 include(unit/recording.cmake)
+include(unit/calibration.cmake)
 include(cli/cli.cmake)
 include(device/device.cmake)
 if(ODOMICE_BUILD_GUI)
