@@ -11,8 +11,23 @@
 //  - Method::paper: Lu–Milios point-pair rigid fit (paper Eq. 3–5) + Eq. 1
 //    (translation rotated by the heading at the END of the step), kept for
 //    comparison.
-// Outliers (k >= 3 active mice): the worst residual above a noise-derived
-// threshold gets the mouse left out and the step refitted (leave-one-out).
+// Outliers (k >= 3 active mice): when a mouse disagrees with the twist the
+// others fit by more than a noise-derived threshold, the mouse that leaves
+// the most consistent rest is left out and the step refitted (leave-one-out,
+// paper §3.2). See EstimatorOptions for how the threshold is built.
+//
+// Time alignment (twist): a frame's counts accrued over (t − p, t], p the
+// mouse's report period (estimated from its inter-frame gaps, 1–8.5 ms), and
+// never before its previous frame. A step (s0, s1] is therefore only complete
+// once the stream passed s1 + max p; push() closes steps that late, finish()
+// flushes the rest. Steps lie on the grid t_first + n·period_s. The paper's
+// method sums each frame into the step containing its timestamp, as the
+// paper's "reading period" did (no alignment, no latency).
+//
+// Health: a mouse is left out of a step's fit while it is removed (between
+// device_removed and device_added), for the frames around a dropped marker
+// (its counts there are incomplete), and while silent (no counts for
+// kSilentAfterS although the fitted motion says it moved >= kSilentCounts).
 //
 // Steps are delivered through the callback passed to push()/finish(); the
 // Step reference is only valid during the call (its vectors are reused).
@@ -40,7 +55,43 @@ struct EstimatorOptions {
   double period_s = kDefaultPeriodS;  // step length, 1–100 ms
   Method method = Method::twist;
   bool reject_outliers = true;
+
+  // Outlier threshold of a step whose median sensor displacement is l:
+  //   outlier_fraction · l + g · (outlier_min_counts / c_min + 4 · σ(l)),
+  //   σ(l) = count_noise_m_per_sqrt_m · sqrt(l · 1 m), g below.
+  //  - outlier_min_counts: quantisation. Each cumulative count is within 1
+  //    count per axis of the truth at a step boundary, so a healthy mouse's
+  //    step displacement is within 2 counts per axis (2.8 counts in length);
+  //    3 counts of the coarsest fitted mouse cover it.
+  //  - outlier_fraction: resolutions of healthy, calibrated mice still differ
+  //    by a few per cent (surface, height; paper Tables 1 and 3 vary by
+  //    ±3 %): disagreement below 5 % of the motion is not a fault.
+  //  - count noise: optical sensors' error grows like a random walk with the
+  //    path (std-dev per axis σ after a path L: c·sqrt(L), c = 0.5 mm/√m
+  //    here, the simulator's healthy mice); 4σ of a 2-D residual is exceeded
+  //    by chance in 0.03 % of steps.
+  // The comparison uses the residual of each mouse against the fit of the
+  // OTHERS (a deleted residual), which a bad mouse cannot pull toward itself;
+  // the others' fit extrapolated to the mouse adds their quantisation and
+  // noise, so those terms are scaled by g = sqrt(1 + 1/k' + |m_j − m̄'|² /
+  // Σ'|m − m̄'|²), the std-dev of a deleted residual in units of one mouse's
+  // error (Step::threshold_m is the value with g = 1). Counts whose timing is
+  // unsure (the count rate changed inside a report, e.g. starting from rest)
+  // add to it: they may lie on either side of a step boundary.
+  // The same test runs on each mouse's displacement summed over the last
+  // outlier_window_s (l and the path then are the window's): sums obey the
+  // rigid model exactly and quantisation does not add up, so a scale fault
+  // hidden below quantisation in short or slow steps still shows (0: off).
+  double outlier_min_counts = 3.0;
+  double outlier_fraction = 0.05;
+  double count_noise_m_per_sqrt_m = 5e-4;
+  double outlier_window_s = 0.5;
 };
+
+// Health timing (DESIGN.md §3).
+inline constexpr double kSilentAfterS = 0.3;    // no counts for this long ...
+inline constexpr double kSilentCounts = 10.0;   // ... while it should have moved this many
+inline constexpr double kDroppedHealthS = 1.0;  // a dropped marker shows this long
 
 // Health of one mouse at one step, worst first in priority when several apply.
 enum class MouseHealth : std::uint8_t {
@@ -61,7 +112,11 @@ struct Step {
   std::vector<double> residual_m;       // per calibrated mouse: |d_i − (V + Ω J m_i)|
   std::vector<std::uint8_t> outlier;    // per calibrated mouse: 1 when rejected
   std::vector<MouseHealth> health;      // per calibrated mouse
-  std::vector<std::uint8_t> active;     // per calibrated mouse: 1 when it reported in the step
+  // Per calibrated mouse: 1 when its displacement was a measurement of the
+  // step (present, not removed/dropped/silent) — also when it sent nothing,
+  // which means it did not move. An outlier is active and rejected.
+  std::vector<std::uint8_t> active;
+  std::size_t fitted_mice = 0;          // mice the final fit used
 };
 
 using StepCallback = std::function<void(const Step&)>;
@@ -83,6 +138,10 @@ class Estimator {
   // Ends the stream: emits the remaining steps up to the last frame's time.
   void finish(const StepCallback& on_step);
 
+  // Tells the estimator the stream's clock reached `t_us` without frames
+  // (a live source whose mice are still): closes the steps that are due.
+  void advance(std::int64_t t_us, const StepCallback& on_step);
+
   Pose2 pose() const noexcept;
   void reset_pose(const Pose2& pose = {});
 
@@ -98,12 +157,15 @@ class Estimator {
 
 // Twist fit: sensor positions m_i (robot frame) and their displacements d_i
 // over one step, optional weights; returns (V, Ω) minimising
-// Σ w_i |d_i − (V + Ω J m_i)|². Requires k >= 2 distinct positions.
+// Σ w_i |d_i − (V + Ω J m_i)|². `weights` may be null (all 1). Degenerate
+// input: with fewer than 2 distinct positions (or k = 1) Ω = 0 and V is the
+// weighted mean displacement; with no weight at all, the zero twist.
 StepTwist fit_twist(const Vec2* positions_m, const Vec2* displacements_m,
                     const double* weights, std::size_t k) noexcept;
 
 // Lu–Milios point-pair fit of paper Eq. 3–5: rotation ω and translation T
-// with Q_i ≈ R(ω) P_i + T.
+// with Q_i ≈ R(ω) P_i + T (least squares, unweighted). k = 1: ω = 0,
+// T = Q − P; k = 0: identity.
 struct RigidTransform2 {
   double omega_rad = 0.0;
   Vec2 t_m;

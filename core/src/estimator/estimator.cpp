@@ -1,0 +1,401 @@
+// Estimator: frames → aligned per-step displacements → fit → pose (DESIGN.md §3).
+#include "odomice/estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "count_spreader.hpp"
+#include "report_period.hpp"
+#include "step_fit.hpp"
+
+namespace odomice {
+namespace {
+
+constexpr double kNever = -std::numeric_limits<double>::infinity();
+// Extra wait beyond the slowest report period before a step is closed: a
+// frame stamped a little late (jitter) still finds its step open.
+constexpr double kCloseMarginUs = 500.0;
+
+struct Marker {
+  double t_us;
+  int mouse;
+  FrameKind kind;
+};
+
+struct MouseState {
+  bool mapped = false;           // some device is this mouse
+  Vec2 per_count_x, per_count_y; // robot-frame metres per REL_X / REL_Y count
+  double c_mean = 1.0;           // counts per metre, mean of both axes
+  double c_min = 1.0;            // counts per metre, the coarser axis
+
+  est::CountSpreader counts;
+  est::ReportPeriod period;
+  std::int64_t t_prev_us = -1;   // last motion frame
+  double rate_x = 0.0, rate_y = 0.0;  // its counts per µs
+
+  bool removed = false;
+  bool removed_in_step = false;
+  double drop_begin_us = kNever, drop_end_us = kNever;  // counts incomplete here
+  double last_drop_us = kNever;
+
+  bool silent = false;
+  double last_moved_us = kNever;  // end of the last step with counts
+  Vec2 expected_m;                // what the fit says it should have counted since
+};
+
+}  // namespace
+
+struct Estimator::Impl {
+  std::vector<MouseModel> mice;
+  std::vector<int> device_to_mouse;
+  EstimatorOptions options;
+  double period_us;
+  bool spread;  // twist: time alignment; paper: stamp binning
+
+  std::vector<MouseState> ms;
+  est::StepFitter fitter;
+  std::vector<Marker> markers;
+  std::size_t marker_head = 0;
+
+  bool started = false;
+  double origin_us = 0.0;
+  std::int64_t next_step = 0;       // index of the next step to close
+  double closed_until_us = kNever;  // end of the last closed step
+  std::int64_t now_us = 0;          // stream time (latest frame)
+  double latency_us = 0.0;          // how long after its end a step is closed
+
+  Pose2 pose;
+  Step step;
+  std::vector<Vec2> d;
+  std::vector<std::uint8_t> eligible, in_drop;
+  std::vector<double> timing_m;  // per mouse: displacement of uncertain timing in the step
+
+  // Outlier window: the last window_steps steps' displacements per mouse
+  // (ring, n mice per slot) and their running sums.
+  std::size_t window_steps = 1, window_fill = 0, window_next = 0;
+  std::vector<Vec2> ring_d;
+  std::vector<double> ring_path, ring_timing;
+  std::vector<std::uint8_t> ring_ok;
+  std::vector<Vec2> sum_d;
+  std::vector<double> sum_path, edge_timing;
+  std::vector<std::uint32_t> not_ok;  // steps in the window where the mouse was no measurement
+  std::vector<std::uint8_t> window_ok;
+
+  Impl(std::vector<MouseModel> m, std::vector<int> dtm, const EstimatorOptions& o)
+      : mice(std::move(m)),
+        device_to_mouse(std::move(dtm)),
+        options(o),
+        period_us(std::clamp(o.period_s, kMinPeriodS, kMaxPeriodS) * 1e6),
+        spread(o.method == Method::twist),
+        ms(mice.size()),
+        fitter(make_fitter(mice, o)) {
+    options.period_s = period_us * 1e-6;
+    const std::size_t n = mice.size();
+    for (int idx : device_to_mouse)
+      if (idx >= 0 && static_cast<std::size_t>(idx) < n) ms[idx].mapped = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      ms[i].per_count_x = mice[i].displacement_m(1.0, 0.0);
+      ms[i].per_count_y = mice[i].displacement_m(0.0, 1.0);
+      ms[i].c_mean = 0.5 * (std::abs(mice[i].counts_per_m.x) + std::abs(mice[i].counts_per_m.y));
+      ms[i].c_min = std::min(std::abs(mice[i].counts_per_m.x), std::abs(mice[i].counts_per_m.y));
+    }
+    step.residual_m.assign(n, 0.0);
+    step.outlier.assign(n, 0);
+    step.health.assign(n, MouseHealth::ok);
+    step.active.assign(n, 0);
+    step.duration_s = options.period_s;
+    d.assign(n, Vec2{});
+    eligible.assign(n, 0);
+    in_drop.assign(n, 0);
+    timing_m.assign(n, 0.0);
+    markers.reserve(16);
+    window_steps = static_cast<std::size_t>(
+        std::max(1.0, std::round(std::max(0.0, options.outlier_window_s) / options.period_s)));
+    ring_d.assign(window_steps * n, Vec2{});
+    ring_path.assign(window_steps * n, 0.0);
+    ring_timing.assign(window_steps * n, 0.0);
+    ring_ok.assign(window_steps * n, 0);
+    sum_d.assign(n, Vec2{});
+    sum_path.assign(n, 0.0);
+    edge_timing.assign(n, 0.0);
+    not_ok.assign(n, 0);
+    window_ok.assign(n, 0);
+    update_latency();
+  }
+
+  static est::StepFitter make_fitter(const std::vector<MouseModel>& mice,
+                                     const EstimatorOptions& o) {
+    std::vector<Vec2> pos;
+    std::vector<double> w, cmin;
+    for (const MouseModel& m : mice) {
+      pos.push_back(m.position_m);
+      const double cx = std::abs(m.counts_per_m.x), cy = std::abs(m.counts_per_m.y);
+      // Inverse variance of quantisation (1 count = 1/c metres per axis).
+      w.push_back(1.0 / (1.0 / (cx * cx) + 1.0 / (cy * cy)));
+      cmin.push_back(std::min(cx, cy));
+    }
+    return est::StepFitter(o.method, std::move(pos), std::move(w), std::move(cmin), o);
+  }
+
+  void update_latency() {
+    if (!spread) {
+      latency_us = 0.0;
+      return;
+    }
+    double p = 0.0;
+    bool any = false;
+    // A mouse whose period is not known yet may be the slowest.
+    for (const MouseState& m : ms) {
+      if (!m.mapped) continue;
+      p = std::max(p, static_cast<double>(m.period.known() ? m.period.estimate_us()
+                                                            : est::ReportPeriod::kMaxUs));
+      any = true;
+    }
+    latency_us = (any ? p : static_cast<double>(est::ReportPeriod::kMaxUs)) + kCloseMarginUs;
+  }
+
+  double step_end(std::int64_t n) const {
+    return origin_us + static_cast<double>(n + 1) * period_us;
+  }
+
+  void start(std::int64_t t_us) {
+    started = true;
+    origin_us = static_cast<double>(t_us);
+    // The first frames' counts accrued before their stamps: open enough
+    // steps before the first frame to hold them.
+    const double back = spread ? est::ReportPeriod::kMaxUs + kCloseMarginUs : 0.0;
+    next_step = -std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(back / period_us)));
+    closed_until_us = step_end(next_step - 1);
+  }
+
+  void push(const Frame& f, const StepCallback& cb) {
+    if (!started) start(f.t_us);
+    const std::int64_t t = std::max(f.t_us, now_us);  // tolerate a stamp going back
+    now_us = t;
+    const int idx = f.device < device_to_mouse.size() ? device_to_mouse[f.device] : -1;
+    if (idx >= 0 && static_cast<std::size_t>(idx) < ms.size()) {
+      MouseState& m = ms[idx];
+      switch (f.kind) {
+        case FrameKind::motion: add_motion(m, t, f.dx, f.dy); break;
+        case FrameKind::dropped: add_drop(m, t); break;
+        case FrameKind::device_added:
+        case FrameKind::device_removed:
+          markers.push_back(Marker{static_cast<double>(t), idx, f.kind});
+          break;
+      }
+    }
+    close_due(static_cast<double>(t) - latency_us, cb);
+  }
+
+  void add_motion(MouseState& m, std::int64_t t, std::int32_t dx, std::int32_t dy) {
+    if (m.t_prev_us >= 0) {
+      const std::int32_t before = m.period.estimate_us();
+      const bool was_known = m.period.known();
+      m.period.add_gap(t - m.t_prev_us);
+      if (m.period.estimate_us() != before || m.period.known() != was_known) update_latency();
+    }
+    const double end = static_cast<double>(t);
+    double begin = end;
+    double unsure = 0.0;
+    if (spread) {
+      // Accrued since the previous poll: the previous frame when it is about
+      // one period back (the mouse reported at every poll; its stamp jitters
+      // with the counts, so this interval is exact), else over the last
+      // report period — not the whole silence before a first frame. Never
+      // before a closed step.
+      const double p = m.period.estimate_us();
+      begin = end - p;
+      const bool continued = m.t_prev_us >= 0 && end - static_cast<double>(m.t_prev_us) <= 1.5 * p;
+      if (continued) begin = static_cast<double>(m.t_prev_us);
+      begin = std::max(begin, closed_until_us);
+      if (begin > end) begin = end;
+      // Timing uncertainty: the change of count rate from the previous frame
+      // (from rest after a silence) happened somewhere inside this interval.
+      // One count per axis of change is quantisation, not a rate change.
+      const double len = end - begin;
+      const double rx = continued ? m.rate_x : 0.0, ry = continued ? m.rate_y : 0.0;
+      unsure = std::max(0.0, std::abs(dx - rx * len) - 1.0) + std::max(0.0, std::abs(dy - ry * len) - 1.0);
+      m.rate_x = len > 0.0 ? dx / len : 0.0;
+      m.rate_y = len > 0.0 ? dy / len : 0.0;
+    }
+    m.t_prev_us = t;
+    if (dx != 0 || dy != 0) m.counts.add(begin, end, dx, dy, unsure);
+  }
+
+  void add_drop(MouseState& m, std::int64_t t) {
+    // Events lost before the marker: the frames within two report periods
+    // either side of it are incomplete.
+    const double p = spread ? 2.0 * m.period.estimate_us() : period_us;
+    const double b = static_cast<double>(t) - p, e = static_cast<double>(t) + p;
+    if (m.drop_end_us >= closed_until_us) {  // the previous window is still pending: merge
+      m.drop_begin_us = std::min(m.drop_begin_us, b);
+      m.drop_end_us = std::max(m.drop_end_us, e);
+    } else {
+      m.drop_begin_us = b;
+      m.drop_end_us = e;
+    }
+    m.last_drop_us = static_cast<double>(t);
+  }
+
+  void close_due(double complete_until_us, const StepCallback& cb) {
+    // A step (s0, s1] is complete when no future frame can spread into it.
+    while (step_end(next_step) < complete_until_us) close_step(cb);
+  }
+
+  void finish(const StepCallback& cb) {
+    if (!started) return;
+    // Every pending interval ends at or before now: close up to the step holding it.
+    while (closed_until_us < static_cast<double>(now_us)) close_step(cb);
+  }
+
+  void apply_markers(double s1) {
+    for (MouseState& m : ms) m.removed_in_step = m.removed;
+    while (marker_head < markers.size() && markers[marker_head].t_us <= s1) {
+      const Marker& mk = markers[marker_head++];
+      MouseState& m = ms[mk.mouse];
+      if (mk.kind == FrameKind::device_removed) {
+        m.removed = true;
+        m.removed_in_step = true;
+      } else {
+        m.removed = false;
+        m.silent = false;
+        m.expected_m = Vec2{};
+        m.last_moved_us = mk.t_us;
+        m.t_prev_us = -1;  // its first frame again spreads over one period
+      }
+    }
+    if (marker_head == markers.size()) {
+      markers.clear();  // keeps the capacity
+      marker_head = 0;
+    }
+  }
+
+  void update_window() {
+    const std::size_t n = ms.size();
+    Vec2* slot_d = &ring_d[window_next * n];
+    double* slot_path = &ring_path[window_next * n];
+    double* slot_timing = &ring_timing[window_next * n];
+    std::uint8_t* slot_ok = &ring_ok[window_next * n];
+    const bool full = window_fill == window_steps;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (full) {  // the oldest step leaves the window
+        sum_d[i].x -= slot_d[i].x;
+        sum_d[i].y -= slot_d[i].y;
+        sum_path[i] -= slot_path[i];
+        if (!slot_ok[i]) --not_ok[i];
+      }
+      slot_ok[i] = eligible[i];
+      slot_d[i] = eligible[i] ? d[i] : Vec2{};
+      slot_path[i] = eligible[i] ? std::hypot(d[i].x, d[i].y) : 0.0;
+      sum_d[i].x += slot_d[i].x;
+      sum_d[i].y += slot_d[i].y;
+      sum_path[i] += slot_path[i];
+      slot_timing[i] = eligible[i] ? timing_m[i] : 0.0;
+      if (!slot_ok[i]) ++not_ok[i];
+      window_ok[i] = not_ok[i] == 0;
+    }
+    if (!full) ++window_fill;
+    window_next = (window_next + 1) % window_steps;
+    // Only the window's two ends can hold misplaced counts (inside, the
+    // cumulative counts telescope): the newest and the oldest step's slack.
+    const std::size_t oldest = window_fill == window_steps ? window_next : 0;
+    for (std::size_t i = 0; i < n; ++i)
+      edge_timing[i] = slot_timing[i] + ring_timing[oldest * n + i];
+  }
+
+  void close_step(const StepCallback& cb) {
+    const double s1 = step_end(next_step);
+    const double s0 = s1 - period_us;
+    apply_markers(s1);
+    const std::size_t n = ms.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      MouseState& m = ms[i];
+      double cx = 0.0, cy = 0.0, unsure = 0.0;
+      m.counts.take_until(s1, cx, cy, unsure);
+      timing_m[i] = unsure / m.c_min;
+      d[i] = Vec2{m.per_count_x.x * cx + m.per_count_y.x * cy,
+                  m.per_count_x.y * cx + m.per_count_y.y * cy};
+      const bool moved = cx != 0.0 || cy != 0.0;
+      if (moved) {
+        m.silent = false;
+        m.last_moved_us = s1;
+        m.expected_m = Vec2{};
+      }
+      in_drop[i] = m.drop_end_us > s0 && m.drop_begin_us < s1;
+      eligible[i] = m.mapped && !m.removed_in_step && !in_drop[i] && !m.silent;
+    }
+    update_window();
+    est::WindowSums window;
+    if (options.outlier_window_s > 0.0) window = est::WindowSums{&sum_d, &sum_path, &edge_timing, &window_ok};
+    const est::StepFitter::Result fit = fitter.run(d, eligible, timing_m, window, step.outlier);
+    // Silence: the fitted motion says a mouse without counts should have moved.
+    for (std::size_t i = 0; i < n; ++i) {
+      MouseState& m = ms[i];
+      const Vec2 p = fit.model.predict(mice[i].position_m);
+      if (m.mapped && !m.removed_in_step) {
+        step.residual_m[i] = std::hypot(d[i].x - p.x, d[i].y - p.y);
+        if (d[i].x == 0.0 && d[i].y == 0.0 && !in_drop[i]) {
+          // The displacement it should have counted since, summed as a
+          // vector: a mouse at the rotation centre sums fit noise to ~0.
+          if (m.last_moved_us == kNever) m.last_moved_us = s0;
+          m.expected_m.x += p.x;
+          m.expected_m.y += p.y;
+          if (s1 - m.last_moved_us > kSilentAfterS * 1e6 &&
+              std::hypot(m.expected_m.x, m.expected_m.y) * m.c_mean >= kSilentCounts)
+            m.silent = true;
+        }
+      } else {
+        step.residual_m[i] = 0.0;
+      }
+      MouseHealth h = MouseHealth::ok;
+      if (step.outlier[i]) h = MouseHealth::outlier;
+      if (m.silent) h = MouseHealth::silent;
+      if (in_drop[i] || (m.last_drop_us <= s1 && s1 - m.last_drop_us <= kDroppedHealthS * 1e6))
+        h = MouseHealth::dropped;
+      if (!m.mapped || m.removed_in_step) h = MouseHealth::removed;
+      step.health[i] = h;
+      step.active[i] = eligible[i];
+    }
+    if (options.method == Method::twist) {
+      step.twist = fit.model.twist;
+      pose = integrate_se2(pose, step.twist);
+    } else {
+      // Paper Eq. 1: φ += ω, X += R(φ_new)·T.
+      const RigidTransform2& rt = fit.model.rt;
+      step.twist = StepTwist{rt.t_m.x, rt.t_m.y, rt.omega_rad};
+      const double phi = pose.phi_rad + rt.omega_rad;
+      const double c = std::cos(phi), s = std::sin(phi);
+      pose = Pose2{pose.x_m + c * rt.t_m.x - s * rt.t_m.y, pose.y_m + s * rt.t_m.x + c * rt.t_m.y,
+                   wrap_angle(phi)};
+    }
+    step.t_s = s1 * 1e-6;
+    step.pose = pose;
+    step.threshold_m = fit.threshold_m;
+    step.fitted_mice = fit.fitted;
+    closed_until_us = s1;
+    ++next_step;
+    if (cb) cb(step);
+  }
+};
+
+Estimator::Estimator(std::vector<MouseModel> mice, std::vector<int> device_to_mouse,
+                     EstimatorOptions options)
+    : impl_(std::make_unique<Impl>(std::move(mice), std::move(device_to_mouse), options)) {}
+Estimator::~Estimator() = default;
+Estimator::Estimator(Estimator&&) noexcept = default;
+Estimator& Estimator::operator=(Estimator&&) noexcept = default;
+
+void Estimator::push(const Frame& frame, const StepCallback& on_step) { impl_->push(frame, on_step); }
+void Estimator::finish(const StepCallback& on_step) { impl_->finish(on_step); }
+void Estimator::advance(std::int64_t t_us, const StepCallback& on_step) {
+  if (!impl_->started) return;
+  impl_->now_us = std::max(impl_->now_us, t_us);
+  impl_->close_due(static_cast<double>(impl_->now_us) - impl_->latency_us, on_step);
+}
+Pose2 Estimator::pose() const noexcept { return impl_->pose; }
+void Estimator::reset_pose(const Pose2& pose) { impl_->pose = pose; }
+const std::vector<MouseModel>& Estimator::mice() const noexcept { return impl_->mice; }
+const EstimatorOptions& Estimator::options() const noexcept { return impl_->options; }
+
+}  // namespace odomice

@@ -1,0 +1,181 @@
+#include "step_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace odomice::est {
+
+StepFitter::StepFitter(Method method, std::vector<Vec2> positions_m, std::vector<double> weights,
+                       std::vector<double> min_counts_per_m, const EstimatorOptions& options)
+    : method_(method),
+      pos_(std::move(positions_m)),
+      weight_(std::move(weights)),
+      c_min_(std::move(min_counts_per_m)),
+      options_(options) {
+  const std::size_t n = pos_.size();
+  set_.reserve(n);
+  wset_.reserve(n);
+  p_.resize(n);
+  q_.resize(n);
+  w_.resize(n);
+  len_.resize(n);
+}
+
+StepModel StepFitter::fit(Method method, const std::vector<Vec2>& d, const std::vector<int>& set,
+                          int skip) {
+  std::size_t k = 0;
+  for (std::size_t s = 0; s < set.size(); ++s) {
+    if (static_cast<int>(s) == skip) continue;
+    const int i = set[s];
+    p_[k] = pos_[i];
+    if (method == Method::twist) {
+      q_[k] = d[i];
+      w_[k] = weight_[i];
+    } else {
+      q_[k] = Vec2{pos_[i].x + d[i].x, pos_[i].y + d[i].y};  // P = m, Q = m + d
+    }
+    ++k;
+  }
+  StepModel m;
+  m.method = method;
+  if (method == Method::twist) {
+    m.twist = fit_twist(p_.data(), q_.data(), w_.data(), k);
+  } else {
+    m.rt = fit_point_pairs(p_.data(), q_.data(), k);
+    m.cos_w = std::cos(m.rt.omega_rad);
+    m.sin_w = std::sin(m.rt.omega_rad);
+  }
+  return m;
+}
+
+namespace {
+// Median of the first k values (reorders them).
+double median(std::vector<double>& v, std::size_t k) {
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k / 2),
+                   v.begin() + static_cast<std::ptrdiff_t>(k));
+  double m = v[k / 2];
+  if (k % 2 == 0)
+    m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k / 2)));
+  return m;
+}
+}  // namespace
+
+double StepFitter::threshold(const std::vector<Vec2>& d, const std::vector<double>* path,
+                             const std::vector<int>& set) {
+  // See EstimatorOptions: quantisation, resolution spread, count noise, on
+  // median displacements (a faulty mouse cannot inflate them).
+  const std::size_t k = set.size();
+  if (k == 0) return 0.0;
+  double c_min = c_min_[set[0]];
+  for (std::size_t s = 0; s < k; ++s) {
+    len_[s] = std::hypot(d[set[s]].x, d[set[s]].y);
+    c_min = std::min(c_min, c_min_[set[s]]);
+  }
+  const double l = median(len_, k);
+  double l_path = l;
+  if (path) {
+    for (std::size_t s = 0; s < k; ++s) len_[s] = (*path)[set[s]];
+    l_path = median(len_, k);
+  }
+  noise_part_ = options_.outlier_min_counts / c_min +
+                4.0 * options_.count_noise_m_per_sqrt_m * std::sqrt(l_path * 1.0 /* m */);
+  return options_.outlier_fraction * l + noise_part_;
+}
+
+double StepFitter::deleted_residual_gain(const std::vector<int>& set, std::size_t j) const {
+  // A deleted residual is the mouse's own error minus the others' fit
+  // extrapolated to it: its std-dev is σ·sqrt(1 + 1/k' + |m_j − m̄'|² / Σ'|m − m̄'|²)
+  // (the prediction variance of the linear fit over the k' others). Far
+  // from the others, the same noise gives a larger deleted residual.
+  double mx = 0.0, my = 0.0;
+  std::size_t k = 0;
+  for (std::size_t s = 0; s < set.size(); ++s) {
+    if (s == j) continue;
+    mx += pos_[set[s]].x;
+    my += pos_[set[s]].y;
+    ++k;
+  }
+  mx /= static_cast<double>(k);
+  my /= static_cast<double>(k);
+  double saa = 0.0;
+  for (std::size_t s = 0; s < set.size(); ++s) {
+    if (s == j) continue;
+    saa += (pos_[set[s]].x - mx) * (pos_[set[s]].x - mx) + (pos_[set[s]].y - my) * (pos_[set[s]].y - my);
+  }
+  const double ax = pos_[set[j]].x - mx, ay = pos_[set[j]].y - my;
+  const double lever = saa > 1e-18 ? (ax * ax + ay * ay) / saa : 0.0;
+  return std::sqrt(1.0 + 1.0 / static_cast<double>(k) + lever);
+}
+
+void StepFitter::reject(Method method, const std::vector<Vec2>& d, std::vector<int>& set,
+                        double threshold_m, const std::vector<double>* timing_m,
+                        std::size_t& budget, std::vector<std::uint8_t>& outlier) {
+  const double noise_part = noise_part_;  // of the threshold() just computed
+  while (budget > 0 && set.size() >= 3) {
+    int best = -1;
+    double best_ssr = 0.0;
+    for (std::size_t j = 0; j < set.size(); ++j) {
+      const StepModel mj = fit(method, d, set, static_cast<int>(j));
+      const Vec2 pj = mj.predict(pos_[set[j]]);
+      const double deleted = std::hypot(d[set[j]].x - pj.x, d[set[j]].y - pj.y);
+      const double gain = deleted_residual_gain(set, j);
+      double slack = 0.0;  // timing uncertainty: the mouse's own, and the others' extrapolated
+      if (timing_m) {
+        double others = 0.0;
+        for (std::size_t s = 0; s < set.size(); ++s)
+          if (s != j) others = std::max(others, (*timing_m)[set[s]]);
+        slack = (*timing_m)[set[j]] + gain * others;
+      }
+      // Quantisation and noise of the others add up in the extrapolation
+      // (gain); the resolution spread is a fraction of the motion either way.
+      if (deleted <= threshold_m + (gain - 1.0) * noise_part + slack) continue;
+      double ssr = 0.0;
+      for (std::size_t s = 0; s < set.size(); ++s) {
+        if (s == j) continue;
+        const Vec2 ps = mj.predict(pos_[set[s]]);
+        const double ex = d[set[s]].x - ps.x, ey = d[set[s]].y - ps.y;
+        ssr += ex * ex + ey * ey;
+      }
+      if (best < 0 || ssr < best_ssr) {
+        best = static_cast<int>(j);
+        best_ssr = ssr;
+      }
+    }
+    if (best < 0) return;  // everyone agrees with the others within the threshold
+    outlier[set[best]] = 1;
+    set.erase(set.begin() + best);
+    --budget;
+  }
+}
+
+StepFitter::Result StepFitter::run(const std::vector<Vec2>& d,
+                                   const std::vector<std::uint8_t>& eligible,
+                                   const std::vector<double>& timing_m, const WindowSums& window,
+                                   std::vector<std::uint8_t>& outlier) {
+  set_.clear();
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    outlier[i] = 0;
+    if (eligible[i]) set_.push_back(static_cast<int>(i));
+  }
+  Result r;
+  r.threshold_m = threshold(d, nullptr, set_);
+  if (options_.reject_outliers && set_.size() >= 3) {
+    std::size_t budget = (set_.size() - 1) / 2;
+    if (window.d) {
+      wset_.clear();
+      for (int i : set_)
+        if ((*window.ok)[i]) wset_.push_back(i);
+      if (wset_.size() >= 3) {
+        reject(Method::twist, *window.d, wset_, threshold(*window.d, window.path_m, wset_), window.timing_m,
+               budget, outlier);
+        std::erase_if(set_, [&](int i) { return outlier[i] != 0; });
+      }
+    }
+    reject(method_, d, set_, r.threshold_m, &timing_m, budget, outlier);
+  }
+  r.model = fit(method_, d, set_, -1);
+  r.fitted = set_.size();
+  return r;
+}
+
+}  // namespace odomice::est

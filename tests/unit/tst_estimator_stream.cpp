@@ -1,0 +1,430 @@
+// Stream tests of the Estimator on frames generated analytically from a
+// known constant twist: time alignment across polling phases, still mice as
+// measurements, removed / silent / dropped mice, outliers, step grid, and
+// allocation-free push() (DESIGN.md §3).
+#include <QTest>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <numbers>
+#include <vector>
+
+#include "odomice/estimator.hpp"
+
+// Counts every allocation of the process, so a test can assert that push()
+// allocates nothing in steady state.
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace odomice;
+
+namespace {
+
+constexpr std::int64_t kStartUs = 1'000'000;   // first poll
+constexpr double kIdleS = 0.2;                  // still before and after the motion
+
+struct SynthMouse {
+  MouseModel model;
+  double poll_hz = 125.0;
+  double phase = 0.0;       // fraction of a period
+  double scale = 1.0;       // faulty: counts multiplied
+};
+
+// Three mice like the paper's Table 1, per-axis resolutions, at 125 / 500 /
+// 1000 Hz and different polling phases.
+std::vector<SynthMouse> three_mice() {
+  std::vector<SynthMouse> v(3);
+  v[0].model.theta_rad = 3.1363567;
+  v[0].model.position_m = {0.0782, -0.1294};
+  v[0].model.counts_per_m = {63300.0, 64200.0};
+  v[0].poll_hz = 125;
+  v[0].phase = 0.1;
+  v[1].model.theta_rad = 3.1346113;
+  v[1].model.position_m = {-0.0803, -0.1298};
+  v[1].model.counts_per_m = {67400.0, 66300.0};
+  v[1].poll_hz = 500;
+  v[1].phase = 0.77;
+  v[2].model.theta_rad = 3.1381020;
+  v[2].model.position_m = {-0.0846, 0.1910};
+  v[2].model.counts_per_m = {67000.0, 68200.0};
+  v[2].poll_hz = 1000;
+  v[2].phase = 0.4;
+  return v;
+}
+
+struct Synth {
+  std::vector<Frame> frames;  // time ordered
+  Pose2 truth;                // final pose
+  std::int64_t t_end_us = 0;
+};
+
+// Constant body twist `rate` (per second) for `motion_s`, between idles.
+// Mouse i is polled at kStartUs + (phase + k) / poll_hz; each report holds
+// the rounded cumulative counts minus those already sent; no frame when
+// nothing changed. `keep(i, t_us)` can drop frames (lifted mouse, lost events).
+template <class Keep>
+Synth synthesize(const std::vector<SynthMouse>& mice, const StepTwist& rate, double motion_s,
+                 Keep keep) {
+  Synth s;
+  const double t_move = kStartUs * 1e-6 + kIdleS;
+  const double t_end = t_move + motion_s + kIdleS;
+  s.t_end_us = static_cast<std::int64_t>(t_end * 1e6);
+  for (std::size_t i = 0; i < mice.size(); ++i) {
+    const SynthMouse& sm = mice[i];
+    const Vec2& m = sm.model.position_m;
+    const Vec2 vel{rate.vx_m - rate.omega_rad * m.y, rate.vy_m + rate.omega_rad * m.x};
+    long sent_x = 0, sent_y = 0;
+    for (long k = 0;; ++k) {
+      const double t = kStartUs * 1e-6 + (sm.phase + static_cast<double>(k)) / sm.poll_hz;
+      if (t > t_end) break;
+      const double tau = std::clamp(t - t_move, 0.0, motion_s);
+      const Vec2 c = sm.model.counts_for(Vec2{vel.x * tau, vel.y * tau});
+      const long cx = std::lround(c.x * sm.scale), cy = std::lround(c.y * sm.scale);
+      const auto t_us = static_cast<std::int64_t>(std::llround(t * 1e6));
+      if ((cx != sent_x || cy != sent_y) && keep(i, t_us))
+        s.frames.push_back(Frame{t_us, static_cast<DeviceIndex>(i), FrameKind::motion,
+                                 static_cast<std::int32_t>(cx - sent_x),
+                                 static_cast<std::int32_t>(cy - sent_y)});
+      sent_x = cx;  // a lost report loses its counts; a lifted mouse sees nothing
+      sent_y = cy;
+    }
+  }
+  std::stable_sort(s.frames.begin(), s.frames.end(),
+                   [](const Frame& a, const Frame& b) { return a.t_us < b.t_us; });
+  s.truth = integrate_se2(Pose2{}, StepTwist{rate.vx_m * motion_s, rate.vy_m * motion_s,
+                                             rate.omega_rad * motion_s});
+  return s;
+}
+Synth synthesize(const std::vector<SynthMouse>& mice, const StepTwist& rate, double motion_s) {
+  return synthesize(mice, rate, motion_s, [](std::size_t, std::int64_t) { return true; });
+}
+
+std::vector<MouseModel> models(const std::vector<SynthMouse>& mice) {
+  std::vector<MouseModel> v;
+  for (const auto& m : mice) v.push_back(m.model);
+  return v;
+}
+
+void insert_sorted(std::vector<Frame>& frames, const Frame& f) {
+  auto it = std::upper_bound(frames.begin(), frames.end(), f,
+                             [](const Frame& a, const Frame& b) { return a.t_us < b.t_us; });
+  frames.insert(it, f);
+}
+
+struct Tracked {
+  Pose2 pose;
+  std::vector<Step> steps;  // copies
+};
+
+Tracked track(const std::vector<SynthMouse>& mice, const std::vector<Frame>& frames,
+              EstimatorOptions o, std::vector<int> device_to_mouse = {0, 1, 2}) {
+  Estimator est(models(mice), device_to_mouse, o);
+  Tracked r;
+  const StepCallback cb = [&](const Step& s) { r.steps.push_back(s); };
+  for (const Frame& f : frames) est.push(f, cb);
+  est.finish(cb);
+  r.pose = est.pose();
+  return r;
+}
+
+double position_error(const Pose2& a, const Pose2& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
+
+}  // namespace
+
+class TestEstimatorStream : public QObject {
+  Q_OBJECT
+ private slots:
+  void constant_twist_data() {
+    QTest::addColumn<double>("period_ms");
+    QTest::addColumn<double>("vx");
+    QTest::addColumn<double>("vy");
+    QTest::addColumn<double>("omega");
+    for (double p : {1.0, 10.0, 100.0}) {
+      const QByteArray ms = QByteArray::number(p) + " ms";
+      QTest::newRow("forward " + ms) << p << 0.2 << 0.0 << 0.0;
+      QTest::newRow("arc " + ms) << p << 0.15 << 0.0 << 0.6;
+      QTest::newRow("spin " + ms) << p << 0.0 << 0.0 << -0.8;
+      QTest::newRow("diagonal arc " + ms) << p << 0.1 << 0.05 << -0.3;
+    }
+  }
+  void constant_twist() {
+    QFETCH(double, period_ms);
+    QFETCH(double, vx);
+    QFETCH(double, vy);
+    QFETCH(double, omega);
+    const auto mice = three_mice();
+    const Synth s = synthesize(mice, StepTwist{vx, vy, omega}, 3.0);
+    EstimatorOptions o;
+    o.period_s = period_ms * 1e-3;
+    const Tracked r = track(mice, s.frames, o);
+    const double err = position_error(r.pose, s.truth);
+    const double herr = std::abs(wrap_angle(r.pose.phi_rad - s.truth.phi_rad));
+    // Quantisation only: every cumulative count is within 0.5 count
+    // (~8 µm) of the truth at its report, and per-step errors telescope, so
+    // the end is within a few counts: 30 µm, 0.2 mrad (8 µm over 0.16 m
+    // between mice, doubled).
+    QVERIFY2(err < 30e-6, qPrintable(QStringLiteral("%1 um").arg(err * 1e6)));
+    QVERIFY2(herr < 2e-4, qPrintable(QStringLiteral("%1 rad").arg(herr)));
+    // Each step inside the motion (away from its start/end) recovers the
+    // constant twist within quantisation: ≤ 2 counts per axis per boundary
+    // pair (2·√2/63300 m ≈ 45 µm) and the same over the 0.16 m baseline.
+    const double p_s = o.period_s;
+    double worst_v = 0.0, worst_w = 0.0;
+    std::size_t inside = 0;
+    for (const Step& st : r.steps) {
+      const double t0 = st.t_s - p_s - kStartUs * 1e-6 - kIdleS;
+      if (t0 < 0.02 || st.t_s - kStartUs * 1e-6 - kIdleS > 3.0 - 0.02) continue;
+      ++inside;
+      worst_v = std::max(worst_v, std::hypot(st.twist.vx_m - vx * p_s, st.twist.vy_m - vy * p_s));
+      worst_w = std::max(worst_w, std::abs(st.twist.omega_rad - omega * p_s));
+      QCOMPARE(st.fitted_mice, std::size_t{3});  // no false outlier
+    }
+    QVERIFY(inside > 20);
+    QVERIFY2(worst_v < 45e-6, qPrintable(QStringLiteral("%1 um").arg(worst_v * 1e6)));
+    QVERIFY2(worst_w < 45e-6 / 0.16, qPrintable(QStringLiteral("%1 rad").arg(worst_w)));
+  }
+
+  void alignment_matters_at_short_steps() {
+    // The paper's per-step binning at 1 ms: 125 Hz mice report in one step of
+    // eight, so most steps see only some mice moving and the point-pair fit
+    // is distorted; the aligned twist fit is not.
+    const auto mice = three_mice();
+    const Synth s = synthesize(mice, StepTwist{0.15, 0.0, 0.6}, 3.0);
+    EstimatorOptions o;
+    o.period_s = 0.001;
+    const double twist = position_error(track(mice, s.frames, o).pose, s.truth);
+    o.method = Method::paper;
+    o.reject_outliers = false;
+    const double paper = position_error(track(mice, s.frames, o).pose, s.truth);
+    qInfo("1 ms steps, arc: twist %.4f mm, paper %.3f mm", twist * 1e3, paper * 1e3);
+    // Measured: twist ~2.5 µm, paper ~0.22 mm; a factor 20 leaves margin.
+    QVERIFY2(paper > 20 * twist,
+             qPrintable(QStringLiteral("paper %1 mm, twist %2 mm").arg(paper * 1e3).arg(twist * 1e3)));
+  }
+
+  void step_grid_and_latency() {
+    const auto mice = three_mice();
+    const Synth s = synthesize(mice, StepTwist{0.2, 0.0, 0.3}, 1.0);
+    EstimatorOptions o;
+    o.period_s = 0.01;
+    Estimator est(models(mice), {0, 1, 2}, o);
+    std::vector<double> t;
+    std::int64_t now = 0;
+    bool late_enough = true;
+    const StepCallback cb = [&](const Step& st) {
+      t.push_back(st.t_s);
+      // A step is closed only once every mouse's data up to its end is in:
+      // the stream is past its end by at least the slowest report period (8 ms).
+      if (now != 0 && static_cast<double>(now) * 1e-6 < st.t_s + 0.008) late_enough = false;
+    };
+    for (const Frame& f : s.frames) {
+      now = f.t_us;
+      est.push(f, cb);
+    }
+    now = 0;
+    est.finish(cb);
+    QVERIFY(late_enough);
+    QVERIFY(t.size() > 100);
+    const double first = s.frames.front().t_us * 1e-6;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      // On the grid t_first + n·period, consecutive, covering the last frame.
+      const double n = (t[i] - first) / o.period_s;
+      QVERIFY2(std::abs(n - std::round(n)) < 1e-6, qPrintable(QString::number(n)));
+      if (i > 0) QVERIFY(std::abs(t[i] - t[i - 1] - o.period_s) < 1e-9);
+    }
+    QVERIFY(t.front() <= first);
+    QVERIFY(t.back() >= s.frames.back().t_us * 1e-6);
+  }
+
+  void still_mouse_is_a_measurement() {
+    // Spin about mouse 0's sensor: it never reports, which says "did not
+    // move" — a measurement that pins the rotation centre. It stays active,
+    // never silent, never an outlier.
+    auto mice = three_mice();
+    const Vec2 c = mice[0].model.position_m;
+    const double w = 0.7;
+    const StepTwist rate{w * c.y, -w * c.x, w};  // V + ω J c = 0
+    const Synth s = synthesize(mice, rate, 2.0);
+    for (const Frame& f : s.frames) QVERIFY(f.device != 0);
+    EstimatorOptions o;
+    const Tracked r = track(mice, s.frames, o);
+    QVERIFY2(position_error(r.pose, s.truth) < 30e-6,
+             qPrintable(QString::number(position_error(r.pose, s.truth))));
+    for (const Step& st : r.steps) {
+      QCOMPARE(st.active[0], std::uint8_t{1});
+      QCOMPARE(st.health[0], MouseHealth::ok);
+    }
+  }
+
+  void removed_mouse_is_excluded() {
+    const auto mice = three_mice();
+    const std::int64_t t_rm = kStartUs + 1'200'000, t_add = kStartUs + 2'400'000;
+    Synth s = synthesize(mice, StepTwist{0.2, 0.0, 0.4}, 3.0, [&](std::size_t i, std::int64_t t) {
+      return i != 2 || t < t_rm || t > t_add;
+    });
+    insert_sorted(s.frames, Frame{t_rm, 2, FrameKind::device_removed, 0, 0});
+    insert_sorted(s.frames, Frame{t_add, 2, FrameKind::device_added, 0, 0});
+    EstimatorOptions o;
+    const Tracked r = track(mice, s.frames, o);
+    std::size_t removed = 0;
+    for (const Step& st : r.steps) {
+      const bool gone = st.t_s > t_rm * 1e-6 + 0.01 && st.t_s < t_add * 1e-6;
+      if (gone) {
+        ++removed;
+        QCOMPARE(st.health[2], MouseHealth::removed);
+        QCOMPARE(st.active[2], std::uint8_t{0});
+        QCOMPARE(st.fitted_mice, std::size_t{2});
+      }
+      if (st.t_s > t_add * 1e-6 + 0.05) QCOMPARE(st.active[2], std::uint8_t{1});
+    }
+    QVERIFY(removed > 100);
+    // Two mice carry the track alone meanwhile: still quantisation-level.
+    const double err = position_error(r.pose, s.truth);
+    QVERIFY2(err < 50e-6, qPrintable(QStringLiteral("%1 um").arg(err * 1e6)));
+  }
+
+  void silent_mouse_is_flagged_and_excluded() {
+    // Mouse 1 lifted at 1.2 s (no marker, no frames) while the robot drives.
+    const auto mice = three_mice();
+    const std::int64_t t_lift = kStartUs + 1'200'000;
+    const Synth s = synthesize(mice, StepTwist{0.2, 0.0, -0.3}, 3.0,
+                               [&](std::size_t i, std::int64_t t) { return i != 1 || t < t_lift; });
+    EstimatorOptions o;
+    const Tracked r = track(mice, s.frames, o);
+    bool flagged_in_time = false, silent_before = false;
+    for (const Step& st : r.steps) {
+      const double since = st.t_s - t_lift * 1e-6;
+      if (since < 0.0 && st.health[1] == MouseHealth::silent) silent_before = true;
+      if (since > kSilentAfterS + 0.05 && st.t_s < s.t_end_us * 1e-6 - kIdleS) {
+        QVERIFY2(st.health[1] == MouseHealth::silent, qPrintable(QString::number(st.t_s)));
+        QCOMPARE(st.active[1], std::uint8_t{0});
+        flagged_in_time = true;
+      }
+      // Until then it is an outlier (k = 3): its zero disagrees with the others.
+      if (since > 0.02 && since < kSilentAfterS && st.health[1] != MouseHealth::silent)
+        QCOMPARE(st.outlier[1], std::uint8_t{1});
+    }
+    QVERIFY(flagged_in_time);
+    QVERIFY(!silent_before);
+    // The lift falls inside a step: that step's partial disagreement (~70 µm)
+    // is below the threshold (~160 µm), so it leaks into the heading once —
+    // at most threshold / baseline ≈ 0.5 mrad, ~0.2 mm over the 0.36 m left.
+    // Without exclusion the lifted mouse's zeros would cost far more (next check).
+    const double err = position_error(r.pose, s.truth);
+    QVERIFY2(err < 0.25e-3, qPrintable(QStringLiteral("%1 um").arg(err * 1e6)));
+    o.reject_outliers = false;
+    const double err_kept = position_error(track(mice, s.frames, o).pose, s.truth);
+    QVERIFY2(err_kept > 4 * err, qPrintable(QStringLiteral("%1 um").arg(err_kept * 1e6)));
+  }
+
+  void dropped_marker_excludes_nearby_counts() {
+    // SYN_DROPPED on mouse 2 at 1.5 s: its reports of the last 5 ms are lost.
+    const auto mice = three_mice();
+    const std::int64_t t_drop = kStartUs + 1'500'000;
+    Synth s = synthesize(mice, StepTwist{0.2, 0.0, 0.5}, 3.0, [&](std::size_t i, std::int64_t t) {
+      return i != 2 || t <= t_drop - 5000 || t > t_drop;
+    });
+    insert_sorted(s.frames, Frame{t_drop, 2, FrameKind::dropped, 0, 0});
+    EstimatorOptions o;
+    o.reject_outliers = false;  // the marker alone must keep the lost counts out
+    const Tracked r = track(mice, s.frames, o);
+    bool excluded = false;
+    for (const Step& st : r.steps) {
+      const double dt = st.t_s - t_drop * 1e-6;
+      if (dt >= 0.0 && dt < o.period_s) {
+        QCOMPARE(st.active[2], std::uint8_t{0});
+        excluded = true;
+      }
+      if (dt >= 0.0 && dt < kDroppedHealthS - 0.01) QCOMPARE(st.health[2], MouseHealth::dropped);
+      if (dt > kDroppedHealthS + 0.05) QCOMPARE(st.health[2], MouseHealth::ok);
+    }
+    QVERIFY(excluded);
+    const double err = position_error(r.pose, s.truth);
+    QVERIFY2(err < 50e-6, qPrintable(QStringLiteral("%1 um").arg(err * 1e6)));
+    // Without the marker the lost counts (~1 mm of mouse 2) corrupt the track.
+    std::vector<Frame> no_marker;
+    for (const Frame& f : s.frames)
+      if (f.kind == FrameKind::motion) no_marker.push_back(f);
+    const double bad = position_error(track(mice, no_marker, o).pose, s.truth);
+    QVERIFY2(bad > 5 * err, qPrintable(QStringLiteral("%1 vs %2").arg(bad).arg(err)));
+  }
+
+  void outlier_is_rejected() {
+    auto mice = three_mice();
+    mice[1].scale = 1.2;  // 20 % too many counts
+    const Synth s = synthesize(mice, StepTwist{0.2, 0.0, 0.3}, 3.0);
+    EstimatorOptions o;
+    const Tracked r = track(mice, s.frames, o);
+    std::size_t moving = 0, flagged = 0;
+    for (const Step& st : r.steps) {
+      if (std::hypot(st.twist.vx_m, st.twist.vy_m) < 1e-3) continue;
+      ++moving;
+      flagged += st.outlier[1];
+      QCOMPARE(st.outlier[0] + st.outlier[2], 0);
+      if (st.outlier[1]) QCOMPARE(st.health[1], MouseHealth::outlier);
+      // The good mice agree with the final fit within the threshold.
+      QVERIFY(st.residual_m[0] <= st.threshold_m && st.residual_m[2] <= st.threshold_m);
+    }
+    QVERIFY(moving > 250);
+    // Every moving step but the ones at the velocity jumps, where the timing
+    // slack (the rate changed at an unknown time inside a report) covers it.
+    QVERIFY2(flagged + 2 >= moving, qPrintable(QStringLiteral("%1 of %2").arg(flagged).arg(moving)));
+    const double err = position_error(r.pose, s.truth);
+    // The bad mouse leaks in only at the two velocity jumps (start, stop),
+    // each ≤ 20 % of one step's motion (~0.4 mm) over the 0.16–0.3 m
+    // baselines: ≤ ~2 mrad of heading, measured 0.36 mm at the end. Without
+    // rejection it is 20x worse or more.
+    QVERIFY2(err < 0.5e-3, qPrintable(QStringLiteral("%1 um").arg(err * 1e6)));
+    o.reject_outliers = false;
+    const Tracked all = track(mice, s.frames, o);
+    QVERIFY2(position_error(all.pose, s.truth) > 20 * err,
+             qPrintable(QString::number(position_error(all.pose, s.truth))));
+    for (const Step& st : all.steps) QCOMPARE(st.outlier[1], std::uint8_t{0});
+  }
+
+  void unmapped_mouse_and_ignored_device() {
+    // Device 2 mapped to -1: mouse 2 is never heard (health removed).
+    const auto mice = three_mice();
+    const Synth s = synthesize(mice, StepTwist{0.2, 0.0, 0.2}, 1.0);
+    const Tracked r = track(mice, s.frames, EstimatorOptions{}, {0, 1, -1});
+    for (const Step& st : r.steps) {
+      QCOMPARE(st.health[2], MouseHealth::removed);
+      QCOMPARE(st.active[2], std::uint8_t{0});
+    }
+    QVERIFY(position_error(r.pose, s.truth) < 50e-6);
+  }
+
+  void push_does_not_allocate() {
+    const auto mice = three_mice();
+    const Synth s = synthesize(mice, StepTwist{0.2, 0.0, 0.3}, 3.0);
+    for (Method m : {Method::twist, Method::paper}) {
+      EstimatorOptions o;
+      o.period_s = 0.001;
+      o.method = m;
+      Estimator est(models(mice), {0, 1, 2}, o);
+      std::size_t steps = 0;
+      const StepCallback cb = [&](const Step&) { ++steps; };
+      const std::size_t warm = s.frames.size() / 4;
+      for (std::size_t i = 0; i < warm; ++i) est.push(s.frames[i], cb);
+      const long before = g_allocations.load();
+      for (std::size_t i = warm; i < s.frames.size(); ++i) est.push(s.frames[i], cb);
+      const long during = g_allocations.load() - before;
+      QVERIFY(steps > 1000);
+      QVERIFY2(during == 0, qPrintable(QStringLiteral("%1 allocations in steady state").arg(during)));
+    }
+  }
+};
+
+QTEST_GUILESS_MAIN(TestEstimatorStream)
+#include "tst_estimator_stream.moc"
