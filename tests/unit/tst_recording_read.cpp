@@ -237,10 +237,11 @@ class TestRecordingRead : public QObject {
     const QString path = dir.filePath(QStringLiteral("p.yaml"));
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("version: 1\nndevices: 1\ndevices:\n  - node: /dev/input/event3\n    evdev:\n"
+    // Also: a UTF-8 BOM, a comment after "events:", deeper indentation.
+    f.write("\xEF\xBB\xBFversion: 1\nndevices: 1\ndevices:\n  - node: /dev/input/event3\n    evdev:\n"
             "      name: 'It''s a mouse'\n      id: [3, 1, 2, 3]\n      phys: \"usb-0000:00:14.0-4/input0\"\n"
             "    udev:\n      properties:\n        - LIBINPUT_DEVICE_GROUP=3/1/2:usb-0000:00:14.0-9\n"
-            "    events:\n      - evdev:\n          - [1, 5, 2, 1, -4]\n          - [1, 5, 0, 0, 0]\n");
+            "    events:  # the frames\n      - evdev:\n          - [1, 5, 2, 1, -4]\n          - [1, 5, 0, 0, 0]\n");
     f.close();
     auto loaded = load_all(path);
     QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().message.c_str());

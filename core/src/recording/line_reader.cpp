@@ -111,6 +111,7 @@ bool LineReader::next(Line& out) {
     out.text = std::string_view(start, text_len);
     out.number = line_no_++;
     out.offset = buf_offset_ + pos_;
+    if (out.offset == 0 && out.text.starts_with("\xEF\xBB\xBF")) out.text.remove_prefix(3);  // UTF-8 BOM
     out.has_newline = has_nl;
     pos_ += n + (has_nl ? 1 : 0);
     out.end = buf_offset_ + pos_;

@@ -53,6 +53,7 @@ Result<Format> sniff(const std::string& path) {
     }
   }
   std::string_view rest = head;
+  if (rest.starts_with("\xEF\xBB\xBF")) rest.remove_prefix(3);  // UTF-8 BOM
   while (!rest.empty()) {
     const auto nl = rest.find('\n');
     const std::string_view l = recording::trim(rest.substr(0, nl));

@@ -104,6 +104,7 @@ inline std::optional<std::string> yaml_scalar(std::string_view v) {
     }
     return std::nullopt;
   }
+  if (v.starts_with("#")) return std::string();  // only a comment
   const auto hash = v.find(" #");
   if (hash != std::string_view::npos) v = trim(v.substr(0, hash));
   if (v == "~" || v == "null") v = {};
