@@ -1,6 +1,7 @@
 # odomice_ui: Qt 6 Widgets + QCustomPlot views binding to odomice_core.
 add_library(odomice_ui STATIC
-  main_window.cpp main_window.hpp)
+  main_window.cpp main_window.hpp
+  tracking_session.cpp tracking_session.hpp)
 set_target_properties(odomice_ui PROPERTIES AUTOMOC ON)
 target_include_directories(odomice_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No QT_NO_FOREACH here: qcustomplot.h itself uses foreach in its templates.

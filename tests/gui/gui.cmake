@@ -1,1 +1,2 @@
-# GUI tests (label gui)
+# GUI tests (label gui), QT_QPA_PLATFORM=offscreen.
+odomice_add_qtest(tst_tracking_session SOURCES gui/tst_tracking_session.cpp LABELS gui LIBS odomice_ui)

@@ -1,0 +1,225 @@
+// End-to-end tests of the odomice command line (DESIGN.md §6): real
+// processes, real files, exit codes and the one-line error contract.
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+#include "odomice/pose_csv.hpp"
+
+namespace {
+
+struct Run {
+  int exit_code = -1;
+  QString out;
+  QString err;
+};
+
+Run run_cli(const QStringList& args) {
+  QProcess p;
+  p.start(QStringLiteral(ODOMICE_CLI), args);
+  if (!p.waitForFinished(120000)) return {};
+  return Run{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+             QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+QString resource(const char* rel) {
+  return QStringLiteral(ODOMICE_RESOURCES_DIR "/") + QString::fromLatin1(rel);
+}
+
+void write_file(const QString& path, const QByteArray& contents) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write(contents);
+}
+
+// A small valid libinput-record file with one mouse; the bad-input rows below
+// each break exactly one thing of it.
+QByteArray recording(const QByteArray& version = "1", const QByteArray& ndevices = "1",
+                     const QByteArray& last_event = "    - [  0,   9000,   2,   1,   -3] # EV_REL / REL_Y -3\n") {
+  return "# libinput record\nversion: " + version + "\nndevices: " + ndevices +
+         "\nlibinput:\n  version: \"1.22.1\"\nsystem:\n  kernel: \"6.1.0\"\n"
+         "devices:\n- node: /dev/input/event5\n  evdev:\n    # Name: Test Mouse\n"
+         "    name: \"Test Mouse\"\n    id: [3, 1133, 49271, 273]\n    codes:\n"
+         "      0: [0, 1, 2] # EV_SYN\n      1: [272, 273, 274] # EV_KEY\n      2: [0, 1, 8] # EV_REL\n"
+         "    properties: []\n  events:\n"
+         "  - evdev:\n    - [  0,   1000,   2,   0,    5] # EV_REL / REL_X 5\n"
+         "    - [  0,   1000,   0,   0,    0] # ------------ SYN_REPORT (0) ---------- +0ms\n"
+         "  - evdev:\n" + last_event +
+         "    - [  0,   9000,   0,   0,    0] # ------------ SYN_REPORT (0) ---------- +8ms\n";
+}
+
+const char* kCalibration = R"({"format":"odomice-calibration","version":1,"surface":"test",
+  "mice":[{"device":{"port":"","name":"Test Mouse","node":"/dev/input/event5"},
+  "theta_rad":0,"position_m":[0,0],"counts_per_m":[64000,64000]}]})";
+
+}  // namespace
+
+class TestCli : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  QString path(const char* name) const { return dir_.filePath(QString::fromLatin1(name)); }
+
+ private slots:
+  void simulate_info_track_end_to_end() {
+    // Noise-free arcs with 3 mice at 125 Hz: the tracked end must be within
+    // 1 mm of the simulator's truth (issue #2's accuracy target; quantisation
+    // is 1/64000 m per count, the alignment error far below a millimetre).
+    const QString mice = resource("mice/three-ideal-125hz.json");
+    Run sim = run_cli({QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("arcs"),
+                       QStringLiteral("--mice"), mice, QStringLiteral("--ideal"), QStringLiteral("--seed"),
+                       QStringLiteral("7"), QStringLiteral("-o"), path("arcs.yaml"), QStringLiteral("--truth"),
+                       path("truth.csv")});
+    QVERIFY2(sim.exit_code == 0, qPrintable(sim.err));
+    QVERIFY(sim.err.isEmpty());
+
+    Run info = run_cli({QStringLiteral("info"), path("arcs.yaml"), QStringLiteral("--json")});
+    QVERIFY2(info.exit_code == 0, qPrintable(info.err));
+    QVERIFY2(info.out.contains(QStringLiteral("\"sum_rel_x\"")), qPrintable(info.out));
+    QCOMPARE(info.out.count(QStringLiteral("\"rate_hz\"")), 3);
+
+    Run track = run_cli({QStringLiteral("track"), QStringLiteral("--params"), mice, path("arcs.yaml"),
+                         QStringLiteral("-o"), path("poses.csv")});
+    QVERIFY2(track.exit_code == 0, qPrintable(track.err));
+    auto poses = odomice::read_pose_csv(path("poses.csv").toStdString());
+    auto truth = odomice::read_pose_csv(path("truth.csv").toStdString());
+    QVERIFY(poses.ok() && truth.ok());
+    QVERIFY(poses->size() > 100);
+    const auto& end = poses->back().pose;
+    const auto& true_end = truth->back().pose;
+    const double err_m = std::hypot(end.x_m - true_end.x_m, end.y_m - true_end.y_m);
+    const double path_m = std::hypot(true_end.x_m, true_end.y_m);
+    qInfo("end error %.3f mm (truth ends %.3f m from the start)", err_m * 1e3, path_m);
+    QVERIFY2(err_m <= 1e-3, qPrintable(QStringLiteral("end error %1 mm").arg(err_m * 1e3)));
+
+    // Same result on stdout, header first.
+    Run to_stdout = run_cli({QStringLiteral("track"), QStringLiteral("--params"), mice, path("arcs.yaml")});
+    QCOMPARE(to_stdout.exit_code, 0);
+    QVERIFY(to_stdout.out.startsWith(QStringLiteral("t_s,x_m,y_m,phi_rad")));
+    QFile f(path("poses.csv"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(to_stdout.out, QString::fromUtf8(f.readAll()));
+  }
+
+  void info_sums_of_a_known_file() {
+    write_file(path("small.yaml"), recording());
+    Run info = run_cli({QStringLiteral("info"), path("small.yaml"), QStringLiteral("--json")});
+    QVERIFY2(info.exit_code == 0, qPrintable(info.err));
+    QVERIFY2(info.out.contains(QStringLiteral("\"sum_rel_x\": 5")), qPrintable(info.out));
+    QVERIFY2(info.out.contains(QStringLiteral("\"sum_rel_y\": -3")), qPrintable(info.out));
+    QVERIFY2(info.out.contains(QStringLiteral("\"frames\": 2")), qPrintable(info.out));
+  }
+
+  void bad_input_data() {
+    QTest::addColumn<QString>("command");   // info | track
+    QTest::addColumn<QByteArray>("recording");
+    QTest::addColumn<QByteArray>("calibration");
+    QTest::addColumn<QString>("names");     // what the one stderr line must contain
+    const QByteArray cal = kCalibration;
+    QTest::newRow("empty file") << "info" << QByteArray() << cal << "rec.yaml";
+    QByteArray binary(4096, '\0');
+    for (int i = 0; i < binary.size(); ++i) binary[i] = char((i * 7919) & 0xff);
+    QTest::newRow("binary") << "info" << binary << cal << "rec.yaml";
+    QTest::newRow("wrong version") << "info" << recording("2") << cal << "rec.yaml:2";
+    QTest::newRow("wrong ndevices") << "info" << recording("1", "3") << cal << "rec.yaml";
+    QTest::newRow("malformed event")
+        << "info" << recording("1", "1", "    - [  0,   9000,   2,   1 ] # short\n") << cal << "rec.yaml:24";
+    QTest::newRow("out of range event")
+        << "info" << recording("1", "1", "    - [  0, 2000000,   2,   1,   -3]\n") << cal << "rec.yaml:24";
+    QTest::newRow("value not a number")
+        << "info" << recording("1", "1", "    - [  0,   9000,   2,   1,  abc]\n") << cal << "rec.yaml:24";
+    QTest::newRow("calibration missing field")
+        << "track" << recording()
+        << QByteArray(R"({"format":"odomice-calibration","version":1,"mice":[{"device":{},"position_m":[0,0],"counts_per_m":[1,1]}]})")
+        << "cal.json: field mice[0].theta_rad";
+    QTest::newRow("calibration NaN")
+        << "track" << recording()
+        << QByteArray("{\"format\":\"odomice-calibration\",\"version\":1,\"mice\":[{\"device\":{},\n\"theta_rad\":NaN}]}")
+        << "cal.json:2";
+    QTest::newRow("calibration zero resolution")
+        << "track" << recording()
+        << QByteArray(R"({"format":"odomice-calibration","version":1,"mice":[{"device":{},"theta_rad":0,"position_m":[0,0],"counts_per_m":[64000,0]}]})")
+        << "cal.json: field mice[0].counts_per_m[1]";
+    QTest::newRow("calibration missing file") << "track-nocal" << recording() << cal << "nope.json";
+    QTest::newRow("recording missing file") << "info-nofile" << QByteArray() << cal << "missing.yaml";
+  }
+  void bad_input() {
+    QFETCH(QString, command);
+    QFETCH(QByteArray, recording);
+    QFETCH(QByteArray, calibration);
+    QFETCH(QString, names);
+    write_file(path("rec.yaml"), recording);
+    write_file(path("cal.json"), calibration);
+    QStringList args;
+    if (command == QStringLiteral("info"))
+      args = {QStringLiteral("info"), path("rec.yaml")};
+    else if (command == QStringLiteral("info-nofile"))
+      args = {QStringLiteral("info"), path("missing.yaml")};
+    else if (command == QStringLiteral("track"))
+      args = {QStringLiteral("track"), QStringLiteral("--params"), path("cal.json"), path("rec.yaml")};
+    else
+      args = {QStringLiteral("track"), QStringLiteral("--params"), path("nope.json"), path("rec.yaml")};
+    Run r = run_cli(args);
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY(r.out.isEmpty());
+    const QStringList lines = r.err.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QVERIFY2(lines.size() == 1, qPrintable(r.err));
+    QVERIFY2(lines[0].startsWith(QStringLiteral("odomice: ")), qPrintable(r.err));
+    QVERIFY2(lines[0].contains(names), qPrintable(r.err));
+  }
+
+  void usage_errors_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::newRow("no subcommand") << QStringList{};
+    QTest::newRow("unknown subcommand") << QStringList{QStringLiteral("fly")};
+    QTest::newRow("track without params") << QStringList{QStringLiteral("track"), QStringLiteral("x.yaml")};
+    QTest::newRow("period too short")
+        << QStringList{QStringLiteral("track"), QStringLiteral("--params"), QStringLiteral("c.json"),
+                       QStringLiteral("--period-ms"), QStringLiteral("0.5"), QStringLiteral("x.yaml")};
+    QTest::newRow("period too long")
+        << QStringList{QStringLiteral("track"), QStringLiteral("--params"), QStringLiteral("c.json"),
+                       QStringLiteral("--period-ms"), QStringLiteral("101"), QStringLiteral("x.yaml")};
+    QTest::newRow("unknown method")
+        << QStringList{QStringLiteral("track"), QStringLiteral("--params"), QStringLiteral("c.json"),
+                       QStringLiteral("--method"), QStringLiteral("magic"), QStringLiteral("x.yaml")};
+    QTest::newRow("unknown scenario")
+        << QStringList{QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("loop"),
+                       QStringLiteral("-o"), QStringLiteral("/tmp/odomice-never.yaml")};
+  }
+  void usage_errors() {
+    QFETCH(QStringList, args);
+    Run r = run_cli(args);
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.trimmed().count(QLatin1Char('\n')) == 0 && r.err.startsWith(QStringLiteral("odomice: ")),
+             qPrintable(r.err));
+  }
+
+  void device_without_port_matches_by_order() {
+    write_file(path("rec.yaml"), recording());
+    write_file(path("cal2.json"),
+               R"({"format":"odomice-calibration","version":1,"mice":[{"device":{"port":"usb-x","node":"/dev/input/event9"},)"
+               R"("theta_rad":0,"position_m":[0,0],"counts_per_m":[64000,64000]}]})");
+    // The recorded device has no port, so it falls back to order and matches.
+    Run ok = run_cli({QStringLiteral("track"), QStringLiteral("--params"), path("cal2.json"), path("rec.yaml")});
+    QVERIFY2(ok.exit_code == 0, qPrintable(ok.err));
+  }
+
+  void two_devices_for_one_mouse_is_bad_input() {
+    // Two recorded devices, one calibrated mouse: the second device matches
+    // nothing, which is an error naming it (DESIGN.md §5).
+    write_file(path("cal.json"), kCalibration);
+    QByteArray rec = recording("1", "2");
+    const int devices_at = rec.indexOf("- node:");
+    const int events_end = rec.size();
+    QByteArray second = rec.mid(devices_at, events_end - devices_at);
+    second.replace("/dev/input/event5", "/dev/input/event6").replace("Test Mouse", "Other Mouse");
+    write_file(path("rec2.yaml"), rec + second);
+    Run r = run_cli({QStringLiteral("track"), QStringLiteral("--params"), path("cal.json"), path("rec2.yaml")});
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.contains(QStringLiteral("Other Mouse")), qPrintable(r.err));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"
