@@ -127,6 +127,14 @@ class TestRecordingWrite : public QObject {
     const QByteArray s = spool.readAll();
     QVERIFY(s.startsWith("- node: /dev/input/event7\n"));
     QVERIFY(s.contains("- [  0,    200,   2,   1,       4] # EV_REL / REL_Y"));
+    // The main file alone lists 1 of 3 devices: a clear error that says
+    // where the others are.
+    auto partial = open_recording(path);
+    QVERIFY(!partial.ok());
+    QCOMPARE(partial.error().code, Errc::parse_error);
+    QVERIFY2(partial.error().message.starts_with(path + ":4: ndevices is 3 but the file lists 1") &&
+                 partial.error().message.find(".devN.part") != std::string::npos,
+             partial.error().message.c_str());
     // A crash now: concatenating the parts is the recording.
     const QString joined = QString::fromStdString(path + ".joined.yaml");
     QFile j(joined);

@@ -13,6 +13,8 @@
 //     lazily; MergedSource merges them by timestamp.
 // Memory is a fixed buffer per device, whatever the file's length. Unknown
 // keys, comments, `hid:` / `libinput:` entries are skipped by indentation.
+#include <unistd.h>
+
 #include <array>
 #include <cstring>
 
@@ -215,10 +217,15 @@ Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
 
   if (!have_version) return parse_error(path, 1, "missing 'version:' (not a libinput recording)");
   if (!ndevices) return parse_error(path, 1, "missing 'ndevices:'");
-  if (static_cast<std::size_t>(*ndevices) != devs.size())
-    return parse_error(path, ndevices_line,
-                       "ndevices is " + std::to_string(*ndevices) + " but the file lists " +
-                           std::to_string(devs.size()) + " device(s)");
+  if (static_cast<std::size_t>(*ndevices) != devs.size()) {
+    std::string what = "ndevices is " + std::to_string(*ndevices) + " but the file lists " +
+                       std::to_string(devs.size()) + " device(s)";
+    // An interrupted RecordingWriter leaves the other devices in its spools.
+    const std::string spool = path + ".dev" + std::to_string(devs.size()) + ".part";
+    if (::access(spool.c_str(), F_OK) == 0)
+      what += " (an interrupted recording? append " + path + ".devN.part to it)";
+    return parse_error(path, ndevices_line, what);
+  }
   for (auto& d : devs) {
     d.info.port = port_from_phys(d.info.phys);
     if (d.info.port.empty()) d.info.port = port_from_device_group(d.device_group);
