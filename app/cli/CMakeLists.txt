@@ -4,7 +4,9 @@ add_executable(odomice
   recording_summary.cpp
   cmd_simulate.cpp
   cmd_info.cpp
-  cmd_track.cpp)
+  cmd_track.cpp
+  cmd_calibrate.cpp
+  cmd_export.cpp)
 target_link_libraries(odomice PRIVATE odomice::core odomice_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 install(TARGETS odomice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -13,5 +13,7 @@ using Runner = std::function<int()>;
 Runner add_simulate(CLI::App& app);
 Runner add_info(CLI::App& app);
 Runner add_track(CLI::App& app);
+Runner add_calibrate(CLI::App& app);
+Runner add_export(CLI::App& app);
 
 }  // namespace odomice::cli

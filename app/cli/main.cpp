@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
       {"simulate", add_simulate(app)},
       {"info", add_info(app)},
       {"track", add_track(app)},
+      {"calibrate", add_calibrate(app)},
+      {"export", add_export(app)},
   };
 
   try {

@@ -3,4 +3,5 @@ target_sources(odomice_core PRIVATE
   src/calibration/maneuver.cpp
   src/calibration/problem.cpp
   src/calibration/paper_method.cpp
-  src/calibration/solver.cpp)
+  src/calibration/solver.cpp
+  src/calibration/export.cpp)

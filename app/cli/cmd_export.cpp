@@ -1,0 +1,54 @@
+// odomice export: a calibration for the robot's own runtime (DESIGN.md §6):
+// a self-contained C header, a plain JSON, or a ROS 2 style YAML file.
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "odomice/calibration_export.hpp"
+#include "odomice/calibration_file.hpp"
+
+namespace odomice::cli {
+namespace {
+
+struct ExportArgs {
+  std::string format;
+  std::string input;
+  std::string output;
+};
+
+int run_export(const ExportArgs& args) {
+  auto format = parse_export_format(args.format);
+  if (!format) return report(format.error());
+  std::ifstream in(args.input, std::ios::binary);
+  if (!in) return report(Error{Errc::not_found, args.input + ": cannot open calibration file"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  auto calibration = parse_calibration(text.str(), args.input);
+  if (!calibration) return report(calibration.error());
+  const std::string out = export_calibration(*calibration, *format, text.str(), args.input);
+  if (args.output == "-") {
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return std::fflush(stdout) == 0 ? kExitOk : report(Error{Errc::io_error, "stdout: write failed"});
+  }
+  if (auto s = write_file_atomically(args.output, out); !s) return report(s.error());
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_export(CLI::App& app) {
+  auto args = std::make_shared<ExportArgs>();
+  auto* sub = app.add_subcommand("export", "Export a calibration as a C header, JSON or YAML");
+  sub->add_option("--format", args->format, "c-header, json or yaml")
+      ->required()
+      ->check(CLI::IsMember({"c-header", "json", "yaml"}));
+  sub->add_option("calibration", args->input, "Calibration JSON")->required();
+  sub->add_option("-o,--output", args->output, "File to write ('-': stdout)")->required();
+  return [args] { return run_export(*args); };
+}
+
+}  // namespace odomice::cli
