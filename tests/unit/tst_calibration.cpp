@@ -300,6 +300,66 @@ class TestCalibration : public QObject {
     QVERIFY(j.cy_rel <= p.cy_rel);
   }
 
+  // Each warning fires on the case it is about, and not on clean data
+  // (joint_exact_per_axis asserts no warning at all).
+  void warnings_data() {
+    QTest::addColumn<QString>("what");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("2 mice") << QStringLiteral("two") << QStringLiteral("indistinguishable from yaw");
+    QTest::newRow("collinear") << QStringLiteral("collinear") << QStringLiteral("on one line");
+    QTest::newRow("silent in lateral") << QStringLiteral("silent") << QStringLiteral("silent during the lateral push");
+    QTest::newRow("crooked push") << QStringLiteral("crooked") << QStringLiteral("was not straight");
+    QTest::newRow("spin 1.1 turns") << QStringLiteral("spin") << QStringLiteral("1.100 turns, not 1");
+    QTest::newRow("wrong units") << QStringLiteral("dpi") << QStringLiteral("MOUSE_DPI");
+  }
+  void warnings() {
+    QFETCH(QString, what);
+    QFETCH(QString, expected);
+    SimulatedRobot robot = general_robot(what == QStringLiteral("two") ? 2 : 4);
+    if (what == QStringLiteral("collinear"))
+      for (std::size_t i = 0; i < 4; ++i) robot.mice[i].truth.position_m = Vec2{0.05 * double(i) - 0.07, 0.1};
+    const auto mice = truth_of(robot);
+    CalibrationInput in = input_for(robot);
+    const double pi = std::numbers::pi;
+    // Crooked: the robot drifted 3 cm left and turned 3° while "pushed straight".
+    in.maneuvers.push_back(what == QStringLiteral("crooked")
+                               ? exact(mice, ManeuverKind::forward, {0.55, 0.03, 3 * kDeg}, 0.55)
+                               : exact(mice, ManeuverKind::forward, {0.55, 0, 0}, 0.55));
+    Maneuver lateral = exact(mice, ManeuverKind::lateral, {0, 0.55, 0}, 0.55);
+    if (what == QStringLiteral("silent")) {
+      lateral.total[1] = {};
+      lateral.path_counts[1] = 0;
+      for (auto& st : lateral.steps) st[1] = {};
+    }
+    in.maneuvers.push_back(lateral);
+    in.maneuvers.push_back(exact(mice, ManeuverKind::spin, {0, 0, 2 * pi * (what == QStringLiteral("spin") ? 1.1 : 1.0)}, 1.0));
+    if (what == QStringLiteral("spin")) in.reference = Calibration{"", mice, ""};
+    if (what == QStringLiteral("dpi")) in.mouse_dpi.assign(mice.size(), 1000);  // 39370 counts/m, 60 % off
+    auto r = solve_calibration(in, CalibrationMethod::joint);
+    QVERIFY2(r.ok(), r.ok() ? "" : r.error().message.c_str());
+    QString all;
+    for (const auto& w : r->warnings) all += QString::fromStdString(w) + QLatin1Char('\n');
+    QVERIFY2(all.contains(expected), qPrintable(all));
+  }
+
+  // A mouse that sent nothing during the forward push has no θ: an error
+  // naming the maneuver and the mouse, not a silent garbage calibration.
+  void silent_in_forward_push_is_an_error() {
+    const SimulatedRobot robot = general_robot();
+    const auto mice = truth_of(robot);
+    CalibrationInput in = input_for(robot);
+    Maneuver push = exact(mice, ManeuverKind::forward, {0.55, 0, 0}, 0.55);
+    push.total[2] = {};
+    push.path_counts[2] = 0;
+    in.maneuvers = {push, exact(mice, ManeuverKind::spin, {0, 0, 2 * std::numbers::pi}, 1.0)};
+    auto r = solve_calibration(in, CalibrationMethod::joint);
+    QVERIFY(!r.ok());
+    QCOMPARE(r.error().code, Errc::invalid_argument);
+    QVERIFY2(r.error().message.find("mouse 3 (sim-3)") != std::string::npos, r.error().message.c_str());
+    in.maneuvers.erase(in.maneuvers.begin());
+    QVERIFY(!solve_calibration(in).ok());  // no forward push at all
+  }
+
   // Calibrate (joint, with lateral push), then track a different drive.
   void calibrate_then_track() {
     const SimulatedRobot robot = general_robot();
