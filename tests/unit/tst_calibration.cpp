@@ -132,7 +132,7 @@ Maneuver exact(const std::vector<MouseModel>& mice, ManeuverKind kind, StepTwist
       step.push_back(CountSum{c.x, c.y});
       m.total[i].dx += c.x;
       m.total[i].dy += c.y;
-      m.path_counts[i] += std::abs(c.x) + std::abs(c.y);
+      m.path_counts[i] += std::hypot(c.x, c.y);
     }
     m.steps.push_back(step);
   }

@@ -63,7 +63,7 @@ struct Maneuver {
   double turns = 0.0;       // spin: signed full turns, > 0 counter-clockwise
   std::string origin;       // where it came from, for messages ("push.yaml")
   std::vector<CountSum> total;               // per mouse: summed counts
-  std::vector<double> path_counts;           // per mouse: Σ(|dx| + |dy|) of its frames
+  std::vector<double> path_counts;           // per mouse: Σ hypot(dx, dy) over its frames
   std::vector<std::vector<CountSum>> steps;  // [step][mouse], time-aligned
   double duration_s = 0.0;
 };
@@ -80,6 +80,7 @@ class ManeuverRecorder {
   void push(const Frame& frame);
   // Live sums so far, per mouse (what a wizard shows while recording).
   const std::vector<CountSum>& totals() const noexcept { return totals_; }
+  const std::vector<double>& path_counts() const noexcept { return path_counts_; }
   double duration_s() const noexcept;
   std::size_t frames() const noexcept { return frames_.size(); }
   // Builds the maneuver; `value` is distance_m (forward/lateral) or turns (spin).

@@ -60,7 +60,7 @@ void ManeuverRecorder::push(const Frame& frame) {
   frames_.push_back(f);
   totals_[mouse].dx += frame.dx;
   totals_[mouse].dy += frame.dy;
-  path_counts_[mouse] += std::abs(frame.dx) + std::abs(frame.dy);
+  path_counts_[mouse] += std::hypot(double(frame.dx), double(frame.dy));
 }
 
 double ManeuverRecorder::duration_s() const noexcept {

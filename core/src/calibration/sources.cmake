@@ -4,4 +4,5 @@ target_sources(odomice_core PRIVATE
   src/calibration/problem.cpp
   src/calibration/paper_method.cpp
   src/calibration/solver.cpp
-  src/calibration/export.cpp)
+  src/calibration/export.cpp
+  src/calibration/steps.cpp)

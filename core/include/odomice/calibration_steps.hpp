@@ -1,0 +1,89 @@
+// odomice/calibration_steps.hpp — the guided calibration as a GUI-free step
+// machine (the wizard's pages only bind to it; cf. QGroundControl's
+// SensorCalibrationStateMachineBase, kept apart from its widgets).
+//
+// Steps: choose mice → forward push → spin → lateral push (optional) →
+// free drive (optional) → solve → review → saved. Frames from any Source are
+// pushed in; while a maneuver step is recording they are collected, and
+// live() reports what the user watches (distance from raw counts and
+// straightness during a push, the angle during a spin). Every operation
+// returns an error (Errc::invalid_argument) when it does not apply to the
+// current step, and changes nothing then. A maneuver step can be redone
+// (redo()), an accepted one revisited (back_to()); cancel() ends the
+// procedure and never writes: the previous calibration file is untouched
+// unless save() succeeds (atomic write).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "odomice/calibration_solver.hpp"
+#include "odomice/error.hpp"
+#include "odomice/frame.hpp"
+#include "odomice/mouse_model.hpp"
+
+namespace odomice {
+
+enum class CalibrationStep { choose_mice, forward, spin, lateral, drive, solve, review, saved, cancelled };
+const char* to_string(CalibrationStep step) noexcept;
+
+struct LiveManeuver {
+  bool recording = false;
+  std::size_t frames = 0;
+  double duration_s = 0.0;
+  // Mean sensor path from raw counts, with the best resolution known so far
+  // (previous calibration, else udev MOUSE_DPI, else 1000 dpi).
+  double distance_m = 0.0;
+  // Worst mouse's |Σ counts| / Σ|counts|: 1 for a straight push; a robot
+  // that turns rotates every mouse's direction of motion, lowering it.
+  double straightness = 1.0;
+  // Spin angle measured with the previous calibration's mice; NaN without.
+  double angle_rad = 0.0;
+};
+
+class CalibrationSteps {
+ public:
+  CalibrationSteps(std::vector<DeviceInfo> devices, std::optional<Calibration> previous,
+                   std::string save_path);
+
+  CalibrationStep step() const noexcept { return step_; }
+  Status choose_mice(const std::vector<std::size_t>& device_indices);  // choose_mice → forward
+
+  Status start();                 // begin recording the current maneuver
+  void push(const Frame& frame);  // ignored unless recording
+  Status stop(double value = 0);  // distance_m (pushes), turns (spin); drive: unused
+  bool has_recording() const noexcept;  // the current step holds a finished maneuver
+  Status redo();                  // discard the current step's maneuver
+  Status next();                  // accept the current step (solve: needs solve())
+  Status skip();                  // lateral / drive only
+  Status back_to(CalibrationStep earlier);  // revisit an accepted maneuver step or choose_mice
+
+  Status solve(CalibrationMethod method = CalibrationMethod::joint);  // solve → review
+  const std::optional<CalibrationResult>& result() const noexcept { return result_; }
+  std::vector<MouseDifference> differences() const;  // vs the previous calibration
+  Status save(const std::string& surface = "unnamed surface");  // review → saved
+  void cancel();  // → cancelled, nothing written
+
+  LiveManeuver live() const;
+
+ private:
+  std::optional<Maneuver>& slot(CalibrationStep s);
+  bool is_maneuver(CalibrationStep s) const noexcept;
+  Status wrong_step(const char* what) const;
+  double seed_counts_per_m(std::size_t mouse) const;
+  ManeuverKind kind_of(CalibrationStep s) const noexcept;
+
+  std::vector<DeviceInfo> devices_;
+  std::optional<Calibration> previous_;
+  std::string save_path_;
+  CalibrationStep step_ = CalibrationStep::choose_mice;
+  std::vector<std::size_t> chosen_;         // device indices, one per mouse
+  std::vector<int> device_to_mouse_;
+  std::optional<ManeuverRecorder> recorder_;
+  std::optional<Maneuver> forward_, spin_, lateral_, drive_;
+  std::optional<CalibrationResult> result_;
+  CalibrationInput input_;
+};
+
+}  // namespace odomice
