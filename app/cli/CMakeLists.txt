@@ -6,7 +6,10 @@ add_executable(odomice
   cmd_info.cpp
   cmd_track.cpp
   cmd_calibrate.cpp
-  cmd_export.cpp)
+  cmd_export.cpp
+  cmd_devices.cpp
+  cmd_record.cpp
+  live_cli.cpp)
 target_link_libraries(odomice PRIVATE odomice::core odomice_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 install(TARGETS odomice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

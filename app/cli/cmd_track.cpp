@@ -5,6 +5,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "live_cli.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/estimator.hpp"
 #include "odomice/pose_csv.hpp"
@@ -25,10 +26,13 @@ struct TrackArgs {
 int run_track(const TrackArgs& args) {
   auto calibration = load_calibration(args.params);
   if (!calibration) return report(calibration.error());
-  if (args.recording.empty())
-    return report(Error{Errc::unsupported,
-                        "track: no recording given, and live tracking from mice is not in this "
-                        "build yet; pass a recording (REC.yaml, .evemu or .events)"});
+  if (args.recording.empty()) {
+    EstimatorOptions live_options;
+    live_options.period_s = args.period_ms * 1e-3;
+    live_options.method = args.method == "paper" ? Method::paper : Method::twist;
+    live_options.reject_outliers = !args.no_outliers;
+    return run_track_live(*calibration, args.params, live_options, args.output);
+  }
   auto source = open_recording(args.recording);
   if (!source) return report(source.error());
   auto device_to_mouse = match_devices(*calibration, (*source)->devices());

@@ -15,5 +15,7 @@ Runner add_info(CLI::App& app);
 Runner add_track(CLI::App& app);
 Runner add_calibrate(CLI::App& app);
 Runner add_export(CLI::App& app);
+Runner add_devices(CLI::App& app);
+Runner add_record(CLI::App& app);
 
 }  // namespace odomice::cli

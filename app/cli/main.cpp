@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
       {"track", add_track(app)},
       {"calibrate", add_calibrate(app)},
       {"export", add_export(app)},
+      {"devices", add_devices(app)},
+      {"record", add_record(app)},
   };
 
   try {

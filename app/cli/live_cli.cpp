@@ -1,0 +1,68 @@
+#include "live_cli.hpp"
+
+#include <csignal>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "odomice/live_source.hpp"
+#include "odomice/pose_csv.hpp"
+
+namespace odomice::cli {
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+
+extern "C" void on_stop_signal(int) { g_stop = 1; }
+
+}  // namespace
+
+void install_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: a blocking call returns EINTR at once
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool stop_requested() { return g_stop != 0; }
+
+int run_track_live(const Calibration& calibration, const std::string& params_path,
+                   const EstimatorOptions& options, const std::string& output) {
+  install_stop_signals();
+  auto source = LiveSource::open({});
+  if (!source) return report(source.error());
+  const auto devices = (*source)->devices();
+  auto device_to_mouse = match_devices(calibration, devices);
+  if (!device_to_mouse)
+    return report(Error{device_to_mouse.error().code,
+                        "live mice: " + device_to_mouse.error().message + " in " + params_path});
+  Estimator estimator(calibration.mice, *device_to_mouse, options);
+
+  OutputFile out(output);
+  if (!out.ok()) return report(Error{Errc::io_error, output + ": cannot open for writing"});
+  PoseCsvWriter csv(out.get(), calibration.mice.size());
+  csv.write_header();
+  std::fflush(out.get());
+  // One row per step, flushed: a robot's runtime reads this through a pipe.
+  const StepCallback on_step = [&](const Step& step) {
+    csv.write(step);
+    std::fflush(out.get());
+  };
+
+  std::vector<Frame> frames(4096);
+  while (!stop_requested()) {
+    auto n = (*source)->read(frames);
+    if (!n) return report(n.error());
+    for (std::size_t i = 0; i < *n; ++i)
+      if (frames[i].device < device_to_mouse->size()) estimator.push(frames[i], on_step);
+    if (csv.failed()) break;  // the reader of the pipe went away
+  }
+  (*source)->stop();
+  estimator.finish(on_step);
+  if (!out.close())
+    return report(Error{Errc::io_error, (output.empty() ? std::string("stdout") : output) + ": write failed"});
+  return kExitOk;
+}
+
+}  // namespace odomice::cli
