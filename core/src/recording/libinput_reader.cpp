@@ -81,15 +81,19 @@ Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
   std::size_t di = 0, dk = 0, sub_col = npos;
   bool in_props = false;
 
+  // Lines inside an events section are only checked for where the section
+  // ends (a line back at the device's key column).
+  const auto inside_events = [&dk](std::string_view s) {
+    const std::size_t col = leading_spaces(s);
+    const std::string_view rest = s.substr(col);
+    return rest.empty() || rest[0] == '#' || col > dk || (col == dk && is_item(rest));
+  };
   Line ln;
-  while (reader.next(ln)) {
+  while (sub == Sub::events ? reader.next_skipping(ln, inside_events) : reader.next(ln)) {
     std::string_view s = ln.text;
     std::size_t col = leading_spaces(s);
     std::string_view rest = s.substr(col);
-    // Fast path: lines inside an events section are only checked for where
-    // the section ends (a line back at the device's key column).
-    if (sub == Sub::events) {
-      if (rest.empty() || rest[0] == '#' || col > dk || (col == dk && is_item(rest))) continue;
+    if (sub == Sub::events) {  // next_skipping() stopped at the line after the section
       devs.back().events_end = ln.offset;
       sub = Sub::none;
     }
@@ -235,12 +239,40 @@ Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
 
 // ---- pass 2: one cursor per device's events section ----------------------
 
-// Parses "sec, usec, type, code, value]" (after "- [") with an optional
-// trailing "# comment"; returns why it is wrong, or nullptr.
-const char* parse_event(std::string_view s, EvdevEvent& ev) {
-  const char* p = s.data();
-  const char* end = p + s.size();
-  std::int64_t v[5];
+// The five numbers of "sec, usec, type, code, value]" into v, p left after
+// the ']'; false when the line is not in that exact shape with numbers of at
+// most 18 digits (then parse_event's general loop decides, and words the
+// error). Hand-optimised, because this is the reader's inner loop (millions
+// of lines): the first ']' is a sentinel that stops every inner loop, so no
+// character is checked against the line's end, and digits are accumulated
+// directly instead of through std::from_chars (libstdc++ 12: ~86
+// instructions per call). Measured with callgrind on 4 mice at 1 kHz:
+// ~680 → ~350 instructions per event line (the whole reader: 3,790 → 2,470
+// per frame, open_recording included).
+bool parse_event_numbers_fast(const char*& p_io, const char* end, std::int64_t (&v)[5]) {
+  const char* p = p_io;
+  const void* close = std::memchr(p, ']', static_cast<std::size_t>(end - p));
+  if (!close) return false;
+  for (int i = 0; i < 5; ++i) {
+    while (*p == ' ' || *p == '\t') ++p;
+    const bool negative = *p == '-';
+    if (negative) ++p;
+    const char* const digits = p;
+    std::uint64_t n = 0;
+    while (static_cast<unsigned>(*p - '0') < 10u) n = n * 10 + static_cast<unsigned>(*p++ - '0');
+    if (p == digits || p - digits > 18) return false;  // no number, or one that may overflow
+    v[i] = negative ? -static_cast<std::int64_t>(n) : static_cast<std::int64_t>(n);
+    while (*p == ' ' || *p == '\t') ++p;
+    if (*p != (i < 4 ? ',' : ']')) return false;
+    ++p;
+  }
+  p_io = p;
+  return true;
+}
+
+// The general form of parse_event_numbers_fast: any number std::from_chars
+// takes; returns why the line is malformed, or nullptr.
+const char* parse_event_numbers(const char*& p, const char* end, std::int64_t (&v)[5]) {
   for (int i = 0; i < 5; ++i) {
     skip_spaces(p, end);
     const auto n = parse_int<std::int64_t>(p, end);
@@ -249,6 +281,19 @@ const char* parse_event(std::string_view s, EvdevEvent& ev) {
     skip_spaces(p, end);
     if (p == end || *p != (i < 4 ? ',' : ']')) return "malformed event line (expected [sec, usec, type, code, value])";
     ++p;
+  }
+  return nullptr;
+}
+
+// Parses "sec, usec, type, code, value]" (after "- [") with an optional
+// trailing "# comment"; returns why it is wrong, or nullptr.
+const char* parse_event(std::string_view s, EvdevEvent& ev) {
+  const char* p = s.data();
+  const char* end = p + s.size();
+  std::int64_t v[5];
+  if (!parse_event_numbers_fast(p, end, v)) {
+    p = s.data();
+    if (const char* why = parse_event_numbers(p, end, v)) return why;
   }
   skip_spaces(p, end);
   if (p != end && *p != '#') return "unexpected text after an event";

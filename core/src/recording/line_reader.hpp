@@ -8,11 +8,13 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <string_view>
 
 #include "odomice/error.hpp"
+#include "odomice/recording.hpp"
 
 namespace odomice::recording {
 
@@ -41,6 +43,38 @@ class LineReader {
   // Next line into `out`: returns true, or false at the end of the range or
   // on error (then error() is set). The view stays valid until the next call.
   bool next(Line& out);
+  // As next(), but first passes over the lines for which skip(text) is true
+  // (they are counted, not returned); `text` is what next() would return.
+  // For the pre-scan's events sections (millions of lines only checked for
+  // where the section ends): complete lines in the buffer are tested right
+  // there, without filling a Line — measured (callgrind, 4 mice at 1 kHz):
+  // the pre-scan went from 144 to 89 instructions per line. Lines next()
+  // must judge (cut by the buffer's end, too long, at offset 0 with a BOM)
+  // go through next().
+  template <class Skip>
+  bool next_skipping(Line& out, Skip&& skip) {
+    for (;;) {
+      if (failed_) return false;
+      if (buf_offset_ + pos_ > 0) {
+        const char* start = buf_.get() + pos_;
+        const char* const stop = buf_.get() + len_;
+        while (start < stop) {
+          const char* nl = static_cast<const char*>(std::memchr(start, '\n', static_cast<std::size_t>(stop - start)));
+          if (!nl) break;
+          std::size_t n = static_cast<std::size_t>(nl - start);
+          if (n > kRecordingMaxLineBytes) break;
+          if (n > 0 && start[n - 1] == '\r') --n;
+          if (!skip(std::string_view(start, n))) break;
+          ++line_no_;
+          start = nl + 1;
+        }
+        pos_ = static_cast<std::size_t>(start - buf_.get());
+      }
+      if (!next(out)) return false;
+      if (!skip(out.text)) return true;
+    }
+  }
+
   bool failed() const { return failed_; }
   const Error& error() const { return error_; }
   const std::string& path() const { return path_; }
