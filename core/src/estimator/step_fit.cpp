@@ -48,6 +48,72 @@ StepModel StepFitter::fit(Method method, const std::vector<Vec2>& d, const std::
   return m;
 }
 
+const StepFitter::SetGeometry& StepFitter::geometry(const std::vector<int>& set) {
+  ++geometry_clock_;
+  for (SetGeometry& g : geometry_) {
+    if (g.set == set && !g.fits.empty()) {
+      g.last_used = geometry_clock_;
+      return g;
+    }
+  }
+  SetGeometry& g = geometry_[0].last_used <= geometry_[1].last_used ? geometry_[0] : geometry_[1];
+  g.last_used = geometry_clock_;
+  g.set = set;  // capacity reserved below: no allocation once warm
+  const std::size_t k = set.size();
+  g.fits.resize(k + 1);
+  g.gain.resize(k);
+  g.members.clear();
+  g.members.reserve(k * (k + 1));
+  for (std::size_t skip = 0; skip <= k; ++skip) {
+    // As fit_twist() over the members in set order, skip left out.
+    TwistGeometry& t = g.fits[skip];
+    t = TwistGeometry{};
+    t.first = g.members.size();
+    for (std::size_t s = 0; s < k; ++s) {
+      if (s == skip) continue;
+      const double wi = weight_[set[s]];
+      t.sw += wi;
+      t.mx += wi * pos_[set[s]].x;
+      t.my += wi * pos_[set[s]].y;
+    }
+    if (t.sw > 0.0) {
+      t.mx /= t.sw;
+      t.my /= t.sw;
+    }
+    for (std::size_t s = 0; s < k; ++s) {
+      if (s == skip) continue;
+      const double wi = weight_[set[s]];
+      const double ax = pos_[set[s]].x - t.mx, ay = pos_[set[s]].y - t.my;
+      t.saa += wi * (ax * ax + ay * ay);
+      g.members.push_back(SetGeometry::Member{set[s], wi, ax, ay});
+    }
+    t.count = g.members.size() - t.first;
+    t.rotation = t.saa > 1e-18 * t.sw;
+    if (skip < k) g.gain[skip] = deleted_residual_gain(set, skip);
+  }
+  return g;
+}
+
+StepTwist StepFitter::fit_twist_with(const SetGeometry& g, const TwistGeometry& t, const std::vector<Vec2>& d) {
+  // fit_twist()'s arithmetic, in its order, with the position-only sums cached.
+  if (!(t.sw > 0.0)) return {};
+  const SetGeometry::Member* mb = g.members.data() + t.first;
+  double dx = 0.0, dy = 0.0;
+  for (std::size_t i = 0; i < t.count; ++i) {
+    dx += mb[i].w * d[mb[i].mouse].x;
+    dy += mb[i].w * d[mb[i].mouse].y;
+  }
+  dx /= t.sw;
+  dy /= t.sw;
+  double sae = 0.0;
+  for (std::size_t i = 0; i < t.count; ++i) {
+    const double ex = d[mb[i].mouse].x - dx, ey = d[mb[i].mouse].y - dy;
+    sae += mb[i].w * (mb[i].ax * ey - mb[i].ay * ex);
+  }
+  const double omega = t.rotation ? sae / t.saa : 0.0;
+  return StepTwist{dx + omega * t.my, dy - omega * t.mx, omega};
+}
+
 namespace {
 // Median of the first k values (reorders them).
 double median(std::vector<double>& v, std::size_t k) {
@@ -114,11 +180,16 @@ void StepFitter::reject(Method method, const std::vector<Vec2>& d, std::vector<i
   while (budget > 0 && set.size() >= 3) {
     int best = -1;
     double best_ssr = 0.0;
+    const SetGeometry& g = geometry(set);
     for (std::size_t j = 0; j < set.size(); ++j) {
-      const StepModel mj = fit(method, d, set, static_cast<int>(j));
+      StepModel mj;
+      if (method == Method::twist)
+        mj.twist = fit_twist_with(g, g.fits[j], d);
+      else
+        mj = fit(method, d, set, static_cast<int>(j));
       const Vec2 pj = mj.predict(pos_[set[j]]);
       const double deleted = std::hypot(d[set[j]].x - pj.x, d[set[j]].y - pj.y);
-      const double gain = deleted_residual_gain(set, j);
+      const double gain = g.gain[j];
       double slack = 0.0;  // timing uncertainty: the mouse's own, and the others' extrapolated
       if (timing_m) {
         double others = 0.0;
@@ -173,7 +244,12 @@ StepFitter::Result StepFitter::run(const std::vector<Vec2>& d,
     }
     reject(method_, d, set_, r.threshold_m, &timing_m, budget, outlier);
   }
-  r.model = fit(method_, d, set_, -1);
+  if (method_ == Method::twist && set_.size() >= 3) {
+    const SetGeometry& g = geometry(set_);
+    r.model.twist = fit_twist_with(g, g.fits[set_.size()], d);
+  } else {
+    r.model = fit(method_, d, set_, -1);
+  }
   r.fitted = set_.size();
   return r;
 }

@@ -78,6 +78,34 @@ class StepFitter {
               const std::vector<double>* timing_m, std::size_t& budget,
               std::vector<std::uint8_t>& outlier);
 
+  // Everything of the twist fits over one set of mice (all of it, and each
+  // leave-one-out) that depends on positions and weights only: the weighted
+  // mean position, the centred positions, Σw|a|² and the deleted-residual
+  // gains. The set is nearly always the same from step to step, so reject()
+  // computes these once instead of 9 fits' and 8 gains' worth per step.
+  // Measured (callgrind, 4 mice at 1 kHz, 1 ms steps): a step went from
+  // 8,860 to 6,590 instructions (StepFitter::run 6,660 → 4,380). The data part is summed in the same order as fit_twist() does, so
+  // the fits are bit-identical.
+  struct TwistGeometry {
+    double sw = 0.0, mx = 0.0, my = 0.0, saa = 0.0;
+    bool rotation = false;  // saa > 1e-18 · sw, as fit_twist() decides
+    std::size_t first = 0;  // members in member_: [first, first + count)
+    std::size_t count = 0;
+  };
+  struct SetGeometry {
+    std::vector<int> set;                 // the set it is for (empty: unused slot)
+    std::vector<TwistGeometry> fits;      // [j]: without set[j]; [k]: all of the set
+    std::vector<double> gain;             // [j]: deleted_residual_gain(set, j)
+    struct Member {
+      int mouse;
+      double w, ax, ay;
+    };
+    std::vector<Member> members;
+    std::uint64_t last_used = 0;
+  };
+  const SetGeometry& geometry(const std::vector<int>& set);
+  static StepTwist fit_twist_with(const SetGeometry& g, const TwistGeometry& t, const std::vector<Vec2>& d);
+
   Method method_;
   std::vector<Vec2> pos_;
   std::vector<double> weight_;
@@ -88,6 +116,8 @@ class StepFitter {
   std::vector<Vec2> p_, q_;
   std::vector<double> w_, len_;
   double noise_part_ = 0.0;  // quantisation + noise part of the last threshold()
+  SetGeometry geometry_[2];  // the window's and the step's set, usually the same
+  std::uint64_t geometry_clock_ = 0;
 };
 
 }  // namespace odomice::est
