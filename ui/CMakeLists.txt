@@ -1,11 +1,33 @@
 # odomice_ui: Qt 6 Widgets + QCustomPlot views binding to odomice_core.
+# One file per job: the acquisition thread and its buffer, the session the
+# GUI thread drains, the history the views read, then one file per view.
 add_library(odomice_ui STATIC
-  main_window.cpp main_window.hpp
-  tracking_session.cpp tracking_session.hpp)
+  source_factory.cpp source_factory.hpp
+  step_batch.hpp step_buffer.hpp
+  acquisition_worker.cpp acquisition_worker.hpp
+  path_decimator.cpp path_decimator.hpp
+  mouse_activity.cpp mouse_activity.hpp
+  track_history.cpp track_history.hpp
+  tracking_session.cpp tracking_session.hpp
+  batch_run.cpp batch_run.hpp
+  startup.cpp startup.hpp
+  mouse_colors.hpp
+  mice_table_model.cpp mice_table_model.hpp
+  path_view.cpp path_view.hpp
+  time_plot.cpp time_plot.hpp
+  residual_plot.cpp residual_plot.hpp
+  twist_plot.cpp twist_plot.hpp
+  replay_bar.cpp replay_bar.hpp
+  source_picker.cpp source_picker.hpp
+  app_settings.cpp app_settings.hpp
+  exporters.cpp exporters.hpp
+  end_mark_dialog.cpp end_mark_dialog.hpp
+  main_window.cpp main_window.hpp)
 set_target_properties(odomice_ui PROPERTIES AUTOMOC ON)
 target_include_directories(odomice_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No QT_NO_FOREACH here: qcustomplot.h itself uses foreach in its templates.
 target_compile_definitions(odomice_ui PUBLIC QT_NO_CAST_FROM_ASCII)
+find_package(Threads REQUIRED)
 target_link_libraries(odomice_ui
-  PUBLIC odomice::core Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
+  PUBLIC odomice::core Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 Threads::Threads
   PRIVATE odomice_warnings)

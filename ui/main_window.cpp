@@ -1,95 +1,373 @@
 #include "main_window.hpp"
 
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenuBar>
 #include <QStatusBar>
+#include <QStyle>
+#include <QTableView>
+#include <QThread>
+#include <QToolBar>
 
-#include <algorithm>
+#include <cmath>
 
-#include <qcustomplot.h>
-
+#include "app_settings.hpp"
+#include "batch_run.hpp"
+#include "end_mark_dialog.hpp"
+#include "exporters.hpp"
+#include "mice_table_model.hpp"
+#include "path_view.hpp"
+#include "replay_bar.hpp"
+#include "residual_plot.hpp"
+#include "source_picker.hpp"
 #include "tracking_session.hpp"
+#include "twist_plot.hpp"
 
 namespace odomice::ui {
 namespace {
 
-// Shows every point with a metre as long in x as in y (a path must not look
-// squashed), at least a 1 m square, with a margin.
-void fit_equal_scale(QCustomPlot& plot, const QVector<double>& x1, const QVector<double>& y1,
-                     const QVector<double>& x2, const QVector<double>& y2) {
-  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
-  auto extend = [&](const QVector<double>& xs, const QVector<double>& ys) {
-    for (qsizetype i = 0; i < xs.size() && i < ys.size(); ++i) {
-      xmin = std::min(xmin, xs[i]);
-      xmax = std::max(xmax, xs[i]);
-      ymin = std::min(ymin, ys[i]);
-      ymax = std::max(ymax, ys[i]);
-    }
-  };
-  extend(x1, y1);
-  extend(x2, y2);
-  const QRect area = plot.axisRect()->rect();
-  const double w_px = std::max(area.width(), 1), h_px = std::max(area.height(), 1);
-  const double x_m = std::max(xmax - xmin, 1.0) * 1.1, y_m = std::max(ymax - ymin, 1.0) * 1.1;
-  const double m_per_px = std::max(x_m / w_px, y_m / h_px);
-  plot.xAxis->setRange((xmin + xmax) / 2, m_per_px * w_px, Qt::AlignCenter);
-  plot.yAxis->setRange((ymin + ymax) / 2, m_per_px * h_px, Qt::AlignCenter);
+const QString kRecordingFilter = QObject::tr("Recordings (*.yaml *.yml *.evemu *.events);;All files (*)");
+const QString kCalibrationFilter = QObject::tr("Calibration (*.json);;All files (*)");
+
+QDockWidget* dock(QMainWindow* window, const QString& title, const QString& name, QWidget* widget,
+                  Qt::DockWidgetArea area) {
+  auto* d = new QDockWidget(title, window);
+  d->setObjectName(name);  // saveState() needs it
+  d->setWidget(widget);
+  window->addDockWidget(area, d);
+  return d;
 }
 
 }  // namespace
 
 MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
-    : QMainWindow(parent), session_(session) {
-  setWindowTitle(QStringLiteral("odomice — %1").arg(session->description()));
-  path_plot_ = new QCustomPlot(this);
-  path_plot_->xAxis->setLabel(QStringLiteral("x (m)"));
-  path_plot_->yAxis->setLabel(QStringLiteral("y (m)"));
-  path_plot_->legend->setVisible(true);
-  path_plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    : QMainWindow(parent), session_(session), settings_(std::make_unique<AppSettings>()) {
+  setWindowIcon(QIcon(QStringLiteral(":/icons/odomice.svg")));
+  path_view_ = new PathView(session, this);
+  setCentralWidget(path_view_);
 
-  truth_ = new QCPCurve(path_plot_->xAxis, path_plot_->yAxis);
-  truth_->setName(QStringLiteral("true path (simulator)"));
-  truth_->setPen(QPen(QColor(150, 150, 150), 4));
+  mice_model_ = new MiceTableModel(session, this);
+  mice_view_ = new QTableView(this);
+  mice_view_->setModel(mice_model_);
+  mice_view_->setSelectionMode(QAbstractItemView::NoSelection);
+  mice_view_->verticalHeader()->setVisible(false);
+  mice_view_->horizontalHeader()->setStretchLastSection(true);
+  mice_view_->setMinimumWidth(460);
+  residual_plot_ = new ResidualPlot(session, this);
+  twist_plot_ = new TwistPlot(session, this);
+  TimePlot::link(residual_plot_, twist_plot_);
+  residual_plot_->setMinimumHeight(170);
+  twist_plot_->setMinimumHeight(170);
 
-  estimated_ = new QCPCurve(path_plot_->xAxis, path_plot_->yAxis);
-  estimated_->setName(QStringLiteral("estimated path"));
-  estimated_->setPen(QPen(QColor(20, 90, 200), 2));
+  auto* mice_dock = dock(this, tr("Mice"), QStringLiteral("mice_dock"), mice_view_, Qt::RightDockWidgetArea);
+  auto* residual_dock = dock(this, tr("Residuals"), QStringLiteral("residual_dock"), residual_plot_, Qt::RightDockWidgetArea);
+  auto* twist_dock = dock(this, tr("Twist"), QStringLiteral("twist_dock"), twist_plot_, Qt::RightDockWidgetArea);
+  splitDockWidget(mice_dock, residual_dock, Qt::Vertical);
+  splitDockWidget(residual_dock, twist_dock, Qt::Vertical);
 
-  robot_ = path_plot_->addGraph();
-  robot_->setName(QStringLiteral("robot now"));
-  robot_->setLineStyle(QCPGraph::lsNone);
-  robot_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(200, 40, 40), 10));
+  pose_label_ = new QLabel(this);
+  recording_label_ = new QLabel(this);
+  recording_label_->setStyleSheet(QStringLiteral("color: #c00; font-weight: bold"));
+  statusBar()->addPermanentWidget(recording_label_);
+  statusBar()->addPermanentWidget(pose_label_);
 
-  setCentralWidget(path_plot_);
-  resize(900, 650);
+  buildToolbar();
+  buildMenus();
+  menuBar()->addMenu(tr("&Window"))->addActions({mice_dock->toggleViewAction(), residual_dock->toggleViewAction(),
+                                                  twist_dock->toggleViewAction()});
 
-  // Replots are coalesced: the session reports at most once per timer tick.
-  connect(session, &TrackingSession::updated, this, &MainWindow::replot);
-  connect(session, &TrackingSession::failed, this,
-          [this](const QString& message) { statusBar()->showMessage(message); });
-  connect(session, &TrackingSession::finished, this,
-          [this] { statusBar()->showMessage(QStringLiteral("End of %1").arg(session_->description())); });
-  replot();
+  connect(session, &TrackingSession::sourceChanged, this, &MainWindow::onSourceChanged);
+  connect(session, &TrackingSession::updated, this, &MainWindow::onUpdated);
+  connect(session, &TrackingSession::failed, this, &MainWindow::showError);
+  connect(session, &TrackingSession::finished, this, [this] {
+    statusBar()->showMessage(tr("End of %1").arg(session_->description()), 10000);
+  });
+  connect(session, &TrackingSession::recordingChanged, this, [this](bool on) {
+    recording_label_->setText(on ? tr("● REC") : QString());
+    const QSignalBlocker block(record_action_);
+    record_action_->setChecked(on);
+  });
+  connect(residual_plot_, &TimePlot::seekRequested, session, &TrackingSession::seek);
+  connect(twist_plot_, &TimePlot::seekRequested, session, &TrackingSession::seek);
+  connect(path_view_, &PathView::endErrorChanged, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 10000); });
+
+  resize(1360, 860);
+  if (!restoreGeometry(settings_->geometry())) resize(1360, 860);
+  restoreState(settings_->windowState());
+  onSourceChanged();
 }
 
-void MainWindow::replot() {
-  estimated_->setData(session_->estimated_x(), session_->estimated_y());
-  // The truth is drawn only as far as the robot has come.
-  const auto& truth = session_->truth();
-  QVector<double> tx, ty;
-  for (const auto& p : truth) {
-    if (p.t_s > session_->stream_time_s()) break;
-    tx.append(p.pose.x_m);
-    ty.append(p.pose.y_m);
+MainWindow::~MainWindow() {
+  if (ab_cancel_) ab_cancel_->store(true);
+  if (ab_thread_) ab_thread_->wait();
+}
+
+void MainWindow::buildToolbar() {
+  auto* bar = addToolBar(tr("Source"));
+  bar->setObjectName(QStringLiteral("source_toolbar"));
+  bar->addWidget(new QLabel(tr(" Source: "), bar));
+  source_picker_ = new SourcePicker(bar);
+  bar->addWidget(source_picker_);
+  connect(source_picker_, &SourcePicker::picked, this, &MainWindow::pickSource);
+  bar->addAction(style()->standardIcon(QStyle::SP_FileDialogDetailedView), tr("Calibration…"), this,
+                 &MainWindow::chooseCalibration)->setToolTip(tr("Track with another calibration file"));
+  record_action_ = bar->addAction(style()->standardIcon(QStyle::SP_DialogSaveButton), tr("Record"));
+  record_action_->setCheckable(true);
+  record_action_->setToolTip(tr("Record the current session to a libinput-record file"));
+  connect(record_action_, &QAction::toggled, this, &MainWindow::toggleRecording);
+  bar->addSeparator();
+
+  replay_bar_ = new ReplayBar(session_, bar);
+  bar->addWidget(replay_bar_);
+  connect(replay_bar_, &ReplayBar::pauseRequested, session_, &TrackingSession::setPaused);
+  connect(replay_bar_, &ReplayBar::speedRequested, session_, &TrackingSession::setSpeed);
+  connect(replay_bar_, &ReplayBar::seekRequested, session_, &TrackingSession::seek);
+
+  auto* view_bar = addToolBar(tr("View"));
+  view_bar->setObjectName(QStringLiteral("view_toolbar"));
+  follow_action_ = view_bar->addAction(tr("Follow"));
+  follow_action_->setCheckable(true);
+  follow_action_->setToolTip(tr("Keep the robot centred"));
+  connect(follow_action_, &QAction::toggled, path_view_, &PathView::setFollow);
+  view_bar->addAction(tr("Fit"), this, [this] {
+    const QSignalBlocker block(follow_action_);
+    follow_action_->setChecked(false);
+    path_view_->fitAll();
+    residual_plot_->followTime();
+    twist_plot_->followTime();
+  })->setToolTip(tr("Show the whole path"));
+  view_bar->addAction(tr("Reset pose"), session_, &TrackingSession::resetPose)
+      ->setToolTip(tr("Restart the path at (0, 0, 0) here"));
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("Open &recording…"), QKeySequence::Open, this, &MainWindow::openRecordingDialog);
+  recent_menu_ = file->addMenu(tr("Recent recordings"));
+  rebuildRecentMenu();
+  file->addAction(tr("&Simulator"), this, [this] { pickSource(SourceKind::simulator); });
+  file->addAction(tr("&Live mice"), this, [this] { pickSource(SourceKind::live); });
+  file->addAction(tr("&Calibration…"), this, &MainWindow::chooseCalibration);
+  file->addSeparator();
+  file->addAction(record_action_);
+  file->addAction(tr("Export path &CSV…"), this, &MainWindow::exportCsv);
+  QMenu* plots = file->addMenu(tr("Export &plot"));
+  plots->addAction(tr("Path…"), this, [this] { exportPlot(path_view_, tr("path")); });
+  plots->addAction(tr("Residuals…"), this, [this] { exportPlot(residual_plot_, tr("residuals")); });
+  plots->addAction(tr("Twist…"), this, [this] { exportPlot(twist_plot_, tr("twist")); });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(follow_action_);
+  QAction* field = view->addAction(tr("Playfield 3 × 2 m"));
+  field->setCheckable(true);
+  connect(field, &QAction::toggled, path_view_, &PathView::setShowPlayfield);
+  QAction* tracks = view->addAction(tr("Mouse tracks"));
+  tracks->setCheckable(true);
+  tracks->setChecked(true);
+  connect(tracks, &QAction::toggled, path_view_, &PathView::setShowMouseTracks);
+
+  QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
+  analysis->addAction(tr("A/B: re-run with another calibration or method…"), this, &MainWindow::runAb);
+  analysis->addAction(tr("Clear A/B overlay"), this, [this] { path_view_->clearOverlay(); path_view_->refresh(); });
+  analysis->addSeparator();
+  analysis->addAction(tr("Mark measured end position…"), this, &MainWindow::markEnd);
+  analysis->addAction(tr("Clear end mark"), this, [this] { path_view_->setEndMark(std::nullopt); });
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList recent = settings_->recentRecordings();
+  for (const QString& path : recent) {
+    recent_menu_->addAction(path, this, [this, path] {
+      SourceSpec spec = session_->spec();
+      spec.kind = SourceKind::recording;
+      spec.recording_path = path.toStdString();
+      if (spec.calibration_path.empty()) spec.calibration_path = settings_->lastCalibration().toStdString();
+      openSource(spec);
+    });
   }
-  truth_->setData(tx, ty);
-  const Pose2 now = session_->pose();
-  robot_->setData(QVector<double>{now.x_m}, QVector<double>{now.y_m});
-  fit_equal_scale(*path_plot_, tx, ty, session_->estimated_x(), session_->estimated_y());
-  const Pose2& p = now;
-  statusBar()->showMessage(QStringLiteral("pose x %1 m, y %2 m, φ %3°")
-                               .arg(p.x_m, 0, 'f', 3)
-                               .arg(p.y_m, 0, 'f', 3)
-                               .arg(p.phi_rad * 180.0 / 3.14159265358979, 0, 'f', 1));
-  path_plot_->replot(QCustomPlot::rpQueuedReplot);
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+bool MainWindow::openSource(const SourceSpec& spec) {
+  if (!session_->open(spec)) {
+    source_picker_->setCurrentKind(session_->isOpen() ? session_->spec().kind : spec.kind);
+    return false;
+  }
+  if (!spec.calibration_path.empty()) settings_->setLastCalibration(QString::fromStdString(spec.calibration_path));
+  if (spec.kind == SourceKind::recording) {
+    settings_->addRecentRecording(QString::fromStdString(spec.recording_path));
+    rebuildRecentMenu();
+  }
+  return true;
+}
+
+QString MainWindow::askCalibration() {
+  return QFileDialog::getOpenFileName(this, tr("Calibration file"), settings_->lastDirectory(), kCalibrationFilter);
+}
+
+void MainWindow::pickSource(SourceKind kind) {
+  SourceSpec spec = session_->spec();
+  spec.kind = kind;
+  if (kind == SourceKind::simulator) {
+    spec.calibration_path.clear();
+    openSource(spec);
+    return;
+  }
+  if (kind == SourceKind::recording) return openRecordingDialog();
+  if (spec.calibration_path.empty()) spec.calibration_path = settings_->lastCalibration().toStdString();
+  if (spec.calibration_path.empty()) spec.calibration_path = askCalibration().toStdString();
+  if (spec.calibration_path.empty()) {
+    showError(tr("Live mice need a calibration file: run the calibration, or choose one with Calibration…"));
+    source_picker_->setCurrentKind(session_->spec().kind);
+    return;
+  }
+  openSource(spec);
+}
+
+void MainWindow::openRecordingDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open recording"), settings_->lastDirectory(), kRecordingFilter);
+  if (path.isEmpty()) {
+    source_picker_->setCurrentKind(session_->spec().kind);
+    return;
+  }
+  settings_->setLastDirectory(QFileInfo(path).absolutePath());
+  SourceSpec spec = session_->spec();
+  spec.kind = SourceKind::recording;
+  spec.recording_path = path.toStdString();
+  if (spec.calibration_path.empty()) spec.calibration_path = settings_->lastCalibration().toStdString();
+  if (spec.calibration_path.empty()) spec.calibration_path = askCalibration().toStdString();
+  openSource(spec);
+}
+
+void MainWindow::chooseCalibration() {
+  const QString path = askCalibration();
+  if (path.isEmpty()) return;
+  SourceSpec spec = session_->spec();
+  spec.calibration_path = path.toStdString();
+  openSource(spec);
+}
+
+void MainWindow::toggleRecording(bool on) {
+  if (!on) {
+    (void)session_->stopRecording();
+    return;
+  }
+  const QString path = QFileDialog::getSaveFileName(this, tr("Record to"), settings_->lastDirectory(),
+                                                    tr("libinput recording (*.yaml)"));
+  if (path.isEmpty() || !session_->startRecording(path)) {
+    const QSignalBlocker block(record_action_);
+    record_action_->setChecked(false);
+    return;
+  }
+  statusBar()->showMessage(tr("Recording to %1").arg(path), 5000);
+}
+
+void MainWindow::exportCsv() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export path CSV"), settings_->lastDirectory(),
+                                                    tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  if (auto st = export_path_csv(session_->history(), path); !st)
+    return showError(QString::fromStdString(st.error().message));
+  statusBar()->showMessage(tr("Path written to %1").arg(path), 5000);
+}
+
+void MainWindow::exportPlot(QWidget* plot, const QString& what) {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export %1 plot").arg(what), settings_->lastDirectory(),
+                                                    tr("PNG image (*.png);;PDF (*.pdf)"));
+  if (path.isEmpty()) return;
+  if (auto st = export_plot(*static_cast<QCustomPlot*>(plot), path); !st)
+    return showError(QString::fromStdString(st.error().message));
+  statusBar()->showMessage(tr("Plot written to %1").arg(path), 5000);
+}
+
+void MainWindow::runAb() {
+  if (session_->realTime()) return showError(tr("A/B needs a recording or the simulator (record live mice first)"));
+  if (ab_thread_) return showError(tr("An A/B run is still going"));
+  SourceSpec b = session_->spec();
+  const QString calibration = QFileDialog::getOpenFileName(
+      this, tr("B: calibration (cancel keeps the current one)"), settings_->lastDirectory(), kCalibrationFilter);
+  if (!calibration.isEmpty()) b.calibration_path = calibration.toStdString();
+  bool ok = false;
+  const QStringList methods{QStringLiteral("twist"), QStringLiteral("paper")};
+  const QString method = QInputDialog::getItem(this, tr("A/B"), tr("B: method"), methods,
+                                               b.estimator.method == Method::paper ? 0 : 1, false, &ok);
+  if (!ok) return;
+  b.estimator.method = method == QStringLiteral("paper") ? Method::paper : Method::twist;
+  const QString label = tr("B: %1, %2")
+                            .arg(calibration.isEmpty() ? session_->calibrationLabel() : QFileInfo(calibration).fileName(),
+                                 method);
+  const double until_s = session_->isFinished() ? -1.0 : session_->streamTimeS();
+  ab_cancel_ = std::make_shared<std::atomic<bool>>(false);
+  auto cancel = ab_cancel_;
+  QPointer<MainWindow> self(this);
+  ab_thread_ = QThread::create([self, b, until_s, cancel, label] {
+    auto result = run_batch(b, until_s, cancel.get());
+    if (cancel->load() || !self) return;
+    QMetaObject::invokeMethod(self, [self, result = std::move(result), label]() {
+      if (!self) return;
+      if (!result) return self->showError(QString::fromStdString(result.error().message));
+      self->path_view_->setOverlay(*result, label);
+      const Pose2 a = self->session_->history().pose(), e = result->back().pose;
+      self->statusBar()->showMessage(tr("%1 ends %2 mm from A").arg(label).arg(std::hypot(a.x_m - e.x_m, a.y_m - e.y_m) * 1e3, 0, 'f', 1), 15000);
+    });
+  });
+  connect(ab_thread_, &QThread::finished, ab_thread_, &QObject::deleteLater);
+  ab_thread_->start();
+  statusBar()->showMessage(tr("A/B: running %1…").arg(label));
+}
+
+void MainWindow::markEnd() {
+  const Pose2 p = session_->history().pose();
+  if (auto mark = ask_end_mark(this, Vec2{p.x_m, p.y_m})) path_view_->setEndMark(mark);
+}
+
+void MainWindow::showError(const QString& message) {
+  statusBar()->showMessage(tr("Error: %1").arg(message), 30000);
+}
+
+void MainWindow::onSourceChanged() {
+  const QString calibration = session_->calibrationLabel();
+  setWindowTitle(session_->isOpen()
+                     ? tr("odomice — %1 — calibration %2").arg(session_->description(), calibration)
+                     : tr("odomice"));
+  source_picker_->setCurrentKind(session_->spec().kind);
+  mice_model_->reload();
+  mice_view_->resizeColumnsToContents();
+  path_view_->sourceChanged();
+  residual_plot_->sourceChanged();
+  twist_plot_->sourceChanged();
+  replay_bar_->refresh();
+  path_view_->estimatedCurve()->setName(tr("estimated path (A: %1, %2)").arg(calibration, QString::fromUtf8(to_string(session_->spec().estimator.method))));
+}
+
+void MainWindow::onUpdated() {
+  path_view_->refresh();
+  residual_plot_->refresh();
+  twist_plot_->refresh();
+  mice_model_->refresh();
+  replay_bar_->refresh();
+  const Pose2 p = session_->history().pose();
+  pose_label_->setText(tr("x %1 m   y %2 m   φ %3°")
+                           .arg(p.x_m, 0, 'f', 3)
+                           .arg(p.y_m, 0, 'f', 3)
+                           .arg(p.phi_rad * 180.0 / M_PI, 0, 'f', 1));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  settings_->saveLayout(saveGeometry(), saveState());
+  session_->close();
+  QMainWindow::closeEvent(event);
 }
 
 }  // namespace odomice::ui

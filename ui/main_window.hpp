@@ -1,30 +1,87 @@
-// MainWindow: assembles the views; owns no maths. (Minimal until the
-// desktop-app issue lands: the path of the built-in simulated robot, live.)
+// MainWindow: assembles the views and binds them to one TrackingSession.
+// No maths here: the session tracks, the views draw, the dialogs ask; the
+// window wires signals, asks for file names and shows every error in the
+// status bar (never only on stderr).
 #pragma once
 
 #include <QMainWindow>
+#include <QPointer>
 
-class QCustomPlot;
-class QCPCurve;
-class QCPGraph;
+#include <atomic>
+#include <memory>
+
+#include "source_factory.hpp"
+
+class QAction;
+class QLabel;
+class QMenu;
+class QTableView;
+class QThread;
 
 namespace odomice::ui {
 
+class AppSettings;
+class MiceTableModel;
+class PathView;
+class ReplayBar;
+class ResidualPlot;
+class SourcePicker;
 class TrackingSession;
+class TwistPlot;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   explicit MainWindow(TrackingSession* session, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens `spec` in the session, remembering files in the settings.
+  bool openSource(const SourceSpec& spec);
+
+  PathView* pathView() const { return path_view_; }
+  ResidualPlot* residualPlot() const { return residual_plot_; }
+  TwistPlot* twistPlot() const { return twist_plot_; }
+  MiceTableModel* miceModel() const { return mice_model_; }
+  SourcePicker* sourcePicker() const { return source_picker_; }
+  ReplayBar* replayBar() const { return replay_bar_; }
+
+  void showError(const QString& message);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
-  void replot();
+  void buildMenus();
+  void buildToolbar();
+  void onSourceChanged();
+  void onUpdated();
+  void pickSource(SourceKind kind);
+  void chooseCalibration();
+  void openRecordingDialog();
+  void toggleRecording(bool on);
+  void exportCsv();
+  void exportPlot(QWidget* plot, const QString& what);
+  void runAb();
+  void markEnd();
+  void rebuildRecentMenu();
+  QString askCalibration();
 
   TrackingSession* session_;
-  QCustomPlot* path_plot_ = nullptr;
-  QCPCurve* estimated_ = nullptr;
-  QCPCurve* truth_ = nullptr;
-  QCPGraph* robot_ = nullptr;
+  std::unique_ptr<AppSettings> settings_;
+  PathView* path_view_ = nullptr;
+  ResidualPlot* residual_plot_ = nullptr;
+  TwistPlot* twist_plot_ = nullptr;
+  MiceTableModel* mice_model_ = nullptr;
+  QTableView* mice_view_ = nullptr;
+  SourcePicker* source_picker_ = nullptr;
+  ReplayBar* replay_bar_ = nullptr;
+  QLabel* pose_label_ = nullptr;
+  QLabel* recording_label_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QAction* record_action_ = nullptr;
+  QAction* follow_action_ = nullptr;
+  QPointer<QThread> ab_thread_;
+  std::shared_ptr<std::atomic<bool>> ab_cancel_;
 };
 
 }  // namespace odomice::ui

@@ -1,64 +1,135 @@
 #include "tracking_session.hpp"
 
+#include <algorithm>
+
+#include "acquisition_worker.hpp"
+
 namespace odomice::ui {
 
-TrackingSession::TrackingSession(std::unique_ptr<Source> source, std::vector<MouseModel> mice,
-                                 std::vector<int> device_to_mouse, QObject* parent)
-    : QObject(parent),
-      source_(std::move(source)),
-      reader_(*source_),
-      estimator_(std::move(mice), std::move(device_to_mouse)),
-      truth_(source_->truth()) {
-  connect(&timer_, &QTimer::timeout, this, &TrackingSession::tick);
-  est_x_.append(0.0);
-  est_y_.append(0.0);
+TrackingSession::TrackingSession(QObject* parent) : QObject(parent) {
+  timer_.setInterval(kRefreshMs);
+  connect(&timer_, &QTimer::timeout, this, &TrackingSession::drain);
 }
 
-QString TrackingSession::description() const { return QString::fromStdString(source_->description()); }
+TrackingSession::~TrackingSession() { close(); }
 
-void TrackingSession::start(int tick_ms) {
-  clock_.start();
-  timer_.start(tick_ms);
+void TrackingSession::close() {
+  timer_.stop();
+  if (!worker_) return;
+  const bool was_recording = worker_->recording();
+  worker_.reset();  // stops and joins the thread, closes a recording
+  if (was_recording) emit recordingChanged(false);
 }
 
-void TrackingSession::stop() { timer_.stop(); }
+Status TrackingSession::open(const SourceSpec& spec) {
+  truth_.clear();
+  return start(spec, -1.0);
+}
 
-void TrackingSession::advance_to(std::int64_t stream_time_us) {
-  frames_.clear();
-  if (auto st = reader_.read_until(stream_time_us, frames_); !st) {
-    stop();
-    emit failed(QString::fromStdString(st.error().message));
-    return;
+Status TrackingSession::start(const SourceSpec& spec, double fast_forward_until_s) {
+  close();
+  auto opened = open_source(spec);
+  if (!opened) {
+    emit failed(QString::fromStdString(opened.error().message));
+    return std::move(opened).error();
   }
-  const StepCallback on_step = [this](const Step& step) {
-    est_x_.append(step.pose.x_m);
-    est_y_.append(step.pose.y_m);
-    stream_time_s_ = step.t_s;
-  };
-  for (const Frame& f : frames_) estimator_.push(f, on_step);
-  if (reader_.at_end()) {
-    estimator_.finish(on_step);
-    stop();
-    emit updated();
+  spec_ = spec;
+  description_ = QString::fromStdString(opened->description);
+  calibration_label_ = QString::fromStdString(opened->calibration_label);
+  real_time_ = opened->real_time;
+  devices_ = opened->source->devices();
+  device_to_mouse_ = opened->device_to_mouse;
+  if (fast_forward_until_s < 0) truth_ = opened->source->truth();
+  truth_drawn_ = 0;
+  truth_path_.clear();
+  history_.reset(opened->mice);
+  activity_.reset(opened->mice.size());
+  start_time_s_ = stream_time_s_ = 0.0;
+  if (fast_forward_until_s < 0) furthest_s_ = 0.0;
+  finished_ = false;
+  frames_read_ = 0;
+
+  AcquisitionOptions options;
+  options.speed = speed_;
+  options.start_paused = paused_ && !real_time_;
+  options.fast_forward_until_s = fast_forward_until_s;
+  worker_ = std::make_unique<AcquisitionWorker>(std::move(*opened), spec.estimator, options);
+  worker_->start();
+  timer_.start();
+  emit sourceChanged();
+  return {};
+}
+
+void TrackingSession::drain() {
+  if (!worker_) return;
+  StepBatch batch;
+  worker_->buffer().drain(batch);
+  for (const auto& message : batch.errors) emit failed(QString::fromStdString(message));
+  if (batch.errors.size() && !worker_->recording()) emit recordingChanged(false);
+  const bool news = !batch.steps.empty() || batch.frames_total > 0 || batch.finished;
+  if (!news) return;
+  history_.append(batch);
+  activity_.add(batch);
+  frames_read_ += batch.frames_total;
+  if (batch.first_us >= 0 && start_time_s_ == 0.0) start_time_s_ = double(batch.first_us) * 1e-6;
+  if (batch.stream_us >= 0) stream_time_s_ = double(batch.stream_us) * 1e-6;
+  if (!history_.t_s().empty()) stream_time_s_ = std::max(stream_time_s_, history_.t_s().back());
+  furthest_s_ = std::max(furthest_s_, stream_time_s_);
+  while (truth_drawn_ < truth_.size() && truth_[truth_drawn_].t_s <= stream_time_s_) {
+    truth_path_.append(truth_[truth_drawn_].pose.x_m, truth_[truth_drawn_].pose.y_m);
+    ++truth_drawn_;
+  }
+  emit updated();
+  if (batch.finished) {
+    finished_ = true;
+    timer_.stop();
     emit finished();
-    return;
   }
-  if (!frames_.empty()) emit updated();
 }
 
-void TrackingSession::tick() {
-  if (first_t_us_ < 0) {
-    auto t = reader_.peek_time_us();
-    if (!t) {
-      stop();
-      emit failed(QString::fromStdString(t.error().message));
-      return;
-    }
-    if (!*t) return advance_to(0);
-    first_t_us_ = **t;
-    clock_.restart();
-  }
-  advance_to(first_t_us_ + clock_.nsecsElapsed() / 1000);
+double TrackingSession::endTimeS() const {
+  if (!truth_.empty()) return std::max(truth_.back().t_s, furthest_s_);
+  return furthest_s_;
 }
+
+void TrackingSession::setSpeed(double speed) {
+  speed_ = speed;
+  if (worker_) worker_->set_speed(speed);
+}
+
+void TrackingSession::setPaused(bool paused) {
+  paused_ = paused;
+  if (worker_) worker_->set_paused(paused);
+}
+
+void TrackingSession::seek(double t_s) {
+  if (real_time_ || !worker_) return;
+  if (auto st = start(spec_, std::max(t_s, 0.0)); !st) return;
+}
+
+void TrackingSession::resetPose() {
+  if (worker_) worker_->reset_pose();
+}
+
+Status TrackingSession::startRecording(const QString& path) {
+  if (!worker_) return Error{Errc::invalid_argument, "nothing to record: no source is open"};
+  auto st = worker_->start_recording(path.toStdString());
+  if (!st) {
+    emit failed(QString::fromStdString(st.error().message));
+    return st;
+  }
+  emit recordingChanged(true);
+  return {};
+}
+
+Status TrackingSession::stopRecording() {
+  if (!worker_) return {};
+  auto st = worker_->stop_recording();
+  emit recordingChanged(false);
+  if (!st) emit failed(QString::fromStdString(st.error().message));
+  return st;
+}
+
+bool TrackingSession::isRecording() const { return worker_ && worker_->recording(); }
 
 }  // namespace odomice::ui

@@ -1,60 +1,107 @@
-// TrackingSession: binds one Source to an Estimator on a timer, paced to wall
-// clock. Holds the estimated and the true path for the views. (Minimal: runs
-// on the GUI thread, which is fine for the simulator; the live reader thread
-// comes with the desktop-app issue.)
+// TrackingSession: the GUI thread's side of one tracking run. It opens the
+// chosen source (SourceSpec), starts an AcquisitionWorker (the thread that
+// owns Source + Estimator), and drains the worker's buffer on a QTimer —
+// replots are coalesced to at most one per tick (≤ 30 per second), never one
+// per sample (PlotJuggler's updateDataAndReplot), and the GUI thread never
+// calls the reader. It knows nothing of widgets: views read its history
+// when it emits updated() (PulseView's session must not call the window).
+//
+// Seek re-opens the source and fast-forwards to the target time (sources
+// stream; the estimator's state cannot be rewound). Switching sources stops
+// and joins the previous worker first.
 #pragma once
 
-#include <QElapsedTimer>
 #include <QObject>
+#include <QString>
 #include <QTimer>
-#include <QVector>
 
 #include <memory>
 #include <vector>
 
-#include "odomice/estimator.hpp"
-#include "odomice/paced_reader.hpp"
-#include "odomice/source.hpp"
+#include "mouse_activity.hpp"
+#include "odomice/error.hpp"
+#include "path_decimator.hpp"
+#include "source_factory.hpp"
+#include "track_history.hpp"
 
 namespace odomice::ui {
+
+class AcquisitionWorker;
 
 class TrackingSession : public QObject {
   Q_OBJECT
  public:
-  TrackingSession(std::unique_ptr<Source> source, std::vector<MouseModel> mice,
-                  std::vector<int> device_to_mouse, QObject* parent = nullptr);
+  static constexpr int kRefreshMs = 33;  // ≤ 30 replots per second
 
-  void start(int tick_ms = 33);
-  void stop();
+  explicit TrackingSession(QObject* parent = nullptr);
+  ~TrackingSession() override;
 
-  const QVector<double>& estimated_x() const { return est_x_; }
-  const QVector<double>& estimated_y() const { return est_y_; }
+  // Stops the current run and starts `spec`. On error nothing runs, failed()
+  // is emitted and the error returned.
+  Status open(const SourceSpec& spec);
+  void close();
+  bool isOpen() const { return worker_ != nullptr; }
+
+  const SourceSpec& spec() const { return spec_; }
+  QString description() const { return description_; }
+  QString calibrationLabel() const { return calibration_label_; }
+  bool realTime() const { return real_time_; }
+
+  const TrackHistory& history() const { return history_; }
+  const MouseActivity& activity() const { return activity_; }
+  const std::vector<DeviceInfo>& devices() const { return devices_; }
+  const std::vector<int>& deviceToMouse() const { return device_to_mouse_; }
   const std::vector<TimedPose>& truth() const { return truth_; }
-  QString description() const;
-  Pose2 pose() const { return estimator_.pose(); }
-  double stream_time_s() const { return stream_time_s_; }
+  const PathDecimator& truthPath() const { return truth_path_; }  // up to streamTimeS()
 
-  // Processes everything up to `stream_time_us` (used by tick() and tests).
-  void advance_to(std::int64_t stream_time_us);
+  double startTimeS() const { return start_time_s_; }
+  double streamTimeS() const { return stream_time_s_; }
+  double endTimeS() const;  // known end (simulator) or the furthest seen
+  bool isFinished() const { return finished_; }
+  quint64 framesRead() const { return frames_read_; }
+
+  double speed() const { return speed_; }
+  bool isPaused() const { return paused_; }
+  void setSpeed(double speed);  // <= 0: as fast as possible
+  void setPaused(bool paused);
+  void seek(double t_s);
+  void resetPose();
+
+  Status startRecording(const QString& path);
+  Status stopRecording();
+  bool isRecording() const;
+
+  void setRefreshInterval(int ms) { timer_.setInterval(ms); }
+  // Drains what the worker produced now (the timer does it otherwise).
+  void drain();
 
  signals:
+  void sourceChanged();
   void updated();
   void failed(const QString& message);
   void finished();
+  void recordingChanged(bool recording);
 
  private:
-  void tick();
+  Status start(const SourceSpec& spec, double fast_forward_until_s);
 
-  std::unique_ptr<Source> source_;
-  PacedReader reader_;
-  Estimator estimator_;
-  std::vector<TimedPose> truth_;
-  std::vector<Frame> frames_;
-  QVector<double> est_x_, est_y_;
+  SourceSpec spec_;
+  std::unique_ptr<AcquisitionWorker> worker_;
   QTimer timer_;
-  QElapsedTimer clock_;
-  std::int64_t first_t_us_ = -1;
-  double stream_time_s_ = 0.0;  // end of the last step processed
+  TrackHistory history_;
+  MouseActivity activity_;
+  std::vector<DeviceInfo> devices_;
+  std::vector<int> device_to_mouse_;
+  std::vector<TimedPose> truth_;
+  std::size_t truth_drawn_ = 0;
+  PathDecimator truth_path_{1e-3, 8};
+  QString description_, calibration_label_;
+  bool real_time_ = false;
+  double start_time_s_ = 0.0, stream_time_s_ = 0.0, furthest_s_ = 0.0;
+  bool finished_ = false;
+  quint64 frames_read_ = 0;
+  double speed_ = 1.0;
+  bool paused_ = false;
 };
 
 }  // namespace odomice::ui

@@ -1,61 +1,20 @@
-// odomice-gui — the desktop application. Thin: picks the source from the
-// command line (DESIGN.md §6), builds the session and the main window.
+// odomice-gui — the desktop application. Thin: parses the command line
+// (DESIGN.md §6), picks the first source (startup_spec: the simulator when no
+// mice are plugged in), builds the session and the main window.
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QMessageBox>
+#include <QStatusBar>
 
-#include <cstdio>
-
+#include "app_settings.hpp"
 #include "main_window.hpp"
-#include "odomice/calibration_file.hpp"
-#include "odomice/recording.hpp"
-#include "odomice/simulator.hpp"
+#include "startup.hpp"
 #include "tracking_session.hpp"
-
-namespace {
-
-struct SessionParts {
-  std::unique_ptr<odomice::Source> source;
-  std::vector<odomice::MouseModel> mice;
-  std::vector<int> device_to_mouse;
-};
-
-odomice::Result<SessionParts> make_session(const QString& replay, const QString& params) {
-  using namespace odomice;
-  SessionParts parts;
-  if (!params.isEmpty()) {
-    auto cal = load_calibration(params.toStdString());
-    if (!cal) return std::move(cal).error();
-    parts.mice = cal->mice;
-  }
-  if (replay.isEmpty()) {
-    SimulatedRobot robot = default_simulated_robot();
-    SimulationOptions options;
-    options.scenario = Scenario::arcs;
-    options.duration_s = 3600.0;
-    parts.source = make_simulator(robot, options);
-    if (parts.mice.empty())
-      for (const auto& m : robot.mice) parts.mice.push_back(m.truth);
-  } else {
-    auto rec = open_recording(replay.toStdString());
-    if (!rec) return std::move(rec).error();
-    parts.source = std::move(*rec);
-    if (parts.mice.empty())
-      return Error{Errc::invalid_argument, "replaying a recording needs --params CAL.json"};
-  }
-  Calibration cal;
-  cal.mice = parts.mice;
-  auto map = match_devices(cal, parts.source->devices());
-  if (!map) return std::move(map).error();
-  parts.device_to_mouse = std::move(*map);
-  return parts;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("odomice"));
+  QApplication::setOrganizationName(QStringLiteral("odomice"));
+  QApplication::setApplicationDisplayName(QStringLiteral("odomice"));
   QCommandLineParser cli;
   cli.setApplicationDescription(QStringLiteral("odomice: watch the robot's path from its mice"));
   cli.addHelpOption();
@@ -67,17 +26,24 @@ int main(int argc, char** argv) {
   cli.addOptions({simulate, params, replay});
   cli.process(app);
 
-  auto parts = make_session(cli.isSet(simulate) ? QString() : cli.value(replay), cli.value(params));
-  if (!parts) {
-    const QString message = QString::fromStdString(parts.error().message);
-    std::fprintf(stderr, "odomice-gui: %s\n", qPrintable(message));
-    QMessageBox::critical(nullptr, QStringLiteral("odomice"), message);
-    return 2;
-  }
-  odomice::ui::TrackingSession session(std::move(parts->source), std::move(parts->mice),
-                                       std::move(parts->device_to_mouse));
+  odomice::ui::StartupArgs args;
+  args.simulate = cli.isSet(simulate);
+  args.replay = cli.value(replay);
+  args.params = cli.value(params);
+  args.last_calibration = odomice::ui::AppSettings().lastCalibration();
+  const bool mice = !args.simulate && args.replay.isEmpty() && odomice::ui::live_mice_present();
+
+  odomice::ui::TrackingSession session;
   odomice::ui::MainWindow window(&session);
   window.show();
-  session.start();
+  // A source that fails to open (bad calibration, unreadable recording)
+  // leaves the window up with the error in its status bar; the simulator
+  // then keeps every view alive.
+  if (!window.openSource(odomice::ui::startup_spec(args, mice)) && !session.isOpen()) {
+    odomice::ui::SourceSpec fallback;
+    const QString error = window.statusBar()->currentMessage();
+    window.openSource(fallback);
+    window.showError(error.mid(error.indexOf(QLatin1Char(' ')) + 1) + QStringLiteral(" — running the simulator instead"));
+  }
   return QApplication::exec();
 }

@@ -1,0 +1,249 @@
+#include "acquisition_worker.hpp"
+
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
+#include "odomice/paced_reader.hpp"
+
+namespace odomice::ui {
+
+std::atomic<int> AcquisitionWorker::alive_{0};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Stream time read per unpaced round: small enough that stop/pause/seek
+// answer within a few milliseconds even at 16× or flat out.
+constexpr std::int64_t kUnpacedChunkUs = 50'000;
+// Wall time between paced rounds: well below a 30 Hz repaint.
+constexpr std::chrono::milliseconds kPacedSleep{4};
+
+std::int64_t monotonic_now_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return std::int64_t(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
+}
+
+}  // namespace
+
+AcquisitionWorker::AcquisitionWorker(OpenedSource opened, EstimatorOptions estimator,
+                                     AcquisitionOptions options)
+    : source_(std::move(opened.source)),
+      device_to_mouse_(opened.device_to_mouse),
+      devices_(source_->devices()),
+      estimator_(opened.mice, opened.device_to_mouse, estimator),
+      mouse_count_(opened.mice.size()),
+      real_time_(opened.real_time),
+      buffer_(opened.mice.size()),
+      fast_forward_until_us_(options.fast_forward_until_s < 0
+                                 ? -1
+                                 : std::int64_t(std::llround(options.fast_forward_until_s * 1e6))),
+      paused_(options.start_paused),
+      speed_(options.speed) {}
+
+AcquisitionWorker::~AcquisitionWorker() {
+  stop();
+  (void)stop_recording();
+}
+
+void AcquisitionWorker::start() {
+  if (thread_.joinable()) return;
+  stop_ = false;
+  ++alive_;
+  thread_ = std::thread([this] {
+    run();
+    --alive_;
+  });
+}
+
+void AcquisitionWorker::stop() {
+  {
+    std::lock_guard lock(control_mutex_);
+    stop_ = true;
+  }
+  control_cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void AcquisitionWorker::set_speed(double speed) {
+  speed_ = speed;
+  reanchor_ = true;
+  control_cv_.notify_all();
+}
+
+void AcquisitionWorker::set_paused(bool paused) {
+  paused_ = paused;
+  reanchor_ = true;
+  control_cv_.notify_all();
+}
+
+void AcquisitionWorker::reset_pose() { reset_pose_ = true; }
+
+Status AcquisitionWorker::start_recording(const std::string& path) {
+  auto writer = RecordingWriter::create(path, devices_);
+  if (!writer) return std::move(writer).error();
+  std::lock_guard lock(recorder_mutex_);
+  if (recorder_) (void)recorder_->close();
+  recorder_ = std::move(*writer);
+  return {};
+}
+
+Status AcquisitionWorker::stop_recording() {
+  std::unique_ptr<RecordingWriter> writer;
+  {
+    std::lock_guard lock(recorder_mutex_);
+    writer = std::move(recorder_);
+  }
+  if (!writer) return {};
+  return writer->close();
+}
+
+bool AcquisitionWorker::recording() const {
+  std::lock_guard lock(recorder_mutex_);
+  return recorder_ != nullptr;
+}
+
+bool AcquisitionWorker::wait_for(std::chrono::milliseconds ms) {
+  std::unique_lock lock(control_mutex_);
+  control_cv_.wait_for(lock, ms, [this] { return stop_.load(); });
+  return !stop_;
+}
+
+void AcquisitionWorker::process(const Frame* frames, std::size_t n, StepBatch& local) {
+  if (n == 0) return;
+  if (reset_pose_.exchange(false)) {
+    estimator_.reset_pose();
+    local.reset_at = long(local.steps.size());
+  }
+  {
+    std::lock_guard lock(recorder_mutex_);
+    if (recorder_) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (auto st = recorder_->write(frames[i]); !st) {
+          local.errors.push_back("recording stopped: " + st.error().message);
+          (void)recorder_->close();
+          recorder_.reset();
+          break;
+        }
+      }
+      if (recorder_) (void)recorder_->flush();
+    }
+  }
+  const StepCallback on_step = [&local](const Step& step) { local.append(step); };
+  for (std::size_t i = 0; i < n; ++i) {
+    const Frame& f = frames[i];
+    if (first_us_ < 0) first_us_ = f.t_us;
+    estimator_.push(f, on_step);
+    const int mouse = f.device < device_to_mouse_.size() ? device_to_mouse_[f.device] : -1;
+    if (mouse >= 0 && std::size_t(mouse) < mouse_count_ && f.kind == FrameKind::motion) {
+      ++local.frames[std::size_t(mouse)];
+      local.abs_counts[std::size_t(mouse)] += std::abs(double(f.dx)) + std::abs(double(f.dy));
+    }
+  }
+  local.frames_total += n;
+  local.stream_us = frames[n - 1].t_us;
+  local.first_us = first_us_;
+}
+
+void AcquisitionWorker::publish(StepBatch& local) {
+  if (local.steps.empty() && local.frames_total == 0 && !local.finished && local.errors.empty()) return;
+  buffer_.produce([&local](StepBatch& pending) { pending.merge(local); });
+  local.reset(mouse_count_);
+}
+
+void AcquisitionWorker::run() {
+  if (real_time_)
+    run_real_time();
+  else
+    run_paced();
+}
+
+void AcquisitionWorker::run_paced() {
+  PacedReader reader(*source_);
+  StepBatch local(mouse_count_);
+  std::vector<Frame> frames;
+  std::int64_t anchor_stream_us = 0;  // stream time at anchor_wall
+  Clock::time_point anchor_wall;
+  std::int64_t done_us = -1;          // everything at or before this was read
+
+  auto fail = [&](const Error& e) {
+    local.errors.push_back(e.message);
+    publish(local);
+  };
+  while (!stop_) {
+    auto next = reader.peek_time_us();
+    if (!next) return fail(next.error());
+    if (done_us < 0) done_us = next->value_or(0) - 1;
+    // A seek fast-forwards even while paused, so the paused view shows the target.
+    if (paused_ && !(fast_forward_until_us_ >= 0 && done_us < fast_forward_until_us_)) {
+      if (!wait_for(std::chrono::milliseconds(50))) break;
+      continue;
+    }
+
+    const double speed = speed_;
+    std::int64_t until_us;
+    const bool fast_forward = fast_forward_until_us_ >= 0 && done_us < fast_forward_until_us_;
+    if (fast_forward || speed <= 0) {
+      // Skip idle gaps at once, then read a bounded chunk of stream time.
+      const std::int64_t from = std::max(done_us, next->value_or(done_us));
+      until_us = from + kUnpacedChunkUs;
+      if (fast_forward) until_us = std::min(until_us, fast_forward_until_us_);
+      reanchor_ = true;
+    } else {
+      const auto now = Clock::now();
+      if (reanchor_.exchange(false)) {
+        anchor_wall = now;
+        anchor_stream_us = done_us;
+        // A fresh start (nothing read yet) begins at the first frame, not at 0.
+      }
+      const double wall_us = std::chrono::duration<double, std::micro>(now - anchor_wall).count();
+      until_us = anchor_stream_us + std::int64_t(wall_us * speed);
+    }
+    frames.clear();
+    if (auto st = reader.read_until(until_us, frames); !st) return fail(st.error());
+    if (until_us > done_us) done_us = until_us;
+    process(frames.data(), frames.size(), local);
+    if (reader.at_end()) {
+      const StepCallback on_step = [&local](const Step& step) { local.append(step); };
+      estimator_.finish(on_step);
+      local.finished = true;
+      publish(local);
+      break;
+    }
+    publish(local);
+    if (!fast_forward && speed > 0 && !wait_for(kPacedSleep)) break;
+  }
+}
+
+void AcquisitionWorker::run_real_time() {
+  StepBatch local(mouse_count_);
+  std::vector<Frame> frames(4096);
+  const StepCallback on_step = [&local](const Step& step) { local.append(step); };
+  while (!stop_) {
+    auto n = source_->read(frames);
+    if (!n) {
+      local.errors.push_back(n.error().message);
+      publish(local);
+      return;
+    }
+    process(frames.data(), *n, local);
+    if (*n == 0) {
+      if (source_->at_end()) {
+        estimator_.finish(on_step);
+        local.finished = true;
+        publish(local);
+        return;
+      }
+      // Still mice: the clock goes on, so do the steps (they show zero motion).
+      if (first_us_ >= 0) estimator_.advance(monotonic_now_us(), on_step);
+    }
+    publish(local);
+  }
+}
+
+}  // namespace odomice::ui

@@ -1,0 +1,102 @@
+// AcquisitionWorker: the acquisition thread. It owns the Source, the
+// Estimator and (while recording) the RecordingWriter; every frame read is
+// pushed to the estimator and the recorder on this thread, in order, so no
+// frame is ever dropped between reader and estimator. Results go into the
+// StepBuffer, which the GUI drains on its own timer (PulseView's acquisition
+// thread feeding one callback; PlotJuggler's producer filling its buffer).
+//
+// Pacing (sources that are not real-time): the stream is read with a
+// PacedReader up to "now" in stream time = anchor + wall time × speed;
+// speed <= 0 reads as fast as possible. Seeking is done by the owner: a new
+// worker on a re-opened source with `fast_forward_until_s`, up to which it
+// reads unpaced. Live sources are read as they come (speed/pause ignored);
+// when no frame arrives the estimator is advanced on CLOCK_MONOTONIC.
+//
+// Thread-safety: every public member may be called from the owner's thread
+// while the worker runs. stop() (and the destructor) join the thread.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "odomice/error.hpp"
+#include "odomice/estimator.hpp"
+#include "odomice/recording.hpp"
+#include "source_factory.hpp"
+#include "step_buffer.hpp"
+
+namespace odomice::ui {
+
+struct AcquisitionOptions {
+  double speed = 1.0;                 // stream s per wall s; <= 0: as fast as possible
+  bool start_paused = false;
+  double fast_forward_until_s = -1.0; // read unpaced up to this stream time first
+};
+
+class AcquisitionWorker {
+ public:
+  AcquisitionWorker(OpenedSource opened, EstimatorOptions estimator, AcquisitionOptions options);
+  ~AcquisitionWorker();
+  AcquisitionWorker(const AcquisitionWorker&) = delete;
+  AcquisitionWorker& operator=(const AcquisitionWorker&) = delete;
+
+  void start();
+  void stop();  // idempotent; joins the thread
+
+  StepBuffer& buffer() { return buffer_; }
+  bool real_time() const { return real_time_; }
+
+  void set_speed(double speed);
+  void set_paused(bool paused);
+  bool paused() const { return paused_; }
+  void reset_pose();
+
+  // Recording: frames read from now on are written to `path` (libinput
+  // record YAML) by the acquisition thread. Errors while writing stop the
+  // recording and are reported through the buffer.
+  Status start_recording(const std::string& path);
+  Status stop_recording();
+  bool recording() const;
+
+  // Acquisition threads alive in this process (for leak checks).
+  static int threads_alive() { return alive_.load(); }
+
+ private:
+  void run();
+  void run_paced();
+  void run_real_time();
+  void process(const Frame* frames, std::size_t n, StepBatch& local);
+  void publish(StepBatch& local);
+  bool wait_for(std::chrono::milliseconds ms);  // false when stopping
+
+  std::unique_ptr<Source> source_;
+  std::vector<int> device_to_mouse_;
+  std::vector<DeviceInfo> devices_;
+  Estimator estimator_;
+  std::size_t mouse_count_;
+  bool real_time_;
+  StepBuffer buffer_;
+  std::int64_t fast_forward_until_us_;
+  std::int64_t first_us_ = -1;
+
+  std::thread thread_;
+  std::mutex control_mutex_;
+  std::condition_variable control_cv_;
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> paused_;
+  std::atomic<double> speed_;
+  std::atomic<bool> reanchor_{true};
+  std::atomic<bool> reset_pose_{false};
+
+  mutable std::mutex recorder_mutex_;
+  std::unique_ptr<RecordingWriter> recorder_;
+
+  static std::atomic<int> alive_;
+};
+
+}  // namespace odomice::ui

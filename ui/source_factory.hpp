@@ -1,0 +1,53 @@
+// source_factory: from "what the user picked" (SourceSpec) to an open Source,
+// the calibrated mice and the device → mouse map, ready for an Estimator.
+//
+// Qt-free on purpose: the A/B re-run and the tests use it without widgets.
+// Errors are one line naming the file (calibration, recording) concerned.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "odomice/error.hpp"
+#include "odomice/estimator.hpp"
+#include "odomice/simulator.hpp"
+#include "odomice/source.hpp"
+
+namespace odomice::ui {
+
+enum class SourceKind { simulator, recording, live };
+const char* to_string(SourceKind kind) noexcept;
+
+struct SourceSpec {
+  SourceKind kind = SourceKind::simulator;
+  std::string recording_path;     // kind == recording
+  std::string calibration_path;   // required for recording/live; simulator: empty = its true mice
+  std::string simulator_mice_path;  // simulator: empty = default_simulated_robot()
+  SimulationOptions simulation = default_gui_simulation();
+  EstimatorOptions estimator;
+
+  static SimulationOptions default_gui_simulation() {
+    SimulationOptions o;
+    o.scenario = Scenario::arcs;
+    o.duration_s = 3600.0;  // an hour of driving: the window stays alive
+    return o;
+  }
+};
+
+struct OpenedSource {
+  std::unique_ptr<Source> source;
+  std::vector<MouseModel> mice;
+  std::vector<int> device_to_mouse;
+  std::string description;        // e.g. "recording run1.yaml"
+  std::string calibration_label;  // file name, or "true mice (simulator)"
+  bool real_time = false;         // live: frames arrive in real time, no pacing
+};
+
+Result<OpenedSource> open_source(const SourceSpec& spec);
+
+// True when at least one mouse is plugged in (discovery errors: false).
+bool live_mice_present();
+
+}  // namespace odomice::ui

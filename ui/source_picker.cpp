@@ -1,0 +1,23 @@
+#include "source_picker.hpp"
+
+#include <QSignalBlocker>
+
+namespace odomice::ui {
+
+SourcePicker::SourcePicker(QWidget* parent) : QComboBox(parent) {
+  addItem(tr("Simulator"), int(SourceKind::simulator));
+  addItem(tr("Recording…"), int(SourceKind::recording));
+  addItem(tr("Live mice"), int(SourceKind::live));
+  setToolTip(tr("Where the mouse data comes from"));
+  connect(this, &QComboBox::activated, this,
+          [this](int index) { emit picked(SourceKind(itemData(index).toInt())); });
+}
+
+void SourcePicker::setCurrentKind(SourceKind kind) {
+  const QSignalBlocker block(this);
+  setCurrentIndex(findData(int(kind)));
+}
+
+SourceKind SourcePicker::currentKind() const { return SourceKind(currentData().toInt()); }
+
+}  // namespace odomice::ui

@@ -1,0 +1,85 @@
+// StepBatch: what the acquisition thread hands to the GUI thread in one go —
+// the estimator's steps (flattened: per-mouse values in mouse-major rows of
+// `mouse_count`), per-mouse frame activity, and the stream's progress.
+// Plain data, no Qt: filled under StepBuffer's mutex, swapped out whole.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "odomice/estimator.hpp"
+#include "odomice/pose.hpp"
+
+namespace odomice::ui {
+
+struct StepRow {
+  double t_s = 0.0;
+  Pose2 pose;
+  StepTwist twist;
+  double duration_s = 0.0;
+  double threshold_m = 0.0;
+};
+
+struct StepBatch {
+  std::size_t mouse_count = 0;
+  std::vector<StepRow> steps;
+  std::vector<double> residual_m;       // steps.size() × mouse_count
+  std::vector<MouseHealth> health;      // steps.size() × mouse_count
+  std::vector<std::uint8_t> outlier;    // steps.size() × mouse_count
+  // Per calibrated mouse, over the frames read since the previous batch.
+  std::vector<std::uint64_t> frames;
+  std::vector<double> abs_counts;       // Σ |dx| + |dy|
+  std::uint64_t frames_total = 0;       // every frame read (all devices), this batch
+  std::int64_t stream_us = -1;          // time of the last frame read (-1: none yet)
+  std::int64_t first_us = -1;           // time of the first frame of the stream
+  bool finished = false;                // the source ended and the estimator flushed
+  long reset_at = -1;                   // steps from this index on follow a pose reset
+  std::vector<std::string> errors;      // one line each, for the status bar
+
+  explicit StepBatch(std::size_t mice = 0) { reset(mice); }
+
+  void reset(std::size_t mice) {
+    mouse_count = mice;
+    steps.clear();
+    residual_m.clear();
+    health.clear();
+    outlier.clear();
+    frames.assign(mice, 0);
+    abs_counts.assign(mice, 0.0);
+    frames_total = 0;
+    finished = false;
+    reset_at = -1;
+    errors.clear();
+  }
+
+  // Appends `more` (produced later) to this batch.
+  void merge(const StepBatch& more) {
+    if (more.reset_at >= 0) reset_at = long(steps.size()) + more.reset_at;
+    steps.insert(steps.end(), more.steps.begin(), more.steps.end());
+    residual_m.insert(residual_m.end(), more.residual_m.begin(), more.residual_m.end());
+    health.insert(health.end(), more.health.begin(), more.health.end());
+    outlier.insert(outlier.end(), more.outlier.begin(), more.outlier.end());
+    for (std::size_t i = 0; i < mouse_count && i < more.frames.size(); ++i) {
+      frames[i] += more.frames[i];
+      abs_counts[i] += more.abs_counts[i];
+    }
+    frames_total += more.frames_total;
+    if (more.stream_us >= 0) stream_us = more.stream_us;
+    if (first_us < 0) first_us = more.first_us;
+    finished = finished || more.finished;
+    errors.insert(errors.end(), more.errors.begin(), more.errors.end());
+  }
+
+  void append(const Step& step) {
+    steps.push_back({step.t_s, step.pose, step.twist, step.duration_s, step.threshold_m});
+    for (std::size_t i = 0; i < mouse_count; ++i) {
+      residual_m.push_back(i < step.residual_m.size() ? step.residual_m[i] : 0.0);
+      health.push_back(i < step.health.size() ? step.health[i] : MouseHealth::ok);
+      outlier.push_back(i < step.outlier.size() ? step.outlier[i] : 0);
+    }
+  }
+};
+
+}  // namespace odomice::ui

@@ -1,0 +1,82 @@
+#include "time_plot.hpp"
+
+#include "tracking_session.hpp"
+
+namespace odomice::ui {
+
+TimePlot::TimePlot(const TrackingSession* session, QWidget* parent) : QCustomPlot(parent), session_(session) {
+  xAxis->setLabel(tr("time (s)"));
+  setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  axisRect()->setRangeDrag(Qt::Horizontal);
+  axisRect()->setRangeZoom(Qt::Horizontal);
+  legend->setVisible(true);
+  legend->setFont(QFont(font().family(), 8));
+  legend->setBrush(QColor(255, 255, 255, 210));
+  cursor_ = new QCPItemStraightLine(this);
+  cursor_->setPen(QPen(QColor(200, 40, 40), 1, Qt::DashLine));
+  connect(this, &QCustomPlot::mouseWheel, this, [this] { follow_time_ = false; });
+  connect(this, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
+    if (e->buttons() & Qt::LeftButton) follow_time_ = false;
+  });
+  connect(this, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent* e) {
+    emit seekRequested(xAxis->pixelToCoord(e->position().x()));
+  });
+  connect(xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this](const QCPRange& r) {
+    if (!syncing_) emit timeRangeChanged(r);
+  });
+}
+
+void TimePlot::link(TimePlot* a, TimePlot* b) {
+  connect(a, &TimePlot::timeRangeChanged, b, &TimePlot::setTimeRange);
+  connect(b, &TimePlot::timeRangeChanged, a, &TimePlot::setTimeRange);
+  connect(a, &QCustomPlot::mouseWheel, b, [b] { b->follow_time_ = false; });
+  connect(b, &QCustomPlot::mouseWheel, a, [a] { a->follow_time_ = false; });
+}
+
+void TimePlot::setTimeRange(const QCPRange& range) {
+  syncing_ = true;
+  xAxis->setRange(range);
+  syncing_ = false;
+  rescaleValues();
+  replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TimePlot::sourceChanged() {
+  clearGraphs();
+  appended_ = 0;
+  rebuildGraphs();
+  follow_time_ = true;
+  refresh();
+}
+
+void TimePlot::followTime() {
+  follow_time_ = true;
+  refresh();
+}
+
+void TimePlot::refresh() {
+  const auto& history = session_->history();
+  if (history.size() < appended_) {
+    clearGraphs();
+    rebuildGraphs();
+    appended_ = 0;
+  }
+  if (history.size() > appended_) {
+    appendSteps(appended_, history.size());
+    appended_ = history.size();
+  }
+  const double now = session_->streamTimeS();
+  cursor_->point1->setCoords(now, 0);
+  cursor_->point2->setCoords(now, 1);
+  if (follow_time_) {
+    const double start = session_->startTimeS();
+    const double upper = std::max(now, start + 1.0);
+    syncing_ = true;
+    xAxis->setRange(std::max(start, upper - kWindowS), upper);
+    syncing_ = false;
+  }
+  rescaleValues();
+  replot(QCustomPlot::rpQueuedReplot);
+}
+
+}  // namespace odomice::ui
