@@ -115,8 +115,26 @@ StepTwist StepFitter::fit_twist_with(const SetGeometry& g, const TwistGeometry& 
 }
 
 namespace {
+// hypot(ex, ey) <= limit, the way the step tests decide it, but without the
+// ~53-instruction hypot() when the answer is clear: hypot is within 1 ulp of
+// sqrt(ex² + ey²), and the squares here within a few ulp, far inside the
+// 1e-9 margin. Near the limit, at magnitudes where squares under- or
+// overflow, or with a NaN, hypot() decides. Saves ~8 hypot calls per step.
+bool within(double ex, double ey, double limit) {
+  const double r2 = ex * ex + ey * ey;
+  if (limit > 1e-100 && limit < 1e100 && r2 < limit * limit * (1.0 - 1e-9)) return true;
+  return std::hypot(ex, ey) <= limit;
+}
+
 // Median of the first k values (reorders them).
 double median(std::vector<double>& v, std::size_t k) {
+  if (k <= 8) {
+    // An insertion sort of a few values (the usual 3-4 mice): the same
+    // median, ~160 → ~50 instructions per call (callgrind), 3 calls per step.
+    for (std::size_t i = 1; i < k; ++i)
+      for (std::size_t j = i; j > 0 && v[j] < v[j - 1]; --j) std::swap(v[j], v[j - 1]);
+    return k % 2 == 0 ? 0.5 * (v[k / 2] + v[k / 2 - 1]) : v[k / 2];
+  }
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k / 2),
                    v.begin() + static_cast<std::ptrdiff_t>(k));
   double m = v[k / 2];
@@ -188,7 +206,6 @@ void StepFitter::reject(Method method, const std::vector<Vec2>& d, std::vector<i
       else
         mj = fit(method, d, set, static_cast<int>(j));
       const Vec2 pj = mj.predict(pos_[set[j]]);
-      const double deleted = std::hypot(d[set[j]].x - pj.x, d[set[j]].y - pj.y);
       const double gain = g.gain[j];
       double slack = 0.0;  // timing uncertainty: the mouse's own, and the others' extrapolated
       if (timing_m) {
@@ -199,7 +216,8 @@ void StepFitter::reject(Method method, const std::vector<Vec2>& d, std::vector<i
       }
       // Quantisation and noise of the others add up in the extrapolation
       // (gain); the resolution spread is a fraction of the motion either way.
-      if (deleted <= threshold_m + (gain - 1.0) * noise_part + slack) continue;
+      if (within(d[set[j]].x - pj.x, d[set[j]].y - pj.y, threshold_m + (gain - 1.0) * noise_part + slack))
+        continue;  // the deleted residual is within the threshold
       double ssr = 0.0;
       for (std::size_t s = 0; s < set.size(); ++s) {
         if (s == j) continue;
