@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <bit>
 #include <cstring>
 
 #include "frame_assembler.hpp"
@@ -239,6 +240,22 @@ Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
 
 // ---- pass 2: one cursor per device's events section ----------------------
 
+// The "sec, usec," prefix of the last event line the fast parser read, as
+// bytes: every event of a frame carries the same stamp, so the next lines
+// usually start with the same bytes and their two numbers need no parsing.
+struct StampPrefix {
+  std::size_t len = 0;  // 0: none; else <= 16
+  char bytes[16] = {};
+  std::uint64_t mask0 = 0, mask1 = 0;  // the first len bytes of two 8-byte words
+  std::int64_t sec = 0, usec = 0;
+};
+
+std::uint64_t load8(const char* p) {
+  std::uint64_t w;
+  std::memcpy(&w, p, 8);
+  return w;
+}
+
 // The five numbers of "sec, usec, type, code, value]" into v, p left after
 // the ']'; false when the line is not in that exact shape with numbers of at
 // most 18 digits (then parse_event's general loop decides, and words the
@@ -248,12 +265,30 @@ Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
 // directly instead of through std::from_chars (libstdc++ 12: ~86
 // instructions per call). Measured with callgrind on 4 mice at 1 kHz:
 // ~680 → ~350 instructions per event line (the whole reader: 3,790 → 2,470
-// per frame, open_recording included).
-bool parse_event_numbers_fast(const char*& p_io, const char* end, std::int64_t (&v)[5]) {
+// per frame, open_recording included); reusing the stamp of the previous
+// line when its bytes repeat (`stamp`, 64 % of the lines) and inlining
+// FrameAssembler::push: the reader 2,470 → 2,150 per frame.
+bool parse_event_numbers_fast(const char*& p_io, const char* end, std::int64_t (&v)[5], StampPrefix& stamp) {
   const char* p = p_io;
+  const char* const line = p;
   const void* close = std::memchr(p, ']', static_cast<std::size_t>(end - p));
   if (!close) return false;
-  for (int i = 0; i < 5; ++i) {
+  int first = 0;
+  // Same bytes as the last stamp prefix (compared 16 bytes at a time, masked
+  // to its length; the line holds 16 bytes here): the same two numbers.
+  if (stamp.len > 0 && end - p >= 16) {
+    if constexpr (std::endian::native == std::endian::little) {
+      const std::uint64_t diff = ((load8(p) ^ load8(stamp.bytes)) & stamp.mask0) |
+                                 ((load8(p + 8) ^ load8(stamp.bytes + 8)) & stamp.mask1);
+      if (diff == 0) {
+        v[0] = stamp.sec;
+        v[1] = stamp.usec;
+        p += stamp.len;
+        first = 2;
+      }
+    }
+  }
+  for (int i = first; i < 5; ++i) {
     while (*p == ' ' || *p == '\t') ++p;
     const bool negative = *p == '-';
     if (negative) ++p;
@@ -265,6 +300,17 @@ bool parse_event_numbers_fast(const char*& p_io, const char* end, std::int64_t (
     while (*p == ' ' || *p == '\t') ++p;
     if (*p != (i < 4 ? ',' : ']')) return false;
     ++p;
+    if (i == 1) {  // remember this line's stamp prefix
+      const std::size_t len = static_cast<std::size_t>(p - line);
+      stamp.len = len <= 16 ? len : 0;
+      if (stamp.len > 0) {
+        std::memcpy(stamp.bytes, line, len);
+        stamp.mask0 = len >= 8 ? ~0ull : (1ull << (8 * len)) - 1;
+        stamp.mask1 = len >= 16 ? ~0ull : len > 8 ? (1ull << (8 * (len - 8))) - 1 : 0;
+        stamp.sec = v[0];
+        stamp.usec = v[1];
+      }
+    }
   }
   p_io = p;
   return true;
@@ -287,11 +333,12 @@ const char* parse_event_numbers(const char*& p, const char* end, std::int64_t (&
 
 // Parses "sec, usec, type, code, value]" (after "- [") with an optional
 // trailing "# comment"; returns why it is wrong, or nullptr.
-const char* parse_event(std::string_view s, EvdevEvent& ev) {
+const char* parse_event(std::string_view s, EvdevEvent& ev, StampPrefix& stamp) {
   const char* p = s.data();
   const char* end = p + s.size();
   std::int64_t v[5];
-  if (!parse_event_numbers_fast(p, end, v)) {
+  if (!parse_event_numbers_fast(p, end, v, stamp)) {
+    stamp.len = 0;
     p = s.data();
     if (const char* why = parse_event_numbers(p, end, v)) return why;
   }
@@ -345,7 +392,7 @@ class LibinputCursor final : public FrameCursor {
         if (rest.size() >= 3 && rest[1] == ' ' && rest[2] == '[') {
           if (!in_evdev_) continue;
           EvdevEvent ev;
-          if (const char* why = parse_event(rest.substr(3), ev)) {
+          if (const char* why = parse_event(rest.substr(3), ev, stamp_)) {
             if (!ln.has_newline) return cut_off(out, ln.number, true);
             return parse_error(reader_->path(), ln.number, why);
           }
@@ -396,6 +443,7 @@ class LibinputCursor final : public FrameCursor {
   std::unique_ptr<LineReader> reader_;
   FrameAssembler asm_;
   DeviceIndex device_;
+  StampPrefix stamp_;
   std::size_t item_col_ = npos;
   bool in_evdev_ = false;
   bool done_ = false;
