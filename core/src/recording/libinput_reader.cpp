@@ -260,19 +260,23 @@ std::uint64_t load8(const char* p) {
 // the ']'; false when the line is not in that exact shape with numbers of at
 // most 18 digits (then parse_event's general loop decides, and words the
 // error). Hand-optimised, because this is the reader's inner loop (millions
-// of lines): the first ']' is a sentinel that stops every inner loop, so no
-// character is checked against the line's end, and digits are accumulated
-// directly instead of through std::from_chars (libstdc++ 12: ~86
-// instructions per call). Measured with callgrind on 4 mice at 1 kHz:
+// of lines): the line's '\n' (or its first ']') is a sentinel that stops
+// every inner loop, so no character is checked against the line's end, and
+// digits are accumulated directly instead of through std::from_chars
+// (libstdc++ 12: ~86 instructions per call). Measured with callgrind on 4 mice at 1 kHz:
 // ~680 → ~350 instructions per event line (the whole reader: 3,790 → 2,470
 // per frame, open_recording included); reusing the stamp of the previous
 // line when its bytes repeat (`stamp`, 64 % of the lines) and inlining
 // FrameAssembler::push: the reader 2,470 → 2,150 per frame.
-bool parse_event_numbers_fast(const char*& p_io, const char* end, std::int64_t (&v)[5], StampPrefix& stamp) {
+//
+// `terminated`: the byte at `end` is readable and ends the line ('\n' or
+// '\r', which also stops every loop), so the ']' need not be looked for
+// first (with LineReader::next() inline: 2,150 → 2,030 per frame).
+bool parse_event_numbers_fast(const char*& p_io, const char* end, bool terminated, std::int64_t (&v)[5],
+                              StampPrefix& stamp) {
   const char* p = p_io;
   const char* const line = p;
-  const void* close = std::memchr(p, ']', static_cast<std::size_t>(end - p));
-  if (!close) return false;
+  if (!terminated && !std::memchr(p, ']', static_cast<std::size_t>(end - p))) return false;
   int first = 0;
   // Same bytes as the last stamp prefix (compared 16 bytes at a time, masked
   // to its length; the line holds 16 bytes here): the same two numbers.
@@ -332,12 +336,13 @@ const char* parse_event_numbers(const char*& p, const char* end, std::int64_t (&
 }
 
 // Parses "sec, usec, type, code, value]" (after "- [") with an optional
-// trailing "# comment"; returns why it is wrong, or nullptr.
-const char* parse_event(std::string_view s, EvdevEvent& ev, StampPrefix& stamp) {
+// trailing "# comment"; returns why it is wrong, or nullptr. `terminated`:
+// see parse_event_numbers_fast.
+const char* parse_event(std::string_view s, bool terminated, EvdevEvent& ev, StampPrefix& stamp) {
   const char* p = s.data();
   const char* end = p + s.size();
   std::int64_t v[5];
-  if (!parse_event_numbers_fast(p, end, v, stamp)) {
+  if (!parse_event_numbers_fast(p, end, terminated, v, stamp)) {
     stamp.len = 0;
     p = s.data();
     if (const char* why = parse_event_numbers(p, end, v)) return why;
@@ -392,7 +397,8 @@ class LibinputCursor final : public FrameCursor {
         if (rest.size() >= 3 && rest[1] == ' ' && rest[2] == '[') {
           if (!in_evdev_) continue;
           EvdevEvent ev;
-          if (const char* why = parse_event(rest.substr(3), ev, stamp_)) {
+          // A line with its '\n' is followed by it (or by "\r\n") in the buffer.
+          if (const char* why = parse_event(rest.substr(3), ln.has_newline, ev, stamp_)) {
             if (!ln.has_newline) return cut_off(out, ln.number, true);
             return parse_error(reader_->path(), ln.number, why);
           }

@@ -75,7 +75,7 @@ bool LineReader::fill() {
   }
 }
 
-bool LineReader::next(Line& out) {
+bool LineReader::next_slow(Line& out) {
   if (failed_) return false;
   for (;;) {
     const char* start = buf_.get() + pos_;
