@@ -23,6 +23,13 @@ class PathDecimator {
     std::vector<double> x_m, y_m;
   };
 
+  // What views draw with: a level of at most 2 px (on real curves the chord
+  // error of 2 px steps is far below a pixel: L²/8R), and long paths with a
+  // 1 px pen — see tests/bench/bench_gui_replot.cpp for the numbers.
+  static constexpr double kDrawTolerancePx = 2.0;
+  static constexpr double kLongPathPenPx = 1.0;
+  static constexpr std::size_t kLongPathPoints = 20000;
+
   explicit PathDecimator(double base_tolerance_m = 0.25e-3, std::size_t levels = 10);
 
   void clear();

@@ -138,20 +138,28 @@ void PathView::sourceChanged() {
 
 void PathView::updateCurves() {
   const double mpp = metresPerPixel();
-  session_->history().path().points(mpp, xs_, ys_);
+  constexpr double tol_px = PathDecimator::kDrawTolerancePx;
+  session_->history().path().points(mpp, xs_, ys_, tol_px);
   drawn_points_ = xs_.size();
   estimated_->setData(to_qvector(xs_), to_qvector(ys_));
-  session_->truthPath().points(mpp, xs_, ys_);
+  // Wide pens are ~20× slower to stroke: long paths get a 1 px pen.
+  const bool long_path = drawn_points_ > PathDecimator::kLongPathPoints;
+  estimated_->setPen(QPen(QColor(20, 70, 190), long_path ? PathDecimator::kLongPathPenPx : 2.0));
+  estimated_->setAntialiased(!long_path);
+  truth_->setAntialiased(!long_path);
+  truth_->setPen(long_path ? QPen(QColor(130, 130, 130), 1.0) : QPen(QColor(160, 160, 160), 5.0));
+  session_->truthPath().points(mpp, xs_, ys_, tol_px);
   truth_->setData(to_qvector(xs_), to_qvector(ys_));
   truth_->setVisible(!session_->truth().empty());
   if (truth_->visible()) truth_->addToLegend(); else truth_->removeFromLegend();
   for (std::size_t i = 0; i < tracks_.size() && i < session_->history().mouse_count(); ++i) {
     if (!show_tracks_) continue;
-    session_->history().mouse_track(i).points(mpp, xs_, ys_);
+    // Mouse tracks are context, not the measurement: coarser on long runs.
+    session_->history().mouse_track(i).points(mpp, xs_, ys_, long_path ? 4 * tol_px : tol_px);
     tracks_[i]->setData(to_qvector(xs_), to_qvector(ys_));
   }
   if (!overlay_path_.empty()) {
-    overlay_path_.points(mpp, xs_, ys_);
+    overlay_path_.points(mpp, xs_, ys_, tol_px);
     overlay_->setData(to_qvector(xs_), to_qvector(ys_));
   }
 }
