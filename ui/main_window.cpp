@@ -59,7 +59,8 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   mice_view_->setSelectionMode(QAbstractItemView::NoSelection);
   mice_view_->verticalHeader()->setVisible(false);
   mice_view_->horizontalHeader()->setStretchLastSection(true);
-  mice_view_->setMinimumWidth(460);
+  mice_view_->setMinimumWidth(500);
+  mice_view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   residual_plot_ = new ResidualPlot(session, this);
   twist_plot_ = new TwistPlot(session, this);
   TimePlot::link(residual_plot_, twist_plot_);
@@ -99,8 +100,7 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   connect(path_view_, &PathView::endErrorChanged, this,
           [this](const QString& text) { statusBar()->showMessage(text, 10000); });
 
-  resize(1360, 860);
-  if (!restoreGeometry(settings_->geometry())) resize(1360, 860);
+  if (!restoreGeometry(settings_->geometry())) resize(1380, 860);
   restoreState(settings_->windowState());
   onSourceChanged();
 }
@@ -113,6 +113,7 @@ MainWindow::~MainWindow() {
 void MainWindow::buildToolbar() {
   auto* bar = addToolBar(tr("Source"));
   bar->setObjectName(QStringLiteral("source_toolbar"));
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   bar->addWidget(new QLabel(tr(" Source: "), bar));
   source_picker_ = new SourcePicker(bar);
   bar->addWidget(source_picker_);

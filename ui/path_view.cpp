@@ -44,8 +44,9 @@ PathView::PathView(const TrackingSession* session, QWidget* parent)
   setNoAntialiasingOnDrag(true);
   legend->setVisible(true);
   legend->setFont(QFont(font().family(), 8));
-  legend->setBrush(QColor(255, 255, 255, 210));
-  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  legend->setBrush(QColor(255, 255, 255, 170));
+  // Bottom right: the start (0, 0) and the first metres of a run are left.
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
 
   playfield_ = new QCPItemRect(this);
   playfield_->topLeft->setCoords(kFieldLeft_m, kFieldBottom_m + kFieldH_m);
@@ -91,7 +92,7 @@ PathView::PathView(const TrackingSession* session, QWidget* parent)
   robot_ = new QCPCurve(xAxis, yAxis);
   robot_->setName(tr("robot"));
   robot_->setPen(QPen(QColor(200, 40, 40), 2));
-  robot_->setBrush(QColor(200, 40, 40, 40));
+  robot_->setBrush(QColor(200, 40, 40, 22));
   heading_ = new QCPItemLine(this);
   heading_->setPen(QPen(QColor(200, 40, 40), 2));
   heading_->setHead(QCPLineEnding::esSpikeArrow);

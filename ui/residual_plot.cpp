@@ -10,6 +10,8 @@ namespace odomice::ui {
 ResidualPlot::ResidualPlot(const TrackingSession* session, QWidget* parent) : TimePlot(session, parent) {
   yAxis->setLabel(tr("residual (mm)"));
   legend->setFillOrder(QCPLegend::foColumnsFirst);
+  legend->setWrap(3);  // threshold + mice in two rows, inside a narrow dock
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
   sourceChanged();
 }
 
