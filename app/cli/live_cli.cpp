@@ -1,5 +1,6 @@
 #include "live_cli.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <vector>
 
@@ -37,7 +38,9 @@ int run_track_live(const Calibration& calibration, const std::string& params_pat
   if (!device_to_mouse)
     return report(Error{device_to_mouse.error().code,
                         "live mice: " + device_to_mouse.error().message + " in " + params_path});
-  Estimator estimator(calibration.mice, *device_to_mouse, options);
+  EstimatorOptions live_options = options;
+  live_options.reorder_window_s = std::max(live_options.reorder_window_s, kLiveReorderWindowS);
+  Estimator estimator(calibration.mice, *device_to_mouse, live_options);
 
   OutputFile out(output);
   if (!out.ok()) return report(Error{Errc::io_error, output + ": cannot open for writing"});

@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
 #include <fstream>
 
 #include "fake_mouse.hpp"
@@ -205,6 +206,48 @@ class TestLiveCli : public QObject {
         QJsonDocument::fromJson(info.out).object().value(QStringLiteral("devices")).toArray()[0].toObject();
     QCOMPARE(d.value(QStringLiteral("sum_rel_x")).toInteger(), qint64(motion[0].sum_x));
     QCOMPARE(d.value(QStringLiteral("sum_rel_y")).toInteger(), qint64(motion[0].sum_y));
+  }
+
+  void live_track_streams_rows_to_the_expected_end() {
+    // Three mice, nose forward (θ = 0), 10000 counts/m: each report is
+    // REL_Y −20 = 2 mm forward, 150 reports 8 ms apart (125 Hz, 0.25 m/s) →
+    // a 0.3 m straight push. Checks the wiring of live tracking: rows come
+    // out flushed, one per step, and end where the push ended. Frame-exact
+    // delivery is tst_live_source's job; here umockdev replays each mouse's
+    // file on its own thread, and under load their relative timing is off by
+    // a few ms, which no kernel does: at 0.25 m/s that is ~1 mm of apparent
+    // disagreement between mice, so 3 mm / 0.02 rad are the bounds (a lost
+    // frame is 2 mm per mouse, a mirrored axis 0.6 m, a lost mouse fails
+    // the match). Each file starts with a bare SYN_REPORT 1 s before the
+    // motion, so the timelines do not depend on when each node was opened.
+    std::vector<Injected> motion(3);
+    for (auto& m : motion) {
+      m.events = "E: 4.100000 0000 0000 0\n";
+      for (int k = 0; k < 150; ++k) {
+        m.events += evemu_motion(5'100'000 + k * 8000, 0, -20);
+        m.sum_y -= 20;
+        ++m.frames;
+      }
+    }
+    const Bed bed({fake(10, "Mouse A", "usb-0000:00:14.0-1/input0"), fake(11, "Mouse B", "usb-0000:00:14.0-2/input0"),
+                   fake(12, "Mouse C", "usb-0000:00:14.0-3/input0")},
+                  motion);
+    const QString cal = bed.path(QStringLiteral("cal.json"));
+    write_file(cal, R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[
+      {"device":{"port":"usb-0000:00:14.0-1"},"theta_rad":0,"position_m":[0.1,0.1],"counts_per_m":[10000,10000]},
+      {"device":{"port":"usb-0000:00:14.0-2"},"theta_rad":0,"position_m":[0.1,-0.1],"counts_per_m":[10000,10000]},
+      {"device":{"port":"usb-0000:00:14.0-3"},"theta_rad":0,"position_m":[-0.1,0.0],"counts_per_m":[10000,10000]}]})");
+    const QString script = QStringLiteral("'%1' track --params '%2' & pid=$!; sleep 3; kill -TERM $pid; wait $pid")
+                               .arg(QStringLiteral(ODOMICE_CLI), cal);
+    const Run r = bed.run_shell(script);
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const auto lines = r.out.trimmed().split('\n');
+    QVERIFY2(lines.size() > 100, r.out.constData());  // ~120 steps of 10 ms
+    QVERIFY(lines[0].startsWith("t_s,x_m,y_m,phi_rad"));
+    const auto last = lines.back().split(',');
+    const double x = last[1].toDouble(), y = last[2].toDouble(), phi = last[3].toDouble();
+    QVERIFY2(std::abs(x - 0.3) < 3e-3 && std::abs(y) < 3e-3 && std::abs(phi) < 0.02,
+             lines.back().constData());
   }
 
   void record_unknown_node_is_a_clear_error() {

@@ -3,6 +3,9 @@
 // input_events into each fake node; the truth is what we wrote.
 #include <QTest>
 
+#include <algorithm>
+#include <limits>
+
 #include <fcntl.h>
 #include <grp.h>
 #include <sys/stat.h>
@@ -136,27 +139,31 @@ class TestLiveSource : public QObject {
       }
     }
     QCOMPARE(frames.size(), std::size_t{900});  // no markers in a clean run
-    QVERIFY(non_decreasing(frames));
-    // Frame by frame, per mouse: the counts exactly as injected (nothing lost,
-    // merged or split) and the injected (kernel) timestamp — except frames
-    // the reader lifted to keep the stream in time order, which it counts.
-    // (Injected in bursts, the mice's frames reach the reader out of stamp
-    // order; a real mouse's frames arrive at their stamps.)
-    std::uint64_t lifted = 0;
+    // Frame by frame, per mouse: the counts and the kernel timestamp exactly
+    // as injected (nothing lost, merged, split or re-stamped), in time order
+    // per mouse. Across mice a frame may come after a later one of another
+    // mouse (injected in bursts, they reach the reader out of stamp order);
+    // such frames are counted, not re-stamped.
+    std::uint64_t late = 0;
+    std::int64_t latest = std::numeric_limits<std::int64_t>::min();
+    for (const auto& f : frames) {
+      if (f.t_us < latest) ++late;
+      latest = std::max(latest, f.t_us);
+    }
     for (int i = 0; i < 3; ++i) {
       std::vector<Frame> got;
       for (const auto& f : frames)
         if (f.device == i) got.push_back(f);
+      QVERIFY(non_decreasing(got));
       QCOMPARE(got.size(), injected[i].size());
       for (std::size_t j = 0; j < got.size(); ++j) {
         QCOMPARE(got[j].dx, injected[i][j].dx);
         QCOMPARE(got[j].dy, injected[i][j].dy);
-        QVERIFY(got[j].t_us >= injected[i][j].t_us);
-        if (got[j].t_us != injected[i][j].t_us) ++lifted;
+        QCOMPARE(got[j].t_us, injected[i][j].t_us);
       }
       QCOMPARE((*source)->state(static_cast<DeviceIndex>(i)).frames, std::uint64_t(injected[i].size()));
     }
-    QCOMPARE((*source)->late_frames(), lifted);
+    QCOMPARE((*source)->late_frames(), late);
     QCOMPARE((*source)->overflowed_frames(), std::uint64_t{0});
 
     // umockdev refuses EVIOCSCLOCKID: we carry on, say so, and know it.

@@ -86,7 +86,16 @@ struct EstimatorOptions {
   double outlier_fraction = 0.05;
   double count_noise_m_per_sqrt_m = 5e-4;
   double outlier_window_s = 0.5;
+  // How late (beyond its report period) a mouse's frame may arrive and still
+  // count in the step it belongs to: a step closes this long after every
+  // mouse could have reported for it. Recordings and the simulator are in
+  // time order, so the default only absorbs stamp jitter; a live source reads
+  // mice in rounds and may hand a frame over after a later one of another
+  // mouse — live tracking uses kLiveReorderWindowS (latency for correctness).
+  double reorder_window_s = 0.0005;
 };
+
+inline constexpr double kLiveReorderWindowS = 0.005;
 
 // Health timing (DESIGN.md §3).
 inline constexpr double kSilentAfterS = 0.3;    // no counts for this long ...

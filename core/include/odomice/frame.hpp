@@ -3,8 +3,9 @@
 // One motion Frame is the sum of REL_X / REL_Y values a device reported
 // between two SYN_REPORTs, stamped with the kernel time of that SYN_REPORT.
 // Markers share the stream: a device appeared, vanished, or the kernel
-// dropped events (SYN_DROPPED). Frames of one source are in non-decreasing
-// time order across all its devices.
+// dropped events (SYN_DROPPED). Frames of one device are in non-decreasing
+// time order; recordings and the simulator are in time order across devices
+// too, a live source nearly so (see source.hpp).
 #pragma once
 
 #include <cstdint>

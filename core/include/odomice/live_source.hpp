@@ -11,10 +11,11 @@
 // Clock: EVIOCSCLOCKID(CLOCK_MONOTONIC) right after open; a device that
 // refuses keeps its default clock and we carry on with a warning (umockdev
 // refuses with ENOENT). Markers (added / removed) are stamped with
-// CLOCK_MONOTONIC when noticed. Frames leave in non-decreasing time: each
-// poll round is sorted, and a frame older than one already delivered (a
-// reordering across mice within one round trip) is lifted to that time and
-// counted in `late_frames()`.
+// CLOCK_MONOTONIC when noticed. Each poll round is sorted by time; frames of
+// one mouse leave in time order with their kernel stamps untouched. A frame
+// older than one of another mouse already delivered (it was read a round
+// later) keeps its stamp — the estimator places it while its step is open —
+// and is counted in `late_frames()`.
 //
 // Hotplug: unplug (ENODEV on read, POLLHUP/POLLERR, or a udev "remove") gives
 // a device_removed marker; the other mice go on. A mouse that appears (udev

@@ -9,7 +9,9 @@
 //  - devices() lists every device the stream may refer to; Frame::device is
 //    an index into it. It is fixed for finite sources; a live source may
 //    append devices (announced by a device_added frame first).
-//  - read() fills `out` with the next frames in time order and returns how
+//  - read() fills `out` with the next frames in time order (a live source:
+//    in time order per device; across devices a frame may come slightly
+//    after a later one of another device) and returns how
 //    many it wrote. A finite source returns 0 only at its end (then at_end()
 //    is true). A live source returns 0 when nothing arrived within its poll
 //    timeout, with at_end() false.

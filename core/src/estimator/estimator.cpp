@@ -13,9 +13,6 @@ namespace odomice {
 namespace {
 
 constexpr double kNever = -std::numeric_limits<double>::infinity();
-// Extra wait beyond the slowest report period before a step is closed: a
-// frame stamped a little late (jitter) still finds its step open.
-constexpr double kCloseMarginUs = 500.0;
 
 struct Marker {
   double t_us;
@@ -139,8 +136,8 @@ struct Estimator::Impl {
   }
 
   void update_latency() {
-    if (!spread) {
-      latency_us = 0.0;
+    if (!spread) {  // stamp binning: only lateness to wait for
+      latency_us = reorder_window_us();
       return;
     }
     double p = 0.0;
@@ -152,8 +149,12 @@ struct Estimator::Impl {
                                                             : est::ReportPeriod::kMaxUs));
       any = true;
     }
-    latency_us = (any ? p : static_cast<double>(est::ReportPeriod::kMaxUs)) + kCloseMarginUs;
+    // Beyond the slowest report period, a frame stamped or delivered a little
+    // late still finds its step open.
+    latency_us = (any ? p : static_cast<double>(est::ReportPeriod::kMaxUs)) + reorder_window_us();
   }
+
+  double reorder_window_us() const { return std::max(0.0, options.reorder_window_s) * 1e6; }
 
   double step_end(std::int64_t n) const {
     return origin_us + static_cast<double>(n + 1) * period_us;
@@ -164,18 +165,24 @@ struct Estimator::Impl {
     origin_us = static_cast<double>(t_us);
     // The first frames' counts accrued before their stamps: open enough
     // steps before the first frame to hold them.
-    const double back = spread ? est::ReportPeriod::kMaxUs + kCloseMarginUs : 0.0;
+    const double back = spread ? est::ReportPeriod::kMaxUs + reorder_window_us() : 0.0;
     next_step = -std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(back / period_us)));
     closed_until_us = step_end(next_step - 1);
   }
 
   void push(const Frame& f, const StepCallback& cb) {
     if (!started) start(f.t_us);
-    const std::int64_t t = std::max(f.t_us, now_us);  // tolerate a stamp going back
-    now_us = t;
+    // Frames are in time order per device; across devices a live source may
+    // hand one over a little late (another mouse's later frame was read
+    // first). Such a frame keeps its own stamp: its counts still land in the
+    // steps it belongs to while those are open (latency_us), and are never
+    // lost otherwise (add_motion clamps their interval to the open steps).
+    now_us = std::max(f.t_us, now_us);
+    std::int64_t t = now_us;
     const int idx = f.device < device_to_mouse.size() ? device_to_mouse[f.device] : -1;
     if (idx >= 0 && static_cast<std::size_t>(idx) < ms.size()) {
       MouseState& m = ms[idx];
+      t = std::max(f.t_us, m.t_prev_us);  // tolerate a stamp going back within a device
       switch (f.kind) {
         case FrameKind::motion: add_motion(m, t, f.dx, f.dy); break;
         case FrameKind::dropped: add_drop(m, t); break;
@@ -185,7 +192,7 @@ struct Estimator::Impl {
           break;
       }
     }
-    close_due(static_cast<double>(t) - latency_us, cb);
+    close_due(static_cast<double>(now_us) - latency_us, cb);
   }
 
   void add_motion(MouseState& m, std::int64_t t, std::int32_t dx, std::int32_t dy) {

@@ -228,12 +228,13 @@ struct LiveSource::Impl {
   void deliver(std::vector<Frame>& batch) {
     if (batch.empty()) return;
     std::stable_sort(batch.begin(), batch.end(), [](const Frame& a, const Frame& b) { return a.t_us < b.t_us; });
-    for (Frame& f : batch) {
-      if (f.t_us < last_t_us) {
-        f.t_us = last_t_us;
-        late.fetch_add(1, std::memory_order_relaxed);
-      }
-      last_t_us = f.t_us;
+    // A frame older than one already delivered (another mouse's later frame
+    // was read in an earlier round) keeps its kernel stamp: rewriting it
+    // would misplace its counts in time and make a good mouse disagree with
+    // the others. The estimator takes it while its step is open. Counted.
+    for (const Frame& f : batch) {
+      if (f.t_us < last_t_us) late.fetch_add(1, std::memory_order_relaxed);
+      last_t_us = std::max(last_t_us, f.t_us);
     }
     const std::size_t lost = queue.push(batch);
     if (lost > 0 && queue.overflowed() == lost)
