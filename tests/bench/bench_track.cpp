@@ -16,6 +16,7 @@
 // e.g. under callgrind: ODOMICE_BENCH_MINUTES=1 ODOMICE_BENCH_FILE_ONLY=1
 // ODOMICE_BENCH_REPS=1 ODOMICE_BENCH_PERIOD_MS=1.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -39,6 +40,14 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// CPU time of this process (user + system): on a shared, loaded machine it
+// varies less than the wall-clock time, which waits for other processes.
+double cpu_seconds() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 long status_kb(const char* key) {
@@ -139,7 +148,7 @@ std::optional<RecordingFile> recording_file(double minutes) {
 }
 
 struct FileRun {
-  double s = 0;
+  double s = 0, cpu_s = 0;
   std::size_t frames = 0, steps = 0;
   long hwm_kb = -1, rss_before_kb = -1;
   Pose2 pose;
@@ -151,6 +160,7 @@ std::optional<FileRun> run_file(const RecordingFile& rec, const Mapping& map, bo
   const bool hwm_ok = reset_hwm();
   r.rss_before_kb = vm_rss_kb();
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpu_seconds();
   auto src = open_recording(rec.path);
   if (!src) {
     std::printf("open_recording failed: %s\n", src.error().message.c_str());
@@ -174,17 +184,18 @@ std::optional<FileRun> run_file(const RecordingFile& rec, const Mapping& map, bo
   }
   if (track) est.finish(cb);
   r.s = seconds_since(t0);
+  r.cpu_s = cpu_seconds() - cpu0;
   r.pose = est.pose();
   if (hwm_ok) r.hwm_kb = vm_hwm_kb();
   return r;
 }
 
 void print_file_run(const char* what, const RecordingFile& rec, const FileRun& r) {
-  std::printf("%-34s %zu frames%s in %.3f s -> %.2f M frames/s, %.0f MB/s; VmHWM %ld MiB (+%ld MiB over the "
-              "RSS before)\n",
+  std::printf("%-34s %zu frames%s in %.3f s -> %.2f M frames/s, %.0f MB/s (CPU %.3f s -> %.2f M frames/s); "
+              "VmHWM %ld MiB (+%ld MiB over the RSS before)\n",
               what, r.frames, r.frames == rec.frames ? "" : " (COUNT MISMATCH)", r.s,
-              double(r.frames) / r.s * 1e-6, double(rec.bytes) / r.s * 1e-6, r.hwm_kb / 1024,
-              (r.hwm_kb - r.rss_before_kb) / 1024);
+              double(r.frames) / r.s * 1e-6, double(rec.bytes) / r.s * 1e-6, r.cpu_s,
+              double(r.frames) / r.cpu_s * 1e-6, r.hwm_kb / 1024, (r.hwm_kb - r.rss_before_kb) / 1024);
 }
 
 // Best of `reps` runs (the machine is shared: the minimum is the least disturbed).
