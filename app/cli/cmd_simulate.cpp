@@ -40,14 +40,8 @@ int run_simulate(const SimulateArgs& args) {
   auto source = make_simulator(robot, options);
   auto writer = RecordingWriter::create(args.output, source->devices());
   if (!writer) return report(writer.error());
-  std::vector<Frame> frames(4096);
-  for (;;) {
-    auto n = source->read(frames);
-    if (!n) return report(n.error());
-    if (*n == 0) break;
-    for (std::size_t i = 0; i < *n; ++i)
-      if (auto st = (*writer)->write(frames[i]); !st) return report(st.error());
-  }
+  if (Status st = for_each_frame(*source, [&](const Frame& f) { return (*writer)->write(f); }); !st)
+    return report(st.error());
   if (auto st = (*writer)->close(); !st) return report(st.error());
   if (!args.truth.empty())
     if (auto st = write_pose_csv(args.truth, source->truth()); !st) return report(st.error());

@@ -52,13 +52,8 @@ int run_track(const TrackArgs& args) {
   csv.write_header();
   const StepCallback on_step = [&csv](const Step& step) { csv.write(step); };
 
-  std::vector<Frame> frames(8192);
-  for (;;) {
-    auto n = (*source)->read(frames);
-    if (!n) return report(n.error());
-    if (*n == 0) break;
-    for (std::size_t i = 0; i < *n; ++i) estimator.push(frames[i], on_step);
-  }
+  if (Status st = for_each_frame(**source, [&](const Frame& f) { estimator.push(f, on_step); }); !st)
+    return report(st.error());
   estimator.finish(on_step);
   if (!out.close())
     return report(Error{Errc::io_error, (args.output.empty() ? std::string("stdout") : args.output) +

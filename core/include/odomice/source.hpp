@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "odomice/error.hpp"
@@ -47,5 +48,25 @@ class Source {
   // empty otherwise. Poses are in time order, t_s on the stream's clock.
   virtual std::vector<TimedPose> truth() const { return {}; }
 };
+
+// Reads a finite source to its end, calling `on_frame(const Frame&)` for each
+// frame in order. `on_frame` returns void, or a Status to stop at its first
+// error. Returns the source's or on_frame's first error.
+template <class OnFrame>
+Status for_each_frame(Source& source, OnFrame&& on_frame) {
+  std::vector<Frame> frames(8192);
+  for (;;) {
+    auto n = source.read(frames);
+    if (!n) return std::move(n).error();
+    if (*n == 0) return {};
+    for (std::size_t i = 0; i < *n; ++i) {
+      if constexpr (std::is_void_v<std::invoke_result_t<OnFrame&, const Frame&>>) {
+        on_frame(frames[i]);
+      } else {
+        if (Status st = on_frame(frames[i]); !st) return st;
+      }
+    }
+  }
+}
 
 }  // namespace odomice

@@ -134,13 +134,8 @@ Result<Maneuver> record_maneuver(Source& source, const std::vector<int>& device_
                                  std::size_t mouse_count, ManeuverKind kind, double value,
                                  const std::string& origin) {
   ManeuverRecorder recorder(mouse_count, device_to_mouse);
-  std::vector<Frame> frames(8192);
-  for (;;) {
-    auto n = source.read(frames);
-    if (!n) return n.error();
-    if (*n == 0) break;
-    for (std::size_t i = 0; i < *n; ++i) recorder.push(frames[i]);
-  }
+  if (Status st = for_each_frame(source, [&](const Frame& f) { recorder.push(f); }); !st)
+    return std::move(st).error();
   return recorder.finish(kind, value, origin);
 }
 
