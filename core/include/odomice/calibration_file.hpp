@@ -8,6 +8,7 @@
 // Saving is atomic: a temporary file in the same directory, fsync, rename.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "odomice/error.hpp"
@@ -17,6 +18,18 @@ namespace odomice {
 
 inline constexpr const char* kCalibrationFormat = "odomice-calibration";
 inline constexpr int kCalibrationVersion = 1;
+
+// Bounds checked on load (a corrupt or hostile file is rejected naming the
+// field, never sizes an allocation or reaches the estimator). The value
+// bounds are far beyond any real robot; a position in millimetres instead
+// of metres (78.2 for 0.0782) is caught by the 10 m bound.
+inline constexpr std::size_t kCalibrationMaxFileBytes = 1 << 20;  // whole file; ~300 bytes per mouse
+inline constexpr std::size_t kCalibrationMaxDepth = 32;           // JSON nesting (unknown keys included)
+inline constexpr std::size_t kCalibrationMaxMice = 64;            // = kRecordingMaxDevices
+inline constexpr double kCalibrationMaxAbsThetaRad = 4 * 3.14159265358979323846;  // two turns either way
+inline constexpr double kCalibrationMaxAbsPositionM = 10.0;       // sensor from the robot origin, per axis
+inline constexpr double kCalibrationMinCountsPerM = 100.0;        // 2.5 DPI: no mouse is coarser
+inline constexpr double kCalibrationMaxCountsPerM = 1.0e7;        // 254,000 DPI: no mouse is finer
 
 Result<Calibration> load_calibration(const std::string& path);
 Result<Calibration> parse_calibration(const std::string& json_text, const std::string& origin);

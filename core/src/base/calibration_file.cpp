@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -52,13 +51,22 @@ MouseModel parse_mouse(const json& m, const std::string& path) {
   mouse.device.name = optional_string(dev, path + ".device.", "name");
   mouse.device.node = optional_string(dev, path + ".device.", "node");
   mouse.theta_rad = finite_number(require(m, path + ".", "theta_rad"), path + ".theta_rad");
+  if (std::fabs(mouse.theta_rad) > kCalibrationMaxAbsThetaRad)
+    throw FieldError{path + ".theta_rad", "must be an angle within ±4π rad"};
   mouse.position_m = vec2(require(m, path + ".", "position_m"), path + ".position_m");
-  // Resolutions are positive; below 100 counts/m (0.25 DPI) is no mouse.
+  for (int k = 0; k < 2; ++k)
+    if (std::fabs(k == 0 ? mouse.position_m.x : mouse.position_m.y) > kCalibrationMaxAbsPositionM)
+      throw FieldError{path + ".position_m[" + std::to_string(k) + "]",
+                       "must be within ±10 m of the robot origin (metres, not millimetres)"};
+  // Resolutions are positive; below 100 counts/m (2.5 DPI) or above 1e7
+  // counts/m (254,000 DPI) is no mouse.
   mouse.counts_per_m = vec2(require(m, path + ".", "counts_per_m"), path + ".counts_per_m");
-  if (!(mouse.counts_per_m.x >= 100.0))
-    throw FieldError{path + ".counts_per_m[0]", "must be a resolution >= 100 counts per metre"};
-  if (!(mouse.counts_per_m.y >= 100.0))
-    throw FieldError{path + ".counts_per_m[1]", "must be a resolution >= 100 counts per metre"};
+  for (int k = 0; k < 2; ++k) {
+    const double c = k == 0 ? mouse.counts_per_m.x : mouse.counts_per_m.y;
+    if (!(c >= kCalibrationMinCountsPerM && c <= kCalibrationMaxCountsPerM))
+      throw FieldError{path + ".counts_per_m[" + std::to_string(k) + "]",
+                       "must be a resolution from 100 to 1e7 counts per metre"};
+  }
   return mouse;
 }
 
@@ -68,12 +76,14 @@ Calibration parse(const json& doc) {
   if (format != kCalibrationFormat)
     throw FieldError{"format", std::string("must be \"") + kCalibrationFormat + "\""};
   const json& version = require(doc, "", "version");
-  if (!version.is_number_integer() || version.get<int>() != kCalibrationVersion)
+  if (!version.is_number_integer() || version != kCalibrationVersion)
     throw FieldError{"version", "must be " + std::to_string(kCalibrationVersion)};
   Calibration cal;
   cal.surface = optional_string(doc, "", "surface");
   const json& mice = require(doc, "", "mice");
   if (!mice.is_array() || mice.empty()) throw FieldError{"mice", "must be a non-empty array"};
+  if (mice.size() > kCalibrationMaxMice)
+    throw FieldError{"mice", "must hold at most " + std::to_string(kCalibrationMaxMice) + " mice"};
   for (std::size_t i = 0; i < mice.size(); ++i)
     cal.mice.push_back(parse_mouse(mice[i], "mice[" + std::to_string(i) + "]"));
   for (std::size_t i = 0; i < cal.mice.size(); ++i)
@@ -85,9 +95,49 @@ Calibration parse(const json& doc) {
   return cal;
 }
 
+// "LINE:COLUMN" of the byte before `end` (nlohmann reports byte offsets;
+// people read files by line).
+std::string line_column(const std::string& text, std::size_t end) {
+  end = std::min(end, text.size());
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i + 1 < end; ++i) {
+    if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+// The byte offset where arrays/objects nest deeper than `max_depth`, or npos.
+// Checked before parsing because dump() (used to keep unknown keys) recurses
+// once per level: a file of 100,000 '[' would overflow the stack.
+std::size_t too_deep_at(const std::string& text, std::size_t max_depth) {
+  std::size_t depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth) return i + 1;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 Result<Calibration> parse_calibration(const std::string& json_text, const std::string& origin) {
+  if (json_text.size() > kCalibrationMaxFileBytes)
+    return Error{Errc::parse_error, origin + ": larger than " + std::to_string(kCalibrationMaxFileBytes) +
+                                        " bytes (not a calibration file?)"};
+  if (const std::size_t at = too_deep_at(json_text, kCalibrationMaxDepth); at != std::string::npos)
+    return Error{Errc::parse_error, origin + ":" + line_column(json_text, at) + ": JSON nested deeper than " +
+                                        std::to_string(kCalibrationMaxDepth) + " levels"};
   json doc = json::parse(json_text, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) {
     // Re-parse with exceptions only to get nlohmann's byte position.
@@ -95,14 +145,9 @@ Result<Calibration> parse_calibration(const std::string& json_text, const std::s
       const json unused = json::parse(json_text);
       (void)unused;
     } catch (const json::parse_error& e) {
-      // nlohmann reports a byte offset; people read files by line.
-      const std::size_t end = std::min<std::size_t>(e.byte, json_text.size());
-      std::size_t line = 1, column = 1;
-      for (std::size_t i = 0; i + 1 < end; ++i) {
-        if (json_text[i] == '\n') { ++line; column = 1; } else { ++column; }
-      }
-      return Error{Errc::parse_error, origin + ":" + std::to_string(line) + ":" +
-                                          std::to_string(column) + ": not valid JSON"};
+      return Error{Errc::parse_error, origin + ":" + line_column(json_text, e.byte) + ": not valid JSON"};
+    } catch (const json::exception& e) {  // e.g. out_of_range: a number like 1e400
+      return Error{Errc::parse_error, origin + ": not valid JSON (" + e.what() + ")"};
     }
     return Error{Errc::parse_error, origin + ": not valid JSON"};
   }
@@ -118,9 +163,12 @@ Result<Calibration> parse_calibration(const std::string& json_text, const std::s
 Result<Calibration> load_calibration(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{Errc::not_found, path + ": cannot open calibration file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_calibration(text.str(), path);
+  // Read at most one byte past the limit: a huge file is refused, not loaded.
+  std::string text(kCalibrationMaxFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) return Error{Errc::io_error, path + ": read failed"};
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return parse_calibration(text, path);
 }
 
 std::string serialize_calibration(const Calibration& cal) {

@@ -231,6 +231,8 @@ Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
       what += " (an interrupted recording? append " + path + ".devN.part to it)";
     return parse_error(path, ndevices_line, what);
   }
+  // RecordingWriter refuses to write one: nothing could be tracked from it.
+  if (devs.empty()) return parse_error(path, ndevices_line, "the recording lists no devices (ndevices: 0)");
   for (auto& d : devs) {
     d.info.port = port_from_phys(d.info.phys);
     if (d.info.port.empty()) d.info.port = port_from_device_group(d.device_group);

@@ -1,0 +1,35 @@
+# libFuzzer targets (ODOMICE_BUILD_FUZZERS=ON, clang only; `cmake --preset
+# fuzz`). One binary per parser; the work is in fuzz_harness.cpp, which the
+# unit test tst_fuzz_regressions also links to replay the reproducers in
+# fuzz/regressions/. Short runs of each target are tests with label `fuzz`
+# (not part of the default CI: run them with `ctest -L fuzz` or
+# scripts/fuzz.sh). The remote-stream (Foxglove) message parser gets its
+# target when that parser exists.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "ODOMICE_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+# Coverage feedback must reach the code under test, not only the entry points.
+target_compile_options(odomice_core PRIVATE -fsanitize=fuzzer-no-link)
+
+set(ODOMICE_FUZZ_SECONDS 20 CACHE STRING "Seconds per target in the `fuzz` CTest label")
+set(ODOMICE_FUZZ_DIR ${CMAKE_CURRENT_LIST_DIR})
+foreach(target fuzz_libinput_record fuzz_evemu fuzz_calibration)
+  add_executable(${target} ${ODOMICE_FUZZ_DIR}/${target}.cpp)
+  target_link_libraries(${target} PRIVATE odomice_fuzz_harness odomice_warnings)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  # New inputs go to a scratch corpus in the build tree; the committed seed
+  # corpus is only read.
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/${target})
+  add_test(NAME ${target}
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+            $<TARGET_FILE:${target}> -max_total_time=${ODOMICE_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+            -print_final_stats=1 ${work} ${ODOMICE_FUZZ_DIR}/corpus/${target} ${ODOMICE_FUZZ_DIR}/regressions/${target})
+  set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 600
+    FIXTURES_REQUIRED fuzz_corpus_dirs)
+endforeach()
+add_test(NAME fuzz_corpus_dirs COMMAND ${CMAKE_COMMAND} -E make_directory
+  ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_libinput_record
+  ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_evemu
+  ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_calibration)
+set_tests_properties(fuzz_corpus_dirs PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_corpus_dirs)
