@@ -613,14 +613,22 @@ class TestFaults : public QObject {
 
   void soak_is_deterministic_finite_and_flat() {
     // The default robot with all 4 mice at 1 kHz, arcs for ODOMICE_SOAK_S
-    // simulated seconds (default 600; the `bench` test tst_faults_soak_hour
-    // runs 3600), fed to the estimator as fast as possible, twice. Memory:
+    // simulated seconds, fed to the estimator as fast as possible, twice.
+    // Default: an hour in optimised builds (2.8 s per run here), 10 minutes
+    // in Debug / sanitizer builds (4.7 s per run under ASan; the `bench`
+    // test tst_faults_soak_hour runs the hour there too). Memory:
     // the source streams and the estimator keeps a bounded state, so the
     // peak RSS after the first sixth must not grow by more than 8 MiB by the
-    // end (a leak of one byte per frame would be 2.4 MB per 10 minutes;
-    // per step, 60,000 steps per 10 min × ≥ 100 bytes = 6 MB+).
+    // end. Over the last 5/6 of an hour (11.7 M frames, 300 k steps) that
+    // catches a leak of 1 byte per frame or 28 bytes per step; over 10
+    // minutes, 4 bytes per frame or 170 bytes per step.
     const char* env = std::getenv("ODOMICE_SOAK_S");
-    const double seconds = env ? std::atof(env) : 600.0;
+#ifdef NDEBUG
+    constexpr double kDefaultSoakS = 3600.0;
+#else
+    constexpr double kDefaultSoakS = 600.0;
+#endif
+    const double seconds = env ? std::atof(env) : kDefaultSoakS;
     QVERIFY(seconds > 0);
     SimulatedRobot robot = default_simulated_robot();
     QVERIFY(robot.mice.size() >= 4);
