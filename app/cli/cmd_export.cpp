@@ -23,13 +23,11 @@ struct ExportArgs {
 int run_export(const ExportArgs& args) {
   auto format = parse_export_format(args.format);
   if (!format) return report(format.error());
-  std::ifstream in(args.input, std::ios::binary);
-  if (!in) return report(Error{Errc::not_found, args.input + ": cannot open calibration file"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto calibration = parse_calibration(text.str(), args.input);
+  auto text = read_calibration_text(args.input);  // bounded: kCalibrationMaxFileBytes
+  if (!text) return report(text.error());
+  auto calibration = parse_calibration(*text, args.input);
   if (!calibration) return report(calibration.error());
-  const std::string out = export_calibration(*calibration, *format, text.str(), args.input);
+  const std::string out = export_calibration(*calibration, *format, *text, args.input);
   if (args.output == "-") {
     std::fwrite(out.data(), 1, out.size(), stdout);
     return std::fflush(stdout) == 0 ? kExitOk : report(Error{Errc::io_error, "stdout: write failed"});

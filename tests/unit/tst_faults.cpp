@@ -561,6 +561,14 @@ class TestFaults : public QObject {
     QCOMPARE(cal.error().code, Errc::parse_error);
     QVERIFY2(cal.error().message == big + ": larger than 1048576 bytes (not a calibration file?)",
              cal.error().message.c_str());
+    // The simulator's mice files and `odomice export` read through the same bound.
+    auto robot = load_simulated_robot(big);
+    QVERIFY(!robot.ok());
+    QCOMPARE(robot.error().message, cal.error().message);
+    const Run r = odomice_cli({QStringLiteral("export"), QStringLiteral("--format"), QStringLiteral("json"),
+                               QString::fromStdString(big), QStringLiteral("-o"), dir_.filePath(QStringLiteral("x.json"))});
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.trimmed() == QByteArray("odomice: ") + QByteArray::fromStdString(cal.error().message), r.err.constData());
   }
 
   void calibrate_stopped_by_rlimit_fsize_keeps_the_previous_file() {

@@ -32,6 +32,12 @@ inline constexpr double kCalibrationMinCountsPerM = 100.0;        // 2.5 DPI: no
 inline constexpr double kCalibrationMaxCountsPerM = 1.0e7;        // 254,000 DPI: no mouse is finer
 
 Result<Calibration> load_calibration(const std::string& path);
+
+// The bytes of a calibration-schema file, at most kCalibrationMaxFileBytes
+// (a larger file is a parse_error, refused without being read whole); what
+// load_calibration parses. For callers that need the text itself (export
+// hashes it, the simulator reads extra keys).
+Result<std::string> read_calibration_text(const std::string& path);
 Result<Calibration> parse_calibration(const std::string& json_text, const std::string& origin);
 
 std::string serialize_calibration(const Calibration& calibration);

@@ -160,7 +160,7 @@ Result<Calibration> parse_calibration(const std::string& json_text, const std::s
   }
 }
 
-Result<Calibration> load_calibration(const std::string& path) {
+Result<std::string> read_calibration_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{Errc::not_found, path + ": cannot open calibration file"};
   // Read at most one byte past the limit: a huge file is refused, not loaded.
@@ -168,7 +168,16 @@ Result<Calibration> load_calibration(const std::string& path) {
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) return Error{Errc::io_error, path + ": read failed"};
   text.resize(static_cast<std::size_t>(in.gcount()));
-  return parse_calibration(text, path);
+  if (text.size() > kCalibrationMaxFileBytes)
+    return Error{Errc::parse_error, path + ": larger than " + std::to_string(kCalibrationMaxFileBytes) +
+                                        " bytes (not a calibration file?)"};
+  return text;
+}
+
+Result<Calibration> load_calibration(const std::string& path) {
+  auto text = read_calibration_text(path);
+  if (!text) return std::move(text).error();
+  return parse_calibration(*text, path);
 }
 
 std::string serialize_calibration(const Calibration& cal) {

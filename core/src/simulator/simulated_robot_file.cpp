@@ -105,11 +105,9 @@ Result<SimulatedRobot> parse_simulated_robot(const std::string& json_text,
 }
 
 Result<SimulatedRobot> load_simulated_robot(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{Errc::not_found, path + ": cannot open mice file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_simulated_robot(text.str(), path);
+  auto text = read_calibration_text(path);  // bounded: kCalibrationMaxFileBytes
+  if (!text) return std::move(text).error();
+  return parse_simulated_robot(*text, path);
 }
 
 }  // namespace odomice
