@@ -40,3 +40,14 @@ if(ODOMICE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   include(bench/bench.cmake)
 endif()
+
+# umockdev replays each fake mouse on its own thread in real time; starved of
+# CPU by tests running beside it, it delivers events late and in short reads,
+# which no kernel does. The device tier is short (~15 s): run it alone.
+get_property(odomice_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS odomice_tests)
+  get_test_property(${t} LABELS labels)
+  if("device" IN_LIST labels)
+    set_tests_properties(${t} PROPERTIES RUN_SERIAL TRUE)
+  endif()
+endforeach()

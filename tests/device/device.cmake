@@ -35,3 +35,4 @@ odomice_add_qtest(tst_live_cli SOURCES device/tst_live_cli.cpp LABELS device TIM
   LIBS odomice_fake_mice)
 target_compile_definitions(tst_live_cli PRIVATE UMOCKDEV_RUN="${UMOCKDEV_RUN}")
 add_dependencies(tst_live_cli odomice)
+

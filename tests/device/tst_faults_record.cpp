@@ -122,11 +122,16 @@ class Bed {
     write_file(dir_.filePath(QStringLiteral("mice.umockdev")), description);
   }
 
-  // Starts `odomice record -o REC`, SIGKILLs it after `kill_after_s`; returns
-  // the shell's exit code (that of `wait`: 128 + 9 when the kill landed).
-  int record_and_kill(const QString& rec, double kill_after_s, QByteArray* err) const {
-    const QString script = QStringLiteral("'%1' record -o '%2' & pid=$!; sleep %3; kill -KILL $pid; wait $pid")
-                               .arg(QStringLiteral(ODOMICE_CLI), rec, QString::number(kill_after_s));
+  // Starts `odomice record -o REC`, waits until the file and its spools hold
+  // `frames` SYN_REPORTs (flushed, so on disk — a fixed sleep was flaky on a
+  // loaded machine), then SIGKILLs it; returns the shell's exit code (that of
+  // `wait`: 128 + 9 when the kill landed). Gives up waiting after 20 s.
+  int record_and_kill(const QString& rec, int frames, QByteArray* err) const {
+    const QString script =
+        QStringLiteral("'%1' record -o '%2' & pid=$!; i=0; "
+                       "while [ $(cat '%2' '%2'.dev*.part 2>/dev/null | grep -c SYN_REPORT) -lt %3 ] && [ $i -lt 200 ]; "
+                       "do sleep 0.1; i=$((i+1)); done; kill -KILL $pid; wait $pid")
+            .arg(QStringLiteral(ODOMICE_CLI), rec, QString::number(frames));
     QStringList args{QStringLiteral("-d"), dir_.filePath(QStringLiteral("mice.umockdev"))};
     args << args_ << QStringLiteral("--") << QStringLiteral("sh") << QStringLiteral("-c") << script;
     QProcess p;
@@ -175,14 +180,14 @@ class TestFaultsRecord : public QObject {
     const Bed bed({fake(10, "usb-0000:00:14.0-1/input0")}, m);
     const QString rec = bed.path(QStringLiteral("killed.yaml"));
     QByteArray err;
-    const int code = bed.record_and_kill(rec, 1.6, &err);
+    const int code = bed.record_and_kill(rec, m[0].frames, &err);
     QVERIFY2(code == 128 + 9, qPrintable(QString::number(code) + QLatin1Char(' ') + QString::fromUtf8(err)));
     QVERIFY2(!err.contains("recorded"), err.constData());  // it really died before closing
 
     const Sums s = read_back(rec.toStdString());
     QVERIFY2(s.error.empty(), s.error.c_str());
     QCOMPARE(s.frames.size(), std::size_t(1));
-    // Exact: every injected report was flushed ≥ 1 s before the kill.
+    // Exact: every injected report was on disk before the kill.
     QCOMPARE(s.frames[0], 200LL);
     QCOMPARE(s.x[0], m[0].sum_x);
     QCOMPARE(s.y[0], m[0].sum_y);
@@ -218,7 +223,7 @@ class TestFaultsRecord : public QObject {
     const Bed bed({fake(10, "usb-0000:00:14.0-1/input0"), fake(11, "usb-0000:00:14.0-2/input0")}, m);
     const QString rec = bed.path(QStringLiteral("two.yaml"));
     QByteArray err;
-    const int code = bed.record_and_kill(rec, 1.6, &err);
+    const int code = bed.record_and_kill(rec, m[0].frames + m[1].frames, &err);
     QVERIFY2(code == 128 + 9, qPrintable(QString::number(code) + QLatin1Char(' ') + QString::fromUtf8(err)));
 
     const Sums alone = read_back(rec.toStdString());
