@@ -30,4 +30,7 @@ set_tests_properties(tst_faults_soak_hour PROPERTIES LABELS bench TIMEOUT 1800
 odomice_add_qtest(tst_faults_record SOURCES device/tst_faults_record.cpp LABELS device TIMEOUT 120
   LIBS odomice_fake_mice)
 target_compile_definitions(tst_faults_record PRIVATE UMOCKDEV_RUN="${UMOCKDEV_RUN}")
+# odomice runs under the umockdev preload: ASan's link-order check would refuse it.
+set_tests_properties(tst_faults_record PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=verify_asan_link_order=0")
 add_dependencies(tst_faults_record odomice)
