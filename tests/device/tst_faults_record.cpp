@@ -3,9 +3,10 @@
 // recorder flushed may be lost, and the file must read back up to its last
 // complete frame. Fake mice under umockdev-run, as tst_live_cli does.
 //
-// The recorder flushes at least every 500 ms (cmd_record.cpp): the motion
-// is injected in the first 0.4 s and the kill comes 1.6 s after start, so
-// every injected frame must be in the file, exactly. A kill can also land
+// The recorder flushes at least every 500 ms (cmd_record.cpp): the test
+// kills it once the file holds as many frames as were injected (0.4 s of
+// motion), and the file must then read back every one, exactly — SIGKILL
+// leaves no chance to close or append anything. A kill can also land
 // while stdio writes a full buffer mid-line; that cut is reproduced by
 // truncating the killed file inside its last frame: the reader must then
 // drop exactly that frame, with a warning naming the file.
