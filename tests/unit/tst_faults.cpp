@@ -173,6 +173,7 @@ std::vector<HandDevice> straight_devices(std::size_t k, int n) {
 
 struct Tracked {
   std::vector<Pose2> poses;
+  std::vector<double> times_s;
   std::vector<std::vector<MouseHealth>> health;
   std::vector<std::vector<std::uint8_t>> outlier;
   std::vector<std::vector<double>> residual_m;
@@ -187,6 +188,7 @@ Tracked track(const Calibration& cal, const std::vector<DeviceInfo>& devices, co
   Estimator est(cal.mice, *map);
   const auto on_step = [&t](const Step& s) {
     t.poses.push_back(s.pose);
+    t.times_s.push_back(s.t_s);
     t.health.push_back(s.health);
     t.outlier.push_back(s.outlier);
     t.residual_m.push_back(s.residual_m);
@@ -438,6 +440,7 @@ class TestFaults : public QObject {
     auto sim = make_simulator(robot, opt);
     std::vector<Frame> frames, buf(1024);
     std::size_t bad_reports = 0;
+    std::int64_t first_bad_us = -1;
     for (;;) {
       auto n = sim->read(buf);
       QVERIFY(n.ok());
@@ -447,6 +450,7 @@ class TestFaults : public QObject {
         if (f.device == bad && f.kind == FrameKind::motion) {
           const int sign = alternating && (bad_reports % 2) ? -1 : 1;
           ++bad_reports;
+          if (first_bad_us < 0) first_bad_us = f.t_us;
           f.dx = sign * 32767;
           f.dy = -sign * 32767;
         }
@@ -457,35 +461,24 @@ class TestFaults : public QObject {
     const Calibration cal = calibration_of(robot);
     const Tracked t = track(cal, sim->devices(), frames);
     QVERIFY(t.all_finite);
-    // A report of 32767 counts is ≈ 0.5 m against ≤ 2 mm of the good mice
-    // per step: a step whose displacement of the bad mouse is over 10 cm
-    // must flag it (all of them, when the sign is constant).
-    std::size_t wild = 0, flagged = 0;
-    for (std::size_t s = 0; s < t.outlier.size(); ++s) {
-      if (t.residual_m[s][bad] < 0.1) continue;
-      ++wild;
-      flagged += t.outlier[s][bad] != 0;
+    // 32767 counts per axis are 0.72 m per report at these mice's ~64,000
+    // counts/m, 85 m/s at 125 Hz: far beyond kMaxSensorSpeedMps, so every
+    // such report is discarded and the mouse shows `dropped` (or is an
+    // outlier) in every step from its first report on — none of its counts
+    // may reach the fit.
+    std::size_t steps = 0, flagged = 0;
+    for (std::size_t s = 0; s < t.health.size(); ++s) {
+      if (t.times_s[s] * 1e6 < static_cast<double>(first_bad_us)) continue;
+      ++steps;
+      flagged += t.health[s][bad] != MouseHealth::ok || t.outlier[s][bad] != 0;
     }
     const Pose2 end = sim->truth().back().pose;
     const double err = std::hypot(t.final_pose.x_m - end.x_m, t.final_pose.y_m - end.y_m);
-    qInfo("%zu wild steps, %zu flagged; end error %.2f mm", wild, flagged, err * 1e3);
-    // Known estimator weaknesses (measured, reported on issue 8; when fixed
-    // these rows XPASS and fail, so the marks must then go):
-    //  - at the start from rest a frame's counts are "unsure" in time and
-    //    its own timing slack (StepFitter::reject) grows with its counts, so
-    //    a 32767-count first report passes: steps 0–1 of mouse 0 (125 Hz)
-    //    are not flagged, 2 × 0.5 m enter the fit, the end is 0.69 m off;
-    //  - flipping sign every report makes every count "unsure" (no slack
-    //    bound) and the 0.5 s window sums cancel: 0 of 1318 wild steps of
-    //    mouse 0 flagged (end 2.6 m off), 9 of 68 of mouse 2 (1.8 m off).
-    const bool known_weak = alternating || bad == 0;
-    if (known_weak)
-      QEXPECT_FAIL("", "extreme first report / sign-flipping reports not flagged (see comment)", Continue);
-    QVERIFY2(wild > 0 && flagged == wild, qPrintable(QStringLiteral("flagged %1 of %2").arg(flagged).arg(wild)));
+    qInfo("%zu steps since the first wild report, %zu flagged; end error %.2f mm", steps, flagged, err * 1e3);
+    QVERIFY2(steps > 900 && flagged == steps, qPrintable(QStringLiteral("flagged %1 of %2").arg(flagged).arg(steps)));
     // Three good mice over ~2 m with 0.5 mm/√m noise each end a few mm off
     // (tst_tracking_accuracy's runs); 1 cm would mean some of the bad
-    // mouse's counts got into the fit.
-    if (known_weak) QEXPECT_FAIL("", "see above", Continue);
+    // mouse's counts got into the fit (one report is 0.7 m).
     QVERIFY2(err < 1e-2, qPrintable(QString::number(err)));
   }
 

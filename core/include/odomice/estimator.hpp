@@ -28,6 +28,9 @@
 // device_removed and device_added), for the frames around a dropped marker
 // (its counts there are incomplete), and while silent (no counts for
 // kSilentAfterS although the fitted motion says it moved >= kSilentCounts).
+// A report that would mean the sensor moved faster than kMaxSensorSpeedMps
+// (a glitching sensor, e.g. ±32767 counts) is discarded like a SYN_DROPPED:
+// the mouse is left out around it and shows `dropped`.
 //
 // Steps are delivered through the callback passed to push()/finish(); the
 // Step reference is only valid during the call (its vectors are reused).
@@ -101,6 +104,12 @@ inline constexpr double kLiveReorderWindowS = 0.005;
 inline constexpr double kSilentAfterS = 0.3;    // no counts for this long ...
 inline constexpr double kSilentCounts = 10.0;   // ... while it should have moved this many
 inline constexpr double kDroppedHealthS = 1.0;  // a dropped marker shows this long
+// No optical mouse tracks faster (fast gaming sensors: 6 m/s; office mice
+// ~1 m/s) and no EUROBOT robot drives faster than ~2 m/s. A report's counts
+// accrued over at most the time since the mouse's previous report, taken
+// as 8.5 ms (one 125 Hz poll) to 50 ms (a USB hiccup; also the bound after
+// a silence, when only the last poll's counts are new).
+inline constexpr double kMaxSensorSpeedMps = 5.0;
 
 // Health of one mouse at one step, worst first in priority when several apply.
 enum class MouseHealth : std::uint8_t {

@@ -25,6 +25,7 @@ struct MouseState {
   Vec2 per_count_x, per_count_y; // robot-frame metres per REL_X / REL_Y count
   double c_mean = 1.0;           // counts per metre, mean of both axes
   double c_min = 1.0;            // counts per metre, the coarser axis
+  double m_per_count_x = 0.0, m_per_count_y = 0.0;  // 1 / c along REL_X, REL_Y
 
   est::CountSpreader counts;
   est::ReportPeriod period;
@@ -96,6 +97,8 @@ struct Estimator::Impl {
       ms[i].per_count_y = mice[i].displacement_m(0.0, 1.0);
       ms[i].c_mean = 0.5 * (std::abs(mice[i].counts_per_m.x) + std::abs(mice[i].counts_per_m.y));
       ms[i].c_min = std::min(std::abs(mice[i].counts_per_m.x), std::abs(mice[i].counts_per_m.y));
+      ms[i].m_per_count_x = 1.0 / std::abs(mice[i].counts_per_m.x);
+      ms[i].m_per_count_y = 1.0 / std::abs(mice[i].counts_per_m.y);
     }
     step.residual_m.assign(n, 0.0);
     step.outlier.assign(n, 0);
@@ -184,7 +187,12 @@ struct Estimator::Impl {
       MouseState& m = ms[idx];
       t = std::max(f.t_us, m.t_prev_us);  // tolerate a stamp going back within a device
       switch (f.kind) {
-        case FrameKind::motion: add_motion(m, t, f.dx, f.dy); break;
+        case FrameKind::motion:
+          if (implausible(m, t, f.dx, f.dy))
+            add_drop(m, t);  // its counts are discarded
+          else
+            add_motion(m, t, f.dx, f.dy);
+          break;
         case FrameKind::dropped: add_drop(m, t); break;
         case FrameKind::device_added:
         case FrameKind::device_removed:
@@ -228,6 +236,16 @@ struct Estimator::Impl {
     }
     m.t_prev_us = t;
     if (dx != 0 || dy != 0) m.counts.add(begin, end, dx, dy, unsure);
+  }
+
+  // A report faster than kMaxSensorSpeedMps over the time it can cover
+  // (estimator.hpp): squared lengths, no hypot in the per-frame path.
+  static bool implausible(const MouseState& m, std::int64_t t, std::int32_t dx, std::int32_t dy) {
+    constexpr double kMinWindowUs = est::ReportPeriod::kMaxUs, kMaxWindowUs = 50'000.0;
+    const double gap_us = m.t_prev_us >= 0 ? static_cast<double>(t - m.t_prev_us) : kMaxWindowUs;
+    const double max_m = kMaxSensorSpeedMps * 1e-6 * std::clamp(gap_us, kMinWindowUs, kMaxWindowUs);
+    const double x = dx * m.m_per_count_x, y = dy * m.m_per_count_y;
+    return x * x + y * y > max_m * max_m;
   }
 
   void add_drop(MouseState& m, std::int64_t t) {
