@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -29,6 +30,11 @@ std::int64_t monotonic_now_us() {
   return std::int64_t(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
 }
 
+EstimatorOptions for_source(EstimatorOptions options, bool real_time) {
+  if (real_time) options.reorder_window_s = std::max(options.reorder_window_s, kLiveReorderWindowS);
+  return options;
+}
+
 }  // namespace
 
 AcquisitionWorker::AcquisitionWorker(OpenedSource opened, EstimatorOptions estimator,
@@ -36,13 +42,14 @@ AcquisitionWorker::AcquisitionWorker(OpenedSource opened, EstimatorOptions estim
     : source_(std::move(opened.source)),
       device_to_mouse_(opened.device_to_mouse),
       devices_(source_->devices()),
-      estimator_(opened.mice, opened.device_to_mouse, estimator),
+      estimator_(opened.mice, opened.device_to_mouse, for_source(estimator, opened.real_time)),
       mouse_count_(opened.mice.size()),
       real_time_(opened.real_time),
       buffer_(opened.mice.size()),
       fast_forward_until_us_(options.fast_forward_until_s < 0
                                  ? -1
                                  : std::int64_t(std::llround(options.fast_forward_until_s * 1e6))),
+      live_counters_(std::move(opened.live_counters)),
       paused_(options.start_paused),
       speed_(options.speed) {}
 
@@ -152,6 +159,7 @@ void AcquisitionWorker::process(const Frame* frames, std::size_t n, StepBatch& l
 
 void AcquisitionWorker::publish(StepBatch& local) {
   if (local.steps.empty() && local.frames_total == 0 && !local.finished && local.errors.empty()) return;
+  if (live_counters_) local.live = live_counters_();
   buffer_.produce([&local](StepBatch& pending) { pending.merge(local); });
   local.reset(mouse_count_);
 }

@@ -10,7 +10,11 @@
 // speed <= 0 reads as fast as possible. Seeking is done by the owner: a new
 // worker on a re-opened source with `fast_forward_until_s`, up to which it
 // reads unpaced. Live sources are read as they come (speed/pause ignored);
-// when no frame arrives the estimator is advanced on CLOCK_MONOTONIC.
+// when no frame arrives the estimator is advanced on CLOCK_MONOTONIC, and
+// they are tracked with a reorder window of at least kLiveReorderWindowS
+// (a live reader may hand a mouse's frame over after a later one of another
+// mouse), as `odomice track` does live. Their loss counters
+// (OpenedSource::live_counters) travel with every batch.
 //
 // Thread-safety: every public member may be called from the owner's thread
 // while the worker runs. stop() (and the destructor) join the thread.
@@ -83,6 +87,7 @@ class AcquisitionWorker {
   StepBuffer buffer_;
   std::int64_t fast_forward_until_us_;
   std::int64_t first_us_ = -1;
+  std::function<LiveCounters()> live_counters_;
 
   std::thread thread_;
   std::mutex control_mutex_;

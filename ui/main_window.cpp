@@ -18,6 +18,8 @@
 
 #include <cmath>
 
+#include "odomice/log.hpp"
+
 #include "app_settings.hpp"
 #include "batch_run.hpp"
 #include "end_mark_dialog.hpp"
@@ -76,6 +78,12 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   pose_label_ = new QLabel(this);
   recording_label_ = new QLabel(this);
   recording_label_->setStyleSheet(QStringLiteral("color: #c00; font-weight: bold"));
+  live_label_ = new QLabel(this);
+  live_label_->setObjectName(QStringLiteral("live_counters"));
+  live_label_->setToolTip(tr("Live mice: frames lost because the reader's queue was full, and frames\n"
+                             "delivered after a later frame of another mouse (placed by the estimator)"));
+  live_label_->setVisible(false);
+  statusBar()->addPermanentWidget(live_label_);
   statusBar()->addPermanentWidget(recording_label_);
   statusBar()->addPermanentWidget(pose_label_);
 
@@ -88,7 +96,7 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   connect(session, &TrackingSession::updated, this, &MainWindow::onUpdated);
   connect(session, &TrackingSession::failed, this, &MainWindow::showError);
   connect(session, &TrackingSession::finished, this, [this] {
-    statusBar()->showMessage(tr("End of %1").arg(session_->description()), 10000);
+    showNews(tr("End of %1").arg(session_->description()), 10000);
   });
   connect(session, &TrackingSession::recordingChanged, this, [this](bool on) {
     recording_label_->setText(on ? tr("● REC") : QString());
@@ -101,11 +109,28 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
           [this](const QString& text) { statusBar()->showMessage(text, 10000); });
 
   if (!restoreGeometry(settings_->geometry())) resize(1380, 860);
-  restoreState(settings_->windowState());
+  // First run: the table needs a row per mouse, the plots the rest.
+  if (!restoreState(settings_->windowState()))
+    resizeDocks({mice_dock, residual_dock, twist_dock}, {170, 320, 300}, Qt::Vertical);
   onSourceChanged();
+
+  // The core's warnings (a recording cut off mid-frame, a clock that could
+  // not be set, a live queue overflowing) come from any thread: queue them to
+  // this window's status bar, never only to stderr.
+  QPointer<MainWindow> self(this);
+  set_log_handler([self](LogLevel level, std::string_view message) {
+    if (level < LogLevel::warning) return;
+    const QString text = QString::fromUtf8(message.data(), qsizetype(message.size()));
+    QMetaObject::invokeMethod(qApp, [self, text] {
+      if (!self) return;
+      self->statusBar()->showMessage(tr("Warning: %1").arg(text), kKeepProblemMs);
+      self->problem_shown_.start();
+    }, Qt::QueuedConnection);
+  });
 }
 
 MainWindow::~MainWindow() {
+  set_log_handler({});
   if (ab_cancel_) ab_cancel_->store(true);
   if (ab_thread_) ab_thread_->wait();
 }
@@ -153,17 +178,22 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("Open &recording…"), QKeySequence::Open, this, &MainWindow::openRecordingDialog);
   recent_menu_ = file->addMenu(tr("Recent recordings"));
+  recent_menu_->setObjectName(QStringLiteral("recent_menu"));
   rebuildRecentMenu();
   file->addAction(tr("&Simulator"), this, [this] { pickSource(SourceKind::simulator); });
   file->addAction(tr("&Live mice"), this, [this] { pickSource(SourceKind::live); });
   file->addAction(tr("&Calibration…"), this, &MainWindow::chooseCalibration);
   file->addSeparator();
   file->addAction(record_action_);
-  file->addAction(tr("Export path &CSV…"), this, &MainWindow::exportCsv);
+  file->addAction(tr("Export path &CSV…"), this, &MainWindow::exportCsv)
+      ->setObjectName(QStringLiteral("action_export_csv"));
   QMenu* plots = file->addMenu(tr("Export &plot"));
-  plots->addAction(tr("Path…"), this, [this] { exportPlot(path_view_, tr("path")); });
-  plots->addAction(tr("Residuals…"), this, [this] { exportPlot(residual_plot_, tr("residuals")); });
-  plots->addAction(tr("Twist…"), this, [this] { exportPlot(twist_plot_, tr("twist")); });
+  plots->addAction(tr("Path…"), this, [this] { exportPlot(path_view_, tr("path")); })
+      ->setObjectName(QStringLiteral("action_export_path_plot"));
+  plots->addAction(tr("Residuals…"), this, [this] { exportPlot(residual_plot_, tr("residuals")); })
+      ->setObjectName(QStringLiteral("action_export_residual_plot"));
+  plots->addAction(tr("Twist…"), this, [this] { exportPlot(twist_plot_, tr("twist")); })
+      ->setObjectName(QStringLiteral("action_export_twist_plot"));
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -178,10 +208,12 @@ void MainWindow::buildMenus() {
   connect(tracks, &QAction::toggled, path_view_, &PathView::setShowMouseTracks);
 
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
-  analysis->addAction(tr("A/B: re-run with another calibration or method…"), this, &MainWindow::runAb);
+  analysis->addAction(tr("A/B: re-run with another calibration or method…"), this, &MainWindow::runAb)
+      ->setObjectName(QStringLiteral("action_ab"));
   analysis->addAction(tr("Clear A/B overlay"), this, [this] { path_view_->clearOverlay(); path_view_->refresh(); });
   analysis->addSeparator();
-  analysis->addAction(tr("Mark measured end position…"), this, &MainWindow::markEnd);
+  analysis->addAction(tr("Mark measured end position…"), this, &MainWindow::markEnd)
+      ->setObjectName(QStringLiteral("action_mark_end"));
   analysis->addAction(tr("Clear end mark"), this, [this] { path_view_->setEndMark(std::nullopt); });
 }
 
@@ -277,24 +309,36 @@ void MainWindow::toggleRecording(bool on) {
 void MainWindow::exportCsv() {
   const QString path = QFileDialog::getSaveFileName(this, tr("Export path CSV"), settings_->lastDirectory(),
                                                     tr("CSV (*.csv)"));
-  if (path.isEmpty()) return;
-  if (auto st = export_path_csv(session_->history(), path); !st)
-    return showError(QString::fromStdString(st.error().message));
+  if (!path.isEmpty()) exportCsvTo(path);
+}
+
+bool MainWindow::exportCsvTo(const QString& path) {
+  if (auto st = export_path_csv(session_->history(), path); !st) {
+    showError(QString::fromStdString(st.error().message));
+    return false;
+  }
   statusBar()->showMessage(tr("Path written to %1").arg(path), 5000);
+  return true;
 }
 
 void MainWindow::exportPlot(QWidget* plot, const QString& what) {
   const QString path = QFileDialog::getSaveFileName(this, tr("Export %1 plot").arg(what), settings_->lastDirectory(),
                                                     tr("PNG image (*.png);;PDF (*.pdf)"));
-  if (path.isEmpty()) return;
-  if (auto st = export_plot(*static_cast<QCustomPlot*>(plot), path); !st)
-    return showError(QString::fromStdString(st.error().message));
+  if (!path.isEmpty()) exportPlotTo(plot, path);
+}
+
+bool MainWindow::exportPlotTo(QWidget* plot, const QString& path) {
+  if (auto st = export_plot(*static_cast<QCustomPlot*>(plot), path); !st) {
+    showError(QString::fromStdString(st.error().message));
+    return false;
+  }
   statusBar()->showMessage(tr("Plot written to %1").arg(path), 5000);
+  return true;
 }
 
 void MainWindow::runAb() {
   if (session_->realTime()) return showError(tr("A/B needs a recording or the simulator (record live mice first)"));
-  if (ab_thread_) return showError(tr("An A/B run is still going"));
+  if (ab_running_) return showError(tr("An A/B run is still going"));
   SourceSpec b = session_->spec();
   const QString calibration = QFileDialog::getOpenFileName(
       this, tr("B: calibration (cancel keeps the current one)"), settings_->lastDirectory(), kCalibrationFilter);
@@ -308,6 +352,15 @@ void MainWindow::runAb() {
   const QString label = tr("B: %1, %2")
                             .arg(calibration.isEmpty() ? session_->calibrationLabel() : QFileInfo(calibration).fileName(),
                                  method);
+  runAbWith(b, label);
+}
+
+void MainWindow::runAbWith(const SourceSpec& b, const QString& label) {
+  if (session_->realTime()) return showError(tr("A/B needs a recording or the simulator (record live mice first)"));
+  if (ab_running_) return showError(tr("An A/B run is still going"));
+  // The previous run delivered its result; its thread is at most returning.
+  if (ab_thread_) ab_thread_->wait();
+  ab_running_ = true;
   const double until_s = session_->isFinished() ? -1.0 : session_->streamTimeS();
   ab_cancel_ = std::make_shared<std::atomic<bool>>(false);
   auto cancel = ab_cancel_;
@@ -317,15 +370,21 @@ void MainWindow::runAb() {
     if (cancel->load() || !self) return;
     QMetaObject::invokeMethod(self, [self, result = std::move(result), label]() {
       if (!self) return;
-      if (!result) return self->showError(QString::fromStdString(result.error().message));
+      self->ab_running_ = false;
+      if (!result) {
+        self->showError(tr("A/B (%1): %2").arg(label, QString::fromStdString(result.error().message)));
+        emit self->abFinished(false);
+        return;
+      }
       self->path_view_->setOverlay(*result, label);
       const Pose2 a = self->session_->history().pose(), e = result->back().pose;
       self->statusBar()->showMessage(tr("%1 ends %2 mm from A").arg(label).arg(std::hypot(a.x_m - e.x_m, a.y_m - e.y_m) * 1e3, 0, 'f', 1), 15000);
+      emit self->abFinished(true);
     });
   });
   connect(ab_thread_, &QThread::finished, ab_thread_, &QObject::deleteLater);
   ab_thread_->start();
-  statusBar()->showMessage(tr("A/B: running %1…").arg(label));
+  showNews(tr("A/B: running %1…").arg(label), 0);
 }
 
 void MainWindow::markEnd() {
@@ -334,10 +393,21 @@ void MainWindow::markEnd() {
 }
 
 void MainWindow::showError(const QString& message) {
-  statusBar()->showMessage(tr("Error: %1").arg(message), 30000);
+  statusBar()->showMessage(tr("Error: %1").arg(message), kKeepProblemMs);
+  problem_shown_.start();
+}
+
+void MainWindow::showNews(const QString& message, int timeout_ms) {
+  if (problem_shown_.isValid() && problem_shown_.elapsed() < kKeepProblemMs &&
+      !statusBar()->currentMessage().isEmpty())
+    return;
+  statusBar()->showMessage(message, timeout_ms);
 }
 
 void MainWindow::onSourceChanged() {
+  // An A/B run of the previous source must not draw over this one.
+  if (ab_running_ && ab_cancel_) ab_cancel_->store(true);
+  ab_running_ = false;
   const QString calibration = session_->calibrationLabel();
   setWindowTitle(session_->isOpen()
                      ? tr("odomice — %1 — calibration %2").arg(session_->description(), calibration)
@@ -349,6 +419,7 @@ void MainWindow::onSourceChanged() {
   residual_plot_->sourceChanged();
   twist_plot_->sourceChanged();
   replay_bar_->refresh();
+  showLiveCounters();
   path_view_->estimatedCurve()->setName(tr("estimated path (A: %1, %2)").arg(calibration, QString::fromUtf8(to_string(session_->spec().estimator.method))));
 }
 
@@ -358,11 +429,23 @@ void MainWindow::onUpdated() {
   twist_plot_->refresh();
   mice_model_->refresh();
   replay_bar_->refresh();
+  showLiveCounters();
   const Pose2 p = session_->history().pose();
   pose_label_->setText(tr("x %1 m   y %2 m   φ %3°")
                            .arg(p.x_m, 0, 'f', 3)
                            .arg(p.y_m, 0, 'f', 3)
                            .arg(p.phi_rad * 180.0 / M_PI, 0, 'f', 1));
+}
+
+void MainWindow::showLiveCounters() {
+  const auto counters = session_->liveCounters();
+  live_label_->setVisible(session_->realTime() && counters.has_value());
+  if (!counters) return;
+  live_label_->setText(tr("lost (queue full): %1   late: %2").arg(counters->overflowed_frames).arg(counters->late_frames));
+  // Lost frames are lost motion: the path is wrong from there on. Late ones
+  // are only a note (the estimator places them).
+  live_label_->setStyleSheet(counters->overflowed_frames > 0 ? QStringLiteral("color: #c00; font-weight: bold")
+                                                             : QString());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

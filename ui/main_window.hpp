@@ -5,6 +5,7 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QElapsedTimer>
 #include <QPointer>
 
 #include <atomic>
@@ -46,6 +47,22 @@ class MainWindow : public QMainWindow {
   ReplayBar* replayBar() const { return replay_bar_; }
 
   void showError(const QString& message);
+  // Status news the user did not ask for (end of a run, a background job):
+  // never hides an error or warning shown less than kKeepProblemMs ago.
+  void showNews(const QString& message, int timeout_ms);
+  static constexpr int kKeepProblemMs = 30000;
+
+  // What the menu actions do once their dialogs were answered (the actions
+  // ask for file names, then call these). Errors go to showError().
+  bool exportCsvTo(const QString& path);
+  bool exportPlotTo(QWidget* plot, const QString& path);
+  // A/B: re-runs the current source as `b` on a worker thread and overlays
+  // its path; abFinished() tells when it is drawn (or failed).
+  void runAbWith(const SourceSpec& b, const QString& label);
+  QLabel* liveLabel() const { return live_label_; }
+
+ signals:
+  void abFinished(bool ok);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -64,6 +81,7 @@ class MainWindow : public QMainWindow {
   void runAb();
   void markEnd();
   void rebuildRecentMenu();
+  void showLiveCounters();
   QString askCalibration();
 
   TrackingSession* session_;
@@ -77,10 +95,13 @@ class MainWindow : public QMainWindow {
   ReplayBar* replay_bar_ = nullptr;
   QLabel* pose_label_ = nullptr;
   QLabel* recording_label_ = nullptr;
+  QLabel* live_label_ = nullptr;
+  QElapsedTimer problem_shown_;
   QMenu* recent_menu_ = nullptr;
   QAction* record_action_ = nullptr;
   QAction* follow_action_ = nullptr;
   QPointer<QThread> ab_thread_;
+  bool ab_running_ = false;  // until its result (or error) is shown
   std::shared_ptr<std::atomic<bool>> ab_cancel_;
 };
 

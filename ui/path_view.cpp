@@ -158,6 +158,7 @@ void PathView::updateCurves() {
     // Mouse tracks are context, not the measurement: coarser on long runs.
     session_->history().mouse_track(i).points(mpp, xs_, ys_, long_path ? 4 * tol_px : tol_px);
     tracks_[i]->setData(to_qvector(xs_), to_qvector(ys_));
+    tracks_[i]->setAntialiased(!long_path);  // antialiased strokes cost ~3x (bench_gui_replot)
   }
   if (!overlay_path_.empty()) {
     overlay_path_.points(mpp, xs_, ys_, tol_px);
@@ -199,8 +200,12 @@ void PathView::updateEndMark() {
   const QString text = tr("end error %1 mm").arg(error_m * 1e3, 0, 'f', 1);
   end_label_->position->setCoords(end_mark_m_->x, end_mark_m_->y);
   end_label_->setText(QStringLiteral("  ") + text);
-  emit endErrorChanged(text);
+  // Once per change, not per refresh: the status bar keeps its other news.
+  if (text != end_text_) emit endErrorChanged(text);
+  end_text_ = text;
 }
+
+QString PathView::endErrorText() const { return end_mark_m_ ? end_label_->text().trimmed() : QString(); }
 
 std::optional<double> PathView::endErrorM() const {
   if (!end_mark_m_) return std::nullopt;
@@ -281,6 +286,7 @@ void PathView::fitAll() {
 void PathView::setOverlay(const std::vector<TimedPose>& path, const QString& label) {
   overlay_path_.clear();
   for (const auto& p : path) overlay_path_.append(p.pose.x_m, p.pose.y_m);
+  overlay_final_ = path.empty() ? std::nullopt : std::optional<Pose2>(path.back().pose);
   overlay_->setName(label);
   overlay_->addToLegend();
   overlay_->setVisible(true);
@@ -289,6 +295,7 @@ void PathView::setOverlay(const std::vector<TimedPose>& path, const QString& lab
 
 void PathView::clearOverlay() {
   overlay_path_.clear();
+  overlay_final_.reset();
   overlay_->data()->clear();
   overlay_->setVisible(false);
   overlay_->removeFromLegend();
@@ -296,6 +303,7 @@ void PathView::clearOverlay() {
 
 void PathView::setEndMark(std::optional<Vec2> measured_end_m) {
   end_mark_m_ = measured_end_m;
+  end_text_.clear();
   if (end_mark_m_) end_mark_->addToLegend(); else end_mark_->removeFromLegend();
   refresh();
 }

@@ -43,8 +43,10 @@ class PathView : public QCustomPlot {
 
   void setOverlay(const std::vector<TimedPose>& path, const QString& label);
   void clearOverlay();
+  std::optional<Pose2> overlayFinalPose() const { return overlay_final_; }  // the A/B path's last pose
   void setEndMark(std::optional<Vec2> measured_end_m);
   std::optional<double> endErrorM() const;
+  QString endErrorText() const;  // what the label beside the mark says
 
   QCPCurve* estimatedCurve() const { return estimated_; }
   std::size_t drawnPathPoints() const { return drawn_points_; }
@@ -75,7 +77,9 @@ class PathView : public QCustomPlot {
   QCPItemRect* playfield_ = nullptr;
   QCPItemText* end_label_ = nullptr;
   PathDecimator overlay_path_{1e-3, 8};
+  std::optional<Pose2> overlay_final_;
   std::optional<Vec2> end_mark_m_;
+  QString end_text_;
   bool auto_fit_ = true;
   bool follow_ = false;
   bool show_tracks_ = true;

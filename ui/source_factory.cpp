@@ -24,7 +24,8 @@ std::string file_name(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
 
-Result<std::unique_ptr<Source>> open_origin(const SourceSpec& spec, std::vector<MouseModel>& true_mice) {
+Result<std::unique_ptr<Source>> open_origin(const SourceSpec& spec, std::vector<MouseModel>& true_mice,
+                                            std::function<LiveCounters()>& live_counters) {
   switch (spec.kind) {
     case SourceKind::simulator: {
       SimulatedRobot robot = default_simulated_robot();
@@ -42,6 +43,8 @@ Result<std::unique_ptr<Source>> open_origin(const SourceSpec& spec, std::vector<
     case SourceKind::live: {
       auto live = LiveSource::open({});
       if (!live) return std::move(live).error();
+      const LiveSource* reader = live->get();  // owned by the returned Source, which outlives its users
+      live_counters = [reader] { return LiveCounters{reader->overflowed_frames(), reader->late_frames()}; };
       return std::unique_ptr<Source>(std::move(*live));
     }
   }
@@ -53,7 +56,7 @@ Result<std::unique_ptr<Source>> open_origin(const SourceSpec& spec, std::vector<
 Result<OpenedSource> open_source(const SourceSpec& spec) {
   OpenedSource opened;
   std::vector<MouseModel> true_mice;
-  auto source = open_origin(spec, true_mice);
+  auto source = open_origin(spec, true_mice, opened.live_counters);
   if (!source) return std::move(source).error();
   opened.source = std::move(*source);
   opened.real_time = spec.kind == SourceKind::live;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +37,13 @@ struct SourceSpec {
   }
 };
 
+// What a live reader lost or delivered out of order so far (LiveSource's
+// overflowed_frames() / late_frames()); shown in the status bar when live.
+struct LiveCounters {
+  std::uint64_t overflowed_frames = 0;
+  std::uint64_t late_frames = 0;
+};
+
 struct OpenedSource {
   std::unique_ptr<Source> source;
   std::vector<MouseModel> mice;
@@ -43,6 +51,9 @@ struct OpenedSource {
   std::string description;        // e.g. "recording run1.yaml"
   std::string calibration_label;  // file name, or "true mice (simulator)"
   bool real_time = false;         // live: frames arrive in real time, no pacing
+  // Live sources: reads the reader's counters (thread-safe; called on the
+  // acquisition thread). Empty for recordings and the simulator.
+  std::function<LiveCounters()> live_counters;
 };
 
 Result<OpenedSource> open_source(const SourceSpec& spec);

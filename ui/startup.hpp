@@ -17,6 +17,11 @@ struct StartupArgs {
   QString last_calibration; // from the settings
 };
 
+// With --simulate and a --params file that describes simulated mice (it has
+// "simulation" entries), the simulator simulates that file's mice.
 SourceSpec startup_spec(const StartupArgs& args, bool mice_present);
+
+// True when the JSON file at `path` has a top-level or per-mouse "simulation" object.
+bool describes_simulated_mice(const QString& path);
 
 }  // namespace odomice::ui

@@ -6,11 +6,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "odomice/estimator.hpp"
 #include "odomice/pose.hpp"
+#include "source_factory.hpp"
 
 namespace odomice::ui {
 
@@ -37,6 +39,7 @@ struct StepBatch {
   bool finished = false;                // the source ended and the estimator flushed
   long reset_at = -1;                   // steps from this index on follow a pose reset
   std::vector<std::string> errors;      // one line each, for the status bar
+  std::optional<LiveCounters> live;     // live sources: the reader's counters (totals so far)
 
   explicit StepBatch(std::size_t mice = 0) { reset(mice); }
 
@@ -52,6 +55,7 @@ struct StepBatch {
     finished = false;
     reset_at = -1;
     errors.clear();
+    live.reset();
   }
 
   // Appends `more` (produced later) to this batch.
@@ -70,6 +74,7 @@ struct StepBatch {
     if (first_us < 0) first_us = more.first_us;
     finished = finished || more.finished;
     errors.insert(errors.end(), more.errors.begin(), more.errors.end());
+    if (more.live) live = more.live;  // totals: the newest wins
   }
 
   void append(const Step& step) {

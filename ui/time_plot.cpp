@@ -9,9 +9,19 @@ TimePlot::TimePlot(const TrackingSession* session, QWidget* parent) : QCustomPlo
   setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   axisRect()->setRangeDrag(Qt::Horizontal);
   axisRect()->setRangeZoom(Qt::Horizontal);
+  // The legend is one row above the axis rect, not an inset: inside, any
+  // corner covers data (residual spikes, the twist's peaks) sooner or later.
   legend->setVisible(true);
   legend->setFont(QFont(font().family(), 8));
-  legend->setBrush(QColor(255, 255, 255, 210));
+  legend->setBrush(Qt::NoBrush);
+  legend->setBorderPen(Qt::NoPen);
+  legend->setFillOrder(QCPLegend::foColumnsFirst);
+  legend->setMargins(QMargins(4, 1, 4, 1));
+  legend->setRowSpacing(0);
+  plotLayout()->insertRow(0);
+  plotLayout()->addElement(0, 0, legend);
+  plotLayout()->setRowStretchFactor(0, 0.001);
+  plotLayout()->setRowSpacing(0);
   cursor_ = new QCPItemStraightLine(this);
   cursor_->setPen(QPen(QColor(200, 40, 40), 1, Qt::DashLine));
   connect(this, &QCustomPlot::mouseWheel, this, [this] { follow_time_ = false; });

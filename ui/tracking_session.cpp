@@ -26,6 +26,12 @@ Status TrackingSession::open(const SourceSpec& spec) {
   return start(spec, -1.0);
 }
 
+void TrackingSession::open(OpenedSource opened, const SourceSpec& spec) {
+  close();
+  truth_.clear();
+  start(std::move(opened), spec, -1.0);
+}
+
 Status TrackingSession::start(const SourceSpec& spec, double fast_forward_until_s) {
   close();
   auto opened = open_source(spec);
@@ -33,39 +39,69 @@ Status TrackingSession::start(const SourceSpec& spec, double fast_forward_until_
     emit failed(QString::fromStdString(opened.error().message));
     return std::move(opened).error();
   }
-  spec_ = spec;
-  description_ = QString::fromStdString(opened->description);
-  calibration_label_ = QString::fromStdString(opened->calibration_label);
-  real_time_ = opened->real_time;
-  devices_ = opened->source->devices();
-  device_to_mouse_ = opened->device_to_mouse;
-  if (fast_forward_until_s < 0) truth_ = opened->source->truth();
+  start(std::move(*opened), spec, fast_forward_until_s);
+  return {};
+}
+
+void TrackingSession::resetRun(const std::vector<MouseModel>& mice) {
   truth_drawn_ = 0;
   truth_path_.clear();
-  history_.reset(opened->mice);
-  activity_.reset(opened->mice.size());
+  history_.reset(mice);
+  activity_.reset(mice.size());
   start_time_s_ = stream_time_s_ = 0.0;
-  if (fast_forward_until_s < 0) furthest_s_ = 0.0;
   finished_ = false;
   frames_read_ = 0;
+  live_counters_.reset();
+}
+
+void TrackingSession::start(OpenedSource opened, const SourceSpec& spec, double fast_forward_until_s) {
+  spec_ = spec;
+  description_ = QString::fromStdString(opened.description);
+  calibration_label_ = QString::fromStdString(opened.calibration_label);
+  real_time_ = opened.real_time;
+  devices_ = opened.source->devices();
+  device_to_mouse_ = opened.device_to_mouse;
+  if (fast_forward_until_s < 0) truth_ = opened.source->truth();
+  if (fast_forward_until_s < 0) furthest_s_ = 0.0;
+  resetRun(opened.mice);
 
   AcquisitionOptions options;
   options.speed = speed_;
   options.start_paused = paused_ && !real_time_;
   options.fast_forward_until_s = fast_forward_until_s;
-  worker_ = std::make_unique<AcquisitionWorker>(std::move(*opened), spec.estimator, options);
+  worker_ = std::make_unique<AcquisitionWorker>(std::move(opened), spec.estimator, options);
   worker_->start();
   timer_.start();
   emit sourceChanged();
-  return {};
+}
+
+void TrackingSession::showSteps(std::vector<MouseModel> mice, StepBatch steps, std::vector<TimedPose> truth) {
+  close();
+  spec_ = SourceSpec{};
+  description_ = tr("a finished run");
+  calibration_label_.clear();
+  real_time_ = false;
+  devices_.clear();
+  device_to_mouse_.clear();
+  truth_ = std::move(truth);
+  furthest_s_ = 0.0;
+  resetRun(mice);
+  emit sourceChanged();
+  steps.finished = true;
+  take(steps);
 }
 
 void TrackingSession::drain() {
   if (!worker_) return;
   StepBatch batch;
   worker_->buffer().drain(batch);
+  take(batch);
+}
+
+void TrackingSession::take(const StepBatch& batch) {
   for (const auto& message : batch.errors) emit failed(QString::fromStdString(message));
-  if (batch.errors.size() && !worker_->recording()) emit recordingChanged(false);
+  if (batch.errors.size() && worker_ && !worker_->recording()) emit recordingChanged(false);
+  if (batch.live) live_counters_ = batch.live;
   const bool news = !batch.steps.empty() || batch.frames_total > 0 || batch.finished;
   if (!news) return;
   history_.append(batch);

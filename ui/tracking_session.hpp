@@ -16,6 +16,7 @@
 #include <QTimer>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "mouse_activity.hpp"
@@ -31,7 +32,7 @@ class AcquisitionWorker;
 class TrackingSession : public QObject {
   Q_OBJECT
  public:
-  static constexpr int kRefreshMs = 33;  // ≤ 30 replots per second
+  static constexpr int kRefreshMs = 34;  // ≤ 30 replots per second (1000 / 33 would be 30.3)
 
   explicit TrackingSession(QObject* parent = nullptr);
   ~TrackingSession() override;
@@ -39,6 +40,13 @@ class TrackingSession : public QObject {
   // Stops the current run and starts `spec`. On error nothing runs, failed()
   // is emitted and the error returned.
   Status open(const SourceSpec& spec);
+  // Starts on a source opened elsewhere (tests and benchmarks bring their own
+  // Source); `spec` is what seek re-opens and what the title describes.
+  void open(OpenedSource opened, const SourceSpec& spec);
+  // Shows a finished run without a source: its steps (and the truth when
+  // known) as if drained, then finished() — a run computed elsewhere, e.g.
+  // the replot benchmark's hour of data.
+  void showSteps(std::vector<MouseModel> mice, StepBatch steps, std::vector<TimedPose> truth = {});
   void close();
   bool isOpen() const { return worker_ != nullptr; }
 
@@ -59,6 +67,8 @@ class TrackingSession : public QObject {
   double endTimeS() const;  // known end (simulator) or the furthest seen
   bool isFinished() const { return finished_; }
   quint64 framesRead() const { return frames_read_; }
+  // Live sources: what the reader lost (queue full) or delivered late so far.
+  std::optional<LiveCounters> liveCounters() const { return live_counters_; }
 
   double speed() const { return speed_; }
   bool isPaused() const { return paused_; }
@@ -84,6 +94,9 @@ class TrackingSession : public QObject {
 
  private:
   Status start(const SourceSpec& spec, double fast_forward_until_s);
+  void start(OpenedSource opened, const SourceSpec& spec, double fast_forward_until_s);
+  void resetRun(const std::vector<MouseModel>& mice);
+  void take(const StepBatch& batch);
 
   SourceSpec spec_;
   std::unique_ptr<AcquisitionWorker> worker_;
@@ -100,6 +113,7 @@ class TrackingSession : public QObject {
   double start_time_s_ = 0.0, stream_time_s_ = 0.0, furthest_s_ = 0.0;
   bool finished_ = false;
   quint64 frames_read_ = 0;
+  std::optional<LiveCounters> live_counters_;
   double speed_ = 1.0;
   bool paused_ = false;
 };

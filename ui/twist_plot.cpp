@@ -17,10 +17,10 @@ TwistPlot::TwistPlot(const TrackingSession* session, QWidget* parent) : TimePlot
 void TwistPlot::rebuildGraphs() {
   speed_ = addGraph(xAxis, yAxis);
   speed_->setName(tr("speed"));
-  speed_->setPen(QPen(QColor(20, 70, 190), 1.5));
+  speed_->setPen(QPen(QColor(20, 70, 190), 1.0));
   turn_rate_ = addGraph(xAxis, yAxis2);
   turn_rate_->setName(tr("turn rate"));
-  turn_rate_->setPen(QPen(QColor(200, 90, 20), 1.5));
+  turn_rate_->setPen(QPen(QColor(200, 90, 20), 1.0));
 }
 
 void TwistPlot::appendSteps(std::size_t from, std::size_t to) {

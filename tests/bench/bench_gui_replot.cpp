@@ -8,6 +8,12 @@
 // Both plots are 900 × 700 px, 1 px pen without antialiasing (what PathView uses for
 // long paths), decimated at PathDecimator::kDrawTolerancePx; the time is
 // QCustomPlot::replotTime() (drawing only), median of 15 replots.
+//
+// Then the whole path view as the window shows it (PathView fed through
+// TrackingSession::showSteps): the estimated path, the true path (100 Hz,
+// as the simulator gives it), 4 mouse tracks, outlier marks, start, robot
+// and heading — drawn from PathDecimator levels as the view does, vs the
+// same view with every point of every curve.
 #include <QApplication>
 #include <QElapsedTimer>
 
@@ -19,11 +25,20 @@
 
 #include <qcustomplot.h>
 
+#include "odomice/simulator.hpp"
 #include "path_decimator.hpp"
+#include "path_view.hpp"
+#include "step_batch.hpp"
+#include "tracking_session.hpp"
 
 using odomice::ui::PathDecimator;
 
 namespace {
+
+double batch_phi(const std::vector<double>& xs, const std::vector<double>& ys, std::size_t i) {
+  const std::size_t j = std::min(i + 1, xs.size() - 1);
+  return std::atan2(ys[j] - ys[i], xs[j] - xs[i]);
+}
 
 constexpr std::size_t kPoints = 3'600'000;  // 1 h at 1 kHz
 constexpr double kDtS = 1e-3;
@@ -48,6 +63,93 @@ QCustomPlot* make_plot(double half_w, double half_h) {
   plot->show();
   plot->yAxis->setScaleRatio(plot->xAxis, 1.0);
   return plot;
+}
+
+// The whole PathView with an hour of 1 kHz steps along (xs, ys).
+// Returns false when the decimated view misses the target.
+bool bench_whole_view(const std::vector<double>& xs, const std::vector<double>& ys) {
+  using namespace odomice;
+  using namespace odomice::ui;
+  const auto mice = calibration_of(default_simulated_robot()).mice;
+  const std::size_t k = std::min<std::size_t>(mice.size(), 4);
+  std::vector<MouseModel> four(mice.begin(), mice.begin() + long(k));
+  StepBatch batch(k);
+  std::vector<TimedPose> truth;
+  batch.steps.reserve(kPoints);
+  for (std::size_t i = 0; i < kPoints; ++i) {
+    const std::size_t j = std::min(i + 1, kPoints - 1);
+    StepRow row;
+    row.t_s = 1.0 + double(i) * kDtS;
+    row.pose = {xs[i], ys[i], std::atan2(ys[j] - ys[i], xs[j] - xs[i])};
+    row.duration_s = kDtS;
+    row.threshold_m = 1e-4;
+    batch.steps.push_back(row);
+    // A faulty mouse 3 now and then: an outlier episode every 10 s.
+    for (std::size_t m = 0; m < k; ++m) {
+      batch.residual_m.push_back(1e-5);
+      batch.health.push_back(MouseHealth::ok);
+      batch.outlier.push_back(m == 2 && i % 10000 < 50 ? 1 : 0);
+    }
+    if (i % 10 == 0) truth.push_back({row.t_s, {xs[i] + 0.002, ys[i] - 0.002, row.pose.phi_rad}});
+  }
+  TrackingSession session;
+  PathView view(&session);
+  view.resize(900, 700);
+  view.show();
+  QObject::connect(&session, &TrackingSession::sourceChanged, &view, &PathView::sourceChanged);  // as MainWindow does
+  session.showSteps(four, std::move(batch), truth);
+  view.refresh();
+  QCoreApplication::processEvents();
+  std::size_t marks = session.history().outliers().size();
+  std::printf("\nwhole path view: path + truth (%zu poses) + %zu mouse tracks + %zu outlier marks + start/robot/heading\n",
+              truth.size(), k, marks);
+  std::printf("drawn path points (decimated): %zu of %zu\n", view.drawnPathPoints(), kPoints);
+  const double decimated_ms = median_replot_ms(view);
+  QElapsedTimer refresh_timer;
+  refresh_timer.start();
+  for (int i = 0; i < 5; ++i) view.refresh();  // choosing levels + setData, per tick
+  const double refresh_ms = refresh_timer.nsecsElapsed() * 1e-6 / 5;
+
+  // Every point of every curve: the same view, its curves refilled in full.
+  std::size_t full_points = 0;
+  auto sensor = [&](std::size_t m, std::size_t i, double& x, double& y) {
+    const double phi = batch_phi(xs, ys, i);
+    const double c = std::cos(phi), s = std::sin(phi);
+    x = xs[i] + c * four[m].position_m.x - s * four[m].position_m.y;
+    y = ys[i] + s * four[m].position_m.x + c * four[m].position_m.y;
+  };
+  for (int p = 0; p < view.plottableCount(); ++p) {
+    auto* curve = qobject_cast<QCPCurve*>(view.plottable(p));
+    if (!curve) continue;
+    const QString name = curve->name();
+    QVector<double> cx, cy;
+    if (curve == view.estimatedCurve()) {
+      cx = QVector<double>(xs.begin(), xs.end());
+      cy = QVector<double>(ys.begin(), ys.end());
+    } else if (name.startsWith(QStringLiteral("true path"))) {
+      for (const auto& t : truth) {
+        cx.append(t.pose.x_m);
+        cy.append(t.pose.y_m);
+      }
+    } else if (name.startsWith(QStringLiteral("mouse "))) {
+      const std::size_t m = std::size_t(name.mid(6, 1).toInt() - 1);
+      cx.resize(qsizetype(kPoints));
+      cy.resize(qsizetype(kPoints));
+      for (std::size_t i = 0; i < kPoints; ++i) sensor(m, i, cx[qsizetype(i)], cy[qsizetype(i)]);
+    } else {
+      continue;  // the robot's outline
+    }
+    curve->setData(cx, cy);
+    full_points += std::size_t(cx.size());
+  }
+  std::printf("all points: %zu in the view's curves\n", full_points);
+  const double full_ms = median_replot_ms(view, 3);
+  std::printf("PathView refresh (levels + setData), per tick: %.2f ms\n", refresh_ms);
+  std::printf("PathView replotTime, decimated:  %.1f ms (target <= 16 ms: %s)\n", decimated_ms,
+              decimated_ms <= 16.0 ? "met" : "MISSED");
+  std::printf("PathView replotTime, all points: %.1f ms\n", full_ms);
+  std::printf("ratio all/decimated: %.1fx\n", full_ms / decimated_ms);
+  return decimated_ms <= 16.0;
 }
 
 }  // namespace
@@ -107,5 +209,6 @@ int main(int argc, char** argv) {
   std::printf("ratio all/decimated: %.1fx\n", full_ms / decimated_ms);
   delete full;
   delete decimated;
-  return decimated_ms <= 16.0 ? 0 : 1;
+  const bool whole_ok = bench_whole_view(xs, ys);
+  return decimated_ms <= 16.0 && whole_ok ? 0 : 1;
 }
