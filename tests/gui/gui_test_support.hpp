@@ -30,14 +30,7 @@ inline bool write_simulated_recording(const std::string& path, Scenario scenario
   auto source = make_simulator(robot, options);
   auto writer = RecordingWriter::create(path, source->devices());
   if (!writer) return false;
-  std::vector<Frame> frames(4096);
-  for (;;) {
-    auto n = source->read(frames);
-    if (!n) return false;
-    if (*n == 0) break;
-    for (std::size_t i = 0; i < *n; ++i)
-      if (!(*writer)->write(frames[i])) return false;
-  }
+  if (!for_each_frame(*source, [&](const Frame& f) { return (*writer)->write(f); })) return false;
   return bool((*writer)->close());
 }
 
@@ -53,12 +46,7 @@ inline Pose2 track_like_cli(const std::string& recording, const std::string& cal
   Estimator estimator(calibration->mice, *map, options);
   Pose2 last;
   const StepCallback on_step = [&last](const Step& s) { last = s.pose; };
-  std::vector<Frame> frames(8192);
-  for (;;) {
-    auto n = (*source)->read(frames);
-    if (!n || *n == 0) break;
-    for (std::size_t i = 0; i < *n; ++i) estimator.push(frames[i], on_step);
-  }
+  if (!for_each_frame(**source, [&](const Frame& f) { estimator.push(f, on_step); })) return {NAN, NAN, NAN};
   estimator.finish(on_step);
   return last;
 }

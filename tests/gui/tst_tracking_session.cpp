@@ -17,6 +17,7 @@
 #include <qcustomplot.h>
 
 #include "acquisition_worker.hpp"
+#include "gui_test_support.hpp"
 #include "main_window.hpp"
 #include "mice_table_model.hpp"
 #include "odomice/calibration_file.hpp"
@@ -43,51 +44,9 @@ constexpr double kSamePoseM = 1e-9;
 
 int tasks_in_process() { return int(QDir(QStringLiteral("/proc/self/task")).entryList(QDir::Dirs | QDir::NoDotAndDotDot).size()); }
 
-// What `odomice simulate --scenario square --seed 5 -o REC` writes.
-bool write_simulated_recording(const std::string& path, Scenario scenario, std::uint64_t seed) {
-  const SimulatedRobot robot = default_simulated_robot();
-  SimulationOptions options;
-  options.scenario = scenario;
-  options.seed = seed;
-  auto source = make_simulator(robot, options);
-  auto writer = RecordingWriter::create(path, source->devices());
-  if (!writer) return false;
-  std::vector<Frame> frames(4096);
-  for (;;) {
-    auto n = source->read(frames);
-    if (!n) return false;
-    if (*n == 0) break;
-    for (std::size_t i = 0; i < *n; ++i)
-      if (!(*writer)->write(frames[i])) return false;
-  }
-  return bool((*writer)->close());
-}
-
-// cmd_track.cpp's loop: open, match, push every frame, finish.
-Pose2 track_like_cli(const std::string& recording, const std::string& calibration_path) {
-  auto calibration = load_calibration(calibration_path);
-  auto source = open_recording(recording);
-  if (!calibration || !source) return {NAN, NAN, NAN};
-  auto map = match_devices(*calibration, (*source)->devices());
-  if (!map) return {NAN, NAN, NAN};
-  Estimator estimator(calibration->mice, *map, EstimatorOptions{});
-  Pose2 last;
-  const StepCallback on_step = [&last](const Step& s) { last = s.pose; };
-  std::vector<Frame> frames(8192);
-  for (;;) {
-    auto n = (*source)->read(frames);
-    if (!n || *n == 0) break;
-    for (std::size_t i = 0; i < *n; ++i) estimator.push(frames[i], on_step);
-  }
-  estimator.finish(on_step);
-  return last;
-}
-
-QString pose_text(const Pose2& p) {
-  return QStringLiteral("(%1, %2, %3)").arg(p.x_m, 0, 'g', 17).arg(p.y_m, 0, 'g', 17).arg(p.phi_rad, 0, 'g', 17);
-}
-
 }  // namespace
+
+using namespace odomice::gui_test;
 
 class TestTrackingSession : public QObject {
   Q_OBJECT
