@@ -32,6 +32,7 @@ include(src/simulator/sources.cmake)
 include(src/recording/sources.cmake)
 include(src/live/sources.cmake)
 include(src/calibration/sources.cmake)
+include(src/runtime/sources.cmake)
 
 install(TARGETS odomice_core EXPORT odomiceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,0 +1,6 @@
+# Sources of the robot runtime (odomice/odometer.hpp, odomice/udev_rule.hpp):
+# target_sources on odomice_core.
+target_sources(odomice_core PRIVATE
+  src/runtime/odometer.cpp
+  src/runtime/open_odometer.cpp
+  src/runtime/udev_rule.cpp)
