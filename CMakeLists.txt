@@ -24,6 +24,7 @@ pkg_check_modules(LIBEVDEV REQUIRED IMPORTED_TARGET libevdev)
 pkg_check_modules(LIBUDEV REQUIRED IMPORTED_TARGET libudev)
 
 add_subdirectory(core)
+add_subdirectory(remote)  # odomice serve: Foxglove WebSocket server (websocketpp)
 
 find_package(CLI11 2.1 REQUIRED)
 add_subdirectory(app/cli)

@@ -9,6 +9,7 @@ packages=(
   libqcustomplot-dev
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libevdev-dev libudev-dev
+  libwebsocketpp-dev libasio-dev
   umockdev libumockdev-dev
   libbenchmark-dev libyaml-cpp-dev
   libinput-tools python3-libevdev python3-yaml
@@ -24,4 +25,19 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   $sudo apt-get update -qq
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The remote-stream tests (tests/remote) drive `odomice serve` with an
+# independent Foxglove client under Node.js (tests/remote/node). Debian's
+# nodejs/npm unless a node is already installed; `npm ci` only when the
+# installed modules do not match the committed lock file.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends nodejs npm
+fi
+remote_node_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/remote/node"
+if ! cmp -s "$remote_node_dir/package-lock.json" "$remote_node_dir/node_modules/.odomice-lock"; then
+  (cd "$remote_node_dir" && npm ci --no-audit --no-fund --loglevel=error &&
+     cp package-lock.json node_modules/.odomice-lock)
 fi

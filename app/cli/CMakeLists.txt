@@ -9,7 +9,10 @@ add_executable(odomice
   cmd_export.cpp
   cmd_devices.cpp
   cmd_record.cpp
+  cmd_serve.cpp
   live_cli.cpp)
-target_link_libraries(odomice PRIVATE odomice::core odomice_warnings CLI11::CLI11
+target_link_libraries(odomice PRIVATE odomice::core odomice::remote odomice_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
+set_source_files_properties(cmd_serve.cpp PROPERTIES
+  COMPILE_DEFINITIONS ODOMICE_VERSION="${PROJECT_VERSION}")
 install(TARGETS odomice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

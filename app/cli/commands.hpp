@@ -17,5 +17,6 @@ Runner add_calibrate(CLI::App& app);
 Runner add_export(CLI::App& app);
 Runner add_devices(CLI::App& app);
 Runner add_record(CLI::App& app);
+Runner add_serve(CLI::App& app);
 
 }  // namespace odomice::cli

@@ -1,0 +1,125 @@
+#!/usr/bin/env node
+// An independent Foxglove WebSocket client for odomice's remote-stream
+// tests: @foxglove/ws-protocol's FoxgloveClient over the `ws` package.
+//
+//   node client.js URL [--subscribe TOPIC,TOPIC...] [--abuse] [--timeout-s S]
+//                      [--out FILE]
+//
+// Connects, subscribes to the named topics once they are advertised, and
+// collects every message until the server closes the connection (or the
+// timeout). With --abuse it first sends what a subscribe-only server must
+// refuse (malformed, oversized, unknown, publish attempts) and records the
+// status replies. Writes one JSON summary to FILE (or stdout):
+//   {"serverInfo", "channels", "status":[...], "counts":{topic:n},
+//    "last":{topic:message}, "first":{topic:message}, "log_time_ordered":{topic:bool},
+//    "last_log_time_ns":{topic:"n"}, "closed":bool, "timed_out":bool}
+"use strict";
+
+const fs = require("fs");
+const WebSocket = require("ws");
+const { FoxgloveClient } = require("@foxglove/ws-protocol");
+
+const args = process.argv.slice(2);
+const url = args[0];
+let topics = [];
+let abuse = false;
+let timeoutS = 60;
+let out = null;
+for (let i = 1; i < args.length; ++i) {
+  if (args[i] === "--subscribe") topics = args[++i].split(",").filter((t) => t.length > 0);
+  else if (args[i] === "--abuse") abuse = true;
+  else if (args[i] === "--timeout-s") timeoutS = Number(args[++i]);
+  else if (args[i] === "--out") out = args[++i];
+  else {
+    process.stderr.write(`client.js: unknown argument ${args[i]}\n`);
+    process.exit(2);
+  }
+}
+
+const summary = {
+  serverInfo: null,
+  channels: [],
+  status: [],
+  counts: {},
+  first: {},
+  last: {},
+  log_time_ordered: {},
+  last_log_time_ns: {},
+  errors: [],
+  closed: false,
+  timed_out: false,
+};
+const decoder = new TextDecoder();
+const subscriptionTopic = new Map();
+let finished = false;
+
+function finish(code) {
+  if (finished) return;
+  finished = true;
+  const text = JSON.stringify(summary);
+  if (out) fs.writeFileSync(out, text);
+  else process.stdout.write(text + "\n");
+  process.exit(code);
+}
+
+const ws = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
+const client = new FoxgloveClient({ ws });
+
+function sendAbuse() {
+  // Each must be answered with a status message and change nothing.
+  ws.send("this is not json");
+  ws.send("[1,2,3]");
+  ws.send(JSON.stringify({ op: "subscribe" }));
+  ws.send(JSON.stringify({ op: "subscribe", subscriptions: [{ id: -1, channelId: 1 }] }));
+  ws.send(JSON.stringify({ op: "noSuchOp" }));
+  ws.send(JSON.stringify({ op: "subscribe", subscriptions: [{ id: 900, channelId: 12345 }] }));
+  ws.send(JSON.stringify({ op: "unsubscribe", subscriptionIds: [777] }));
+  ws.send(JSON.stringify({ op: "subscribe", pad: "x".repeat(70 * 1024) }));  // over 64 KiB
+  client.advertise({ topic: "/evil", encoding: "json", schemaName: "evil" });
+  client.sendMessage(1, new TextEncoder().encode('{"x":1}'));  // binary 0x01: publish attempt
+  ws.send(JSON.stringify({ op: "setParameters", parameters: [{ name: "a", value: 1 }] }));
+}
+
+client.on("serverInfo", (info) => {
+  summary.serverInfo = info;
+});
+client.on("status", (status) => {
+  summary.status.push(status);
+});
+client.on("error", (error) => {
+  summary.errors.push(String(error && error.message ? error.message : error));
+});
+client.on("advertise", (channels) => {
+  summary.channels.push(...channels);
+  if (abuse) sendAbuse();
+  for (const channel of channels) {
+    if (!topics.includes(channel.topic)) continue;
+    const id = client.subscribe(channel.id);
+    subscriptionTopic.set(id, channel.topic);
+    summary.counts[channel.topic] = 0;
+    summary.log_time_ordered[channel.topic] = true;
+  }
+});
+client.on("message", ({ subscriptionId, timestamp, data }) => {
+  const topic = subscriptionTopic.get(subscriptionId);
+  if (topic === undefined) {
+    summary.errors.push(`message for unknown subscription ${subscriptionId}`);
+    return;
+  }
+  const message = JSON.parse(decoder.decode(data));
+  if (summary.counts[topic] === 0) summary.first[topic] = message;
+  summary.counts[topic] += 1;
+  summary.last[topic] = message;
+  const previous = summary.last_log_time_ns[topic];
+  if (previous !== undefined && BigInt(previous) > timestamp) summary.log_time_ordered[topic] = false;
+  summary.last_log_time_ns[topic] = timestamp.toString();
+});
+client.on("close", () => {
+  summary.closed = true;
+  finish(0);
+});
+
+setTimeout(() => {
+  summary.timed_out = true;
+  finish(3);
+}, timeoutS * 1000);
