@@ -3,8 +3,8 @@
 # unit test tst_fuzz_regressions also links to replay the reproducers in
 # fuzz/regressions/. Short runs of each target are tests with label `fuzz`
 # (not part of the default CI: run them with `ctest -L fuzz` or
-# scripts/fuzz.sh). The remote-stream (Foxglove) message parser gets its
-# target when that parser exists.
+# scripts/fuzz.sh). The remote-stream (Foxglove) message parser's target is
+# at the end.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "ODOMICE_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
@@ -33,3 +33,25 @@ add_test(NAME fuzz_corpus_dirs COMMAND ${CMAKE_COMMAND} -E make_directory
   ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_evemu
   ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_calibration)
 set_tests_properties(fuzz_corpus_dirs PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_corpus_dirs)
+
+# The remote stream's client-message parser (odomice_remote, H3): its own
+# block because it links odomice_remote, not the shared harness; its corpus
+# folder is corpus/remote_message, its reproducers regressions/fuzz_remote_message
+# (replayed by tst_remote_messages).
+target_compile_options(odomice_remote PRIVATE -fsanitize=fuzzer-no-link)
+add_executable(fuzz_remote_message ${ODOMICE_FUZZ_DIR}/fuzz_remote_message.cpp)
+target_link_libraries(fuzz_remote_message PRIVATE odomice::remote odomice_warnings)
+target_include_directories(fuzz_remote_message PRIVATE ${ODOMICE_FUZZ_DIR}/../remote)
+target_compile_options(fuzz_remote_message PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_remote_message PRIVATE -fsanitize=fuzzer)
+add_test(NAME fuzz_remote_message
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+          $<TARGET_FILE:fuzz_remote_message> -max_total_time=${ODOMICE_FUZZ_SECONDS} -timeout=10
+          -rss_limit_mb=2048 -max_len=70000 -print_final_stats=1
+          ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_remote_message
+          ${ODOMICE_FUZZ_DIR}/corpus/remote_message ${ODOMICE_FUZZ_DIR}/regressions/fuzz_remote_message)
+set_tests_properties(fuzz_remote_message PROPERTIES LABELS fuzz TIMEOUT 600
+  FIXTURES_REQUIRED fuzz_remote_corpus_dir)
+add_test(NAME fuzz_remote_corpus_dir COMMAND ${CMAKE_COMMAND} -E make_directory
+  ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_remote_message)
+set_tests_properties(fuzz_remote_corpus_dir PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_remote_corpus_dir)
