@@ -33,6 +33,7 @@ include(src/recording/sources.cmake)
 include(src/live/sources.cmake)
 include(src/calibration/sources.cmake)
 include(src/runtime/sources.cmake)
+include(src/interop/sources.cmake)
 
 install(TARGETS odomice_core EXPORT odomiceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -41,3 +41,20 @@ if ! cmp -s "$remote_node_dir/package-lock.json" "$remote_node_dir/node_modules/
   (cd "$remote_node_dir" && npm ci --no-audit --no-fund --loglevel=error &&
      cp package-lock.json node_modules/.odomice-lock)
 fi
+
+# Node.js runs the interop tests' independent MCAP reader; installed only when
+# missing (a NodeSource nodejs already brings npm, and Debian's npm would
+# conflict with it). apt-get update first: this may be the first install.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends nodejs npm
+fi
+
+# MCAP read-back test (tests/interop/node): @mcap/core pinned by its
+# package-lock.json; `npm ci` again only when the lock file changed.
+interop_node="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/interop/node"
+if [ ! -f "$interop_node/node_modules/.package-lock.json" ] ||
+   [ "$interop_node/package-lock.json" -nt "$interop_node/node_modules/.package-lock.json" ]; then
+  (cd "$interop_node" && npm ci --no-audit --no-fund --loglevel=error)
+fi

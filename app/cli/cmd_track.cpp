@@ -10,6 +10,7 @@
 #include "odomice/estimator.hpp"
 #include "odomice/pose_csv.hpp"
 #include "odomice/recording.hpp"
+#include "odomice/run_mcap.hpp"
 
 namespace odomice::cli {
 namespace {
@@ -23,10 +24,20 @@ struct TrackArgs {
   std::string output;
 };
 
+// `-o RUN.mcap` writes the run as MCAP (poses, tf, mouse tracks, health, raw
+// frames); any other name is the pose CSV.
+bool wants_mcap(const std::string& output) {
+  return output.size() > 5 && output.compare(output.size() - 5, 5, ".mcap") == 0;
+}
+
 int run_track(const TrackArgs& args) {
   auto calibration = load_calibration(args.params);
   if (!calibration) return report(calibration.error());
   if (args.recording.empty()) {
+    if (wants_mcap(args.output))
+      return report(Error{Errc::unsupported, args.output +
+                                                 ": MCAP export of live tracking is not supported; "
+                                                 "record the mice, then track the recording"});
     EstimatorOptions live_options;
     live_options.period_s = args.period_ms * 1e-3;
     live_options.method = args.method == "paper" ? Method::paper : Method::twist;
@@ -45,6 +56,22 @@ int run_track(const TrackArgs& args) {
   options.method = args.method == "paper" ? Method::paper : Method::twist;
   options.reject_outliers = !args.no_outliers;
   Estimator estimator(calibration->mice, *device_to_mouse, options);
+
+  if (wants_mcap(args.output)) {
+    auto exporter = RunMcapExporter::create(args.output, (*source)->devices(), calibration->mice,
+                                            *device_to_mouse);
+    if (!exporter) return report(exporter.error());
+    const StepCallback on_step = [&exporter](const Step& step) { exporter->add_step(step); };
+    if (Status st = for_each_frame(**source, [&](const Frame& f) {
+          exporter->add_frame(f);
+          estimator.push(f, on_step);
+        });
+        !st)
+      return report(st.error());
+    estimator.finish(on_step);
+    if (Status st = exporter->finish(); !st) return report(st.error());
+    return kExitOk;
+  }
 
   OutputFile out(args.output);
   if (!out.ok()) return report(Error{Errc::io_error, args.output + ": cannot open for writing"});
@@ -73,7 +100,7 @@ Runner add_track(CLI::App& app) {
       ->capture_default_str()->check(CLI::IsMember({"twist", "paper"}));
   sub->add_flag("--no-outliers", args->no_outliers, "Disable leave-one-out outlier rejection");
   sub->add_option("recording", args->recording, "Recording to track (omit for live mice)");
-  sub->add_option("-o,--output", args->output, "Pose CSV to write (default: stdout)");
+  sub->add_option("-o,--output", args->output, "Pose CSV to write (default: stdout); a .mcap name writes the run as MCAP");
   return [args] { return run_track(*args); };
 }
 

@@ -1,0 +1,245 @@
+#include "foxglove_json.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace odomice::foxglove {
+namespace {
+
+// The schema texts of docs/remote-protocol.md, verbatim (tst_mcap_writer
+// checks that they still are), so a file and the live stream look the same.
+constexpr std::string_view kPoseInFrameSchema =
+    R"json({"title":"foxglove.PoseInFrame","description":"The robot's pose in the world frame, one per estimator step","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"frame_id":{"type":"string"},"pose":{"type":"object","properties":{"position":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}},"required":["x","y","z"]},"orientation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"},"w":{"type":"number"}},"required":["x","y","z","w"]}},"required":["position","orientation"]}},"required":["timestamp","frame_id","pose"]})json";
+
+constexpr std::string_view kMousePoseSchema =
+    R"json({"title":"foxglove.PoseInFrame","description":"A mouse sensor's pose in the world frame (its position, heading along its nose), one per estimator step","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"frame_id":{"type":"string"},"pose":{"type":"object","properties":{"position":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}},"required":["x","y","z"]},"orientation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"},"w":{"type":"number"}},"required":["x","y","z","w"]}},"required":["position","orientation"]}},"required":["timestamp","frame_id","pose"]})json";
+
+constexpr std::string_view kFrameTransformSchema =
+    R"json({"title":"foxglove.FrameTransform","description":"world -> robot, one per estimator step","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"parent_frame_id":{"type":"string"},"child_frame_id":{"type":"string"},"translation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}},"required":["x","y","z"]},"rotation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"},"w":{"type":"number"}},"required":["x","y","z","w"]}},"required":["timestamp","parent_frame_id","child_frame_id","translation","rotation"]})json";
+
+constexpr std::string_view kMouseHealthSchema =
+    R"json({"title":"odomice.MouseHealth","description":"Per-mouse health of the latest estimator step, at most 10 Hz","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"mice":{"type":"array","items":{"type":"object","properties":{"index":{"type":"integer","description":"calibrated mouse index"},"name":{"type":"string"},"port":{"type":"string"},"status":{"type":"string","enum":["ok","outlier","silent","dropped","removed"]},"residual_m":{"type":"number","description":"|d_i - (V + Omega J m_i)| of the step, metres"},"outlier":{"type":"boolean"},"dropped_count":{"type":"integer","description":"dropped-event markers seen so far"}},"required":["index","name","port","status","residual_m","outlier","dropped_count"]}}},"required":["timestamp","mice"]})json";
+
+constexpr std::string_view kRawFramesSchema =
+    R"json({"title":"odomice.RawFrames","description":"A batch of raw mouse frames (REL_X/REL_Y sums between SYN_REPORTs) with the source's device list","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"devices":{"type":"array","items":{"type":"object","properties":{"index":{"type":"integer","description":"Frame.device refers to it"},"name":{"type":"string"},"port":{"type":"string"},"node":{"type":"string"}},"required":["index","name","port","node"]}},"frames":{"type":"array","items":{"type":"object","properties":{"t_us":{"type":"integer","description":"kernel timestamp, microseconds (CLOCK_MONOTONIC)"},"device":{"type":"integer"},"kind":{"type":"string","enum":["motion","dropped","added","removed"]},"dx":{"type":"integer"},"dy":{"type":"integer"}},"required":["t_us","device","kind","dx","dy"]}}},"required":["timestamp","devices","frames"]})json";
+
+void append_int(std::string& out, std::int64_t v) {
+  char buf[24];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  (void)ec;
+  out.append(buf, end);
+}
+
+void append_timestamp(std::string& out, std::uint64_t t_ns) {
+  out += R"("timestamp":{"sec":)";
+  append_int(out, static_cast<std::int64_t>(t_ns / 1'000'000'000u));
+  out += R"(,"nsec":)";
+  append_int(out, static_cast<std::int64_t>(t_ns % 1'000'000'000u));
+  out += '}';
+}
+
+void append_xyz(std::string& out, double x, double y, double z) {
+  out += R"({"x":)";
+  append_json_number(out, x);
+  out += R"(,"y":)";
+  append_json_number(out, y);
+  out += R"(,"z":)";
+  append_json_number(out, z);
+  out += '}';
+}
+
+// A planar heading as a quaternion about z: (0, 0, sin(φ/2), cos(φ/2)).
+void append_yaw_quaternion(std::string& out, double phi_rad) {
+  out += R"({"x":0,"y":0,"z":)";
+  append_json_number(out, std::sin(phi_rad / 2));
+  out += R"(,"w":)";
+  append_json_number(out, std::cos(phi_rad / 2));
+  out += '}';
+}
+
+const char* frame_kind_name(FrameKind kind) {
+  switch (kind) {
+    case FrameKind::motion: return "motion";
+    case FrameKind::dropped: return "dropped";
+    case FrameKind::device_added: return "added";
+    case FrameKind::device_removed: return "removed";
+  }
+  return "motion";
+}
+
+}  // namespace
+
+std::string mouse_pose_topic(std::size_t mouse_index) {
+  return "/odomice/mice/" + std::to_string(mouse_index) + "/pose";
+}
+
+std::string_view pose_in_frame_schema() { return kPoseInFrameSchema; }
+std::string_view mouse_pose_schema() { return kMousePoseSchema; }
+std::string_view frame_transform_schema() { return kFrameTransformSchema; }
+std::string_view mouse_health_schema() { return kMouseHealthSchema; }
+std::string_view raw_frames_schema() { return kRawFramesSchema; }
+
+std::uint64_t to_ns(double t_s) noexcept {
+  if (!(t_s > 0.0)) return 0;
+  return static_cast<std::uint64_t>(std::llround(t_s * 1e6)) * 1000u;
+}
+
+std::uint64_t us_to_ns(std::int64_t t_us) noexcept {
+  return t_us > 0 ? static_cast<std::uint64_t>(t_us) * 1000u : 0;
+}
+
+void append_json_number(std::string& out, double v) {
+  if (!std::isfinite(v)) v = 0.0;  // JSON has no NaN
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);  // shortest round trip
+  (void)ec;
+  out.append(buf, end);
+}
+
+namespace {
+
+// Length of the valid UTF-8 sequence starting at s[i] (0: invalid).
+std::size_t utf8_length(std::string_view s, std::size_t i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c == 0xE0) n = 3, lo = 0xA0;
+  else if (c == 0xED) n = 3, hi = 0x9F;  // no surrogates
+  else if (c >= 0xE1 && c <= 0xEF) n = 3;
+  else if (c == 0xF0) n = 4, lo = 0x90;
+  else if (c == 0xF4) n = 4, hi = 0x8F;
+  else if (c >= 0xF1 && c <= 0xF3) n = 4;
+  else return 0;
+  if (i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    const auto b = static_cast<unsigned char>(s[i + k]);
+    if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) return 0;
+  }
+  return n;
+}
+
+}  // namespace
+
+void append_json_string(std::string& out, std::string_view s) {
+  out += '"';
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
+    const auto c = static_cast<unsigned char>(ch);
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (c < 0x20) {
+          static constexpr char kHex[] = "0123456789abcdef";
+          out += "\\u00";
+          out += kHex[c >> 4];
+          out += kHex[c & 0xF];
+        } else if (c < 0x80) {
+          out += ch;
+        } else if (const std::size_t n = utf8_length(s, i); n > 0) {
+          out.append(s.substr(i, n));
+          i += n - 1;
+        } else {
+          out += "\xEF\xBF\xBD";  // U+FFFD for a byte that is not UTF-8
+        }
+    }
+  }
+  out += '"';
+}
+
+void append_pose_in_frame(std::string& out, std::uint64_t t_ns, const Pose2& pose,
+                          std::string_view frame_id) {
+  out += '{';
+  append_timestamp(out, t_ns);
+  out += R"(,"frame_id":)";
+  append_json_string(out, frame_id);
+  out += R"(,"pose":{"position":)";
+  append_xyz(out, pose.x_m, pose.y_m, 0.0);
+  out += R"(,"orientation":)";
+  append_yaw_quaternion(out, pose.phi_rad);
+  out += "}}";
+}
+
+void append_frame_transform(std::string& out, std::uint64_t t_ns, const Pose2& pose,
+                            std::string_view parent, std::string_view child) {
+  out += '{';
+  append_timestamp(out, t_ns);
+  out += R"(,"parent_frame_id":)";
+  append_json_string(out, parent);
+  out += R"(,"child_frame_id":)";
+  append_json_string(out, child);
+  out += R"(,"translation":)";
+  append_xyz(out, pose.x_m, pose.y_m, 0.0);
+  out += R"(,"rotation":)";
+  append_yaw_quaternion(out, pose.phi_rad);
+  out += '}';
+}
+
+void append_mouse_health(std::string& out, std::uint64_t t_ns, const Step& step,
+                         std::span<const MouseLabel> mice,
+                         std::span<const std::uint64_t> dropped_counts) {
+  out += '{';
+  append_timestamp(out, t_ns);
+  out += R"(,"mice":[)";
+  for (std::size_t i = 0; i < mice.size(); ++i) {
+    if (i) out += ',';
+    out += R"({"index":)";
+    append_int(out, static_cast<std::int64_t>(i));
+    out += R"(,"name":)";
+    append_json_string(out, mice[i].name);
+    out += R"(,"port":)";
+    append_json_string(out, mice[i].port);
+    out += R"(,"status":")";
+    out += i < step.health.size() ? to_string(step.health[i]) : "ok";
+    out += R"(","residual_m":)";
+    append_json_number(out, i < step.residual_m.size() ? step.residual_m[i] : 0.0);
+    out += R"(,"outlier":)";
+    out += (i < step.outlier.size() && step.outlier[i]) ? "true" : "false";
+    out += R"(,"dropped_count":)";
+    append_int(out, static_cast<std::int64_t>(i < dropped_counts.size() ? dropped_counts[i] : 0));
+    out += '}';
+  }
+  out += "]}";
+}
+
+void append_raw_frames(std::string& out, std::uint64_t t_ns, std::span<const DeviceInfo> devices,
+                       std::span<const Frame> frames) {
+  out += '{';
+  append_timestamp(out, t_ns);
+  out += R"(,"devices":[)";
+  for (std::size_t i = 0; i < devices.size(); ++i) {
+    if (i) out += ',';
+    out += R"({"index":)";
+    append_int(out, static_cast<std::int64_t>(i));
+    out += R"(,"name":)";
+    append_json_string(out, devices[i].name);
+    out += R"(,"port":)";
+    append_json_string(out, devices[i].port);
+    out += R"(,"node":)";
+    append_json_string(out, devices[i].node);
+    out += '}';
+  }
+  out += R"(],"frames":[)";
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Frame& f = frames[i];
+    if (i) out += ',';
+    out += R"({"t_us":)";
+    append_int(out, f.t_us);
+    out += R"(,"device":)";
+    append_int(out, f.device);
+    out += R"(,"kind":")";
+    out += frame_kind_name(f.kind);
+    out += R"(","dx":)";
+    append_int(out, f.dx);
+    out += R"(,"dy":)";
+    append_int(out, f.dy);
+    out += '}';
+  }
+  out += "]}";
+}
+
+}  // namespace odomice::foxglove
