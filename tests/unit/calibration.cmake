@@ -5,3 +5,4 @@ odomice_add_qtest(tst_calibration_steps SOURCES unit/tst_calibration_steps.cpp L
 odomice_add_qtest(tst_calibration_export SOURCES unit/tst_calibration_export.cpp LABELS unit)
 odomice_add_qtest(tst_cli_calibrate SOURCES cli/tst_cli_calibrate.cpp LABELS cli)
 add_dependencies(tst_cli_calibrate odomice)
+odomice_add_qtest(tst_umbmark SOURCES unit/tst_umbmark.cpp LABELS unit)

@@ -40,6 +40,11 @@ struct LiveManeuver {
   double straightness = 1.0;
   // Spin angle measured with the previous calibration's mice; NaN without.
   double angle_rad = 0.0;
+  // Per chosen mouse: its sensor path so far from raw counts (resolution as
+  // distance_m's), and the mice that are silent: path below 5 % of the
+  // others' median once the others moved 1 cm (lifted? unplugged?).
+  std::vector<double> mouse_path_m;
+  std::vector<std::size_t> silent_mice;
 };
 
 class CalibrationSteps {
@@ -66,6 +71,16 @@ class CalibrationSteps {
   void cancel();  // → cancelled, nothing written
 
   LiveManeuver live() const;
+
+  // What the wizard shows: the devices offered, the chosen ones (device
+  // indices, one per mouse), a step's recorded maneuver, the previous
+  // calibration, and where save() writes (changeable until it succeeded).
+  const std::vector<DeviceInfo>& devices() const noexcept { return devices_; }
+  const std::vector<std::size_t>& chosen() const noexcept { return chosen_; }
+  const std::optional<Maneuver>& maneuver(CalibrationStep s) const;
+  const std::optional<Calibration>& previous() const noexcept { return previous_; }
+  const std::string& save_path() const noexcept { return save_path_; }
+  void set_save_path(std::string path) { save_path_ = std::move(path); }
 
  private:
   std::optional<Maneuver>& slot(CalibrationStep s);

@@ -5,4 +5,5 @@ target_sources(odomice_core PRIVATE
   src/calibration/paper_method.cpp
   src/calibration/solver.cpp
   src/calibration/export.cpp
-  src/calibration/steps.cpp)
+  src/calibration/steps.cpp
+  src/calibration/umbmark.cpp)

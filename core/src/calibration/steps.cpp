@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -8,6 +9,10 @@
 namespace odomice {
 namespace {
 constexpr double kFallbackDpi = 1000.0;  // typical optical mouse when nothing better is known
+// Live silent-mouse warning: as the solver's kSilentFraction (a lifted or
+// unplugged mouse sends ~0), once the others moved enough to tell.
+constexpr double kLiveSilentFraction = 0.05;
+constexpr double kLiveSilentAfterM = 0.01;
 }
 
 const char* to_string(CalibrationStep step) noexcept {
@@ -93,6 +98,12 @@ Status CalibrationSteps::stop(double value) {
   return {};
 }
 
+const std::optional<Maneuver>& CalibrationSteps::maneuver(CalibrationStep s) const {
+  static const std::optional<Maneuver> none;
+  if (!is_maneuver(s)) return none;
+  return const_cast<CalibrationSteps*>(this)->slot(s);
+}
+
 bool CalibrationSteps::has_recording() const noexcept {
   switch (step_) {
     case CalibrationStep::forward: return forward_.has_value();
@@ -176,6 +187,15 @@ LiveManeuver CalibrationSteps::live() const {
     }
   }
   l.angle_rad = den > 0 ? num / den : std::nan("");
+  for (std::size_t i = 0; i < path.size(); ++i) l.mouse_path_m.push_back(path[i] / seed_counts_per_m(i));
+  for (std::size_t i = 0; i < l.mouse_path_m.size() && l.mouse_path_m.size() > 1; ++i) {
+    std::vector<double> others;
+    for (std::size_t o = 0; o < l.mouse_path_m.size(); ++o)
+      if (o != i) others.push_back(l.mouse_path_m[o]);
+    std::nth_element(others.begin(), others.begin() + others.size() / 2, others.end());
+    const double typical = others[others.size() / 2];
+    if (typical >= kLiveSilentAfterM && l.mouse_path_m[i] < kLiveSilentFraction * typical) l.silent_mice.push_back(i);
+  }
   return l;
 }
 
