@@ -23,6 +23,7 @@ add_library(odomice_ui STATIC
   exporters.cpp exporters.hpp
   end_mark_dialog.cpp end_mark_dialog.hpp
   main_window.cpp main_window.hpp)
+include(calibration_wizard/sources.cmake)
 set_target_properties(odomice_ui PROPERTIES AUTOMOC ON)
 target_include_directories(odomice_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No QT_NO_FOREACH here: qcustomplot.h itself uses foreach in its templates.

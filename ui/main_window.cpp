@@ -18,10 +18,13 @@
 
 #include <cmath>
 
+#include "odomice/calibration_file.hpp"
 #include "odomice/log.hpp"
 
 #include "app_settings.hpp"
 #include "batch_run.hpp"
+#include "calibration_wizard/calibration_wizard.hpp"
+#include "calibration_wizard/surface_menu.hpp"
 #include "end_mark_dialog.hpp"
 #include "exporters.hpp"
 #include "mice_table_model.hpp"
@@ -215,6 +218,8 @@ void MainWindow::buildMenus() {
   analysis->addAction(tr("Mark measured end position…"), this, &MainWindow::markEnd)
       ->setObjectName(QStringLiteral("action_mark_end"));
   analysis->addAction(tr("Clear end mark"), this, [this] { path_view_->setEndMark(std::nullopt); });
+
+  buildCalibrationMenu();
 }
 
 void MainWindow::rebuildRecentMenu() {
@@ -452,6 +457,50 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   settings_->saveLayout(saveGeometry(), saveState());
   session_->close();
   QMainWindow::closeEvent(event);
+}
+
+// The calibration wizard (issue 6) and the Surface switcher.
+void MainWindow::buildCalibrationMenu() {
+  QMenu* menu = menuBar()->addMenu(tr("Cali&bration"));
+  menu->addAction(tr("Calibrate…"), this, [this] { openCalibrationWizard(); })->setObjectName(QStringLiteral("action_calibrate"));
+  surface_menu_ = new SurfaceMenu(tr("Surface"), menu);
+  menu->addMenu(surface_menu_);
+  connect(surface_menu_, &SurfaceMenu::chosen, this, [this](const QString& path) {
+    SourceSpec spec = session_->spec();
+    spec.calibration_path = path.toStdString();
+    openSource(spec);
+  });
+}
+
+CalibrationWizard* MainWindow::openCalibrationWizard() {
+  const SourceSpec& spec = session_->spec();
+  CalibrationOptions options;
+  options.origin = spec.kind == SourceKind::live        ? WizardOrigin::live
+                   : spec.kind == SourceKind::recording ? WizardOrigin::recordings
+                                                        : WizardOrigin::simulator;
+  if (!spec.simulator_mice_path.empty())
+    if (auto robot = load_simulated_robot(spec.simulator_mice_path)) options.robot = std::move(*robot);
+  // The current calibration is the one to compare with, and the file a re-check replaces.
+  const std::string previous = spec.calibration_path.empty() && spec.kind != SourceKind::simulator
+                                   ? settings_->lastCalibration().toStdString()
+                                   : spec.calibration_path;
+  if (!previous.empty()) {
+    if (auto cal = load_calibration(previous)) {
+      options.previous = std::move(*cal);
+      options.previous_path = previous;
+      options.save_path = previous;
+    }
+  }
+  auto* wizard = new CalibrationWizard(std::move(options), this);
+  wizard->setAttribute(Qt::WA_DeleteOnClose);
+  connect(wizard, &CalibrationWizard::saved, this, [this](const QString& path, const QString& surface) {
+    SourceSpec next = session_->spec();
+    next.calibration_path = path.toStdString();
+    if (openSource(next)) showNews(tr("Calibration for %1 saved to %2").arg(surface, path), 15000);
+    surface_menu_->setCurrentPath(path);
+  });
+  wizard->open();
+  return wizard;
 }
 
 }  // namespace odomice::ui

@@ -22,6 +22,8 @@ class QThread;
 namespace odomice::ui {
 
 class AppSettings;
+class CalibrationWizard;
+class SurfaceMenu;
 class MiceTableModel;
 class PathView;
 class ReplayBar;
@@ -60,6 +62,10 @@ class MainWindow : public QMainWindow {
   // its path; abFinished() tells when it is drawn (or failed).
   void runAbWith(const SourceSpec& b, const QString& label);
   QLabel* liveLabel() const { return live_label_; }
+  // Calibration menu: opens the wizard on the current source kind, comparing
+  // with (and by default replacing) the current calibration; on save the
+  // window tracks with the new file.
+  CalibrationWizard* openCalibrationWizard();
 
  signals:
   void abFinished(bool ok);
@@ -70,6 +76,7 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void buildToolbar();
+  void buildCalibrationMenu();
   void onSourceChanged();
   void onUpdated();
   void pickSource(SourceKind kind);
@@ -98,6 +105,7 @@ class MainWindow : public QMainWindow {
   QLabel* live_label_ = nullptr;
   QElapsedTimer problem_shown_;
   QMenu* recent_menu_ = nullptr;
+  SurfaceMenu* surface_menu_ = nullptr;
   QAction* record_action_ = nullptr;
   QAction* follow_action_ = nullptr;
   QPointer<QThread> ab_thread_;

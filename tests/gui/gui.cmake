@@ -2,3 +2,4 @@
 odomice_add_qtest(tst_tracking_session SOURCES gui/tst_tracking_session.cpp LABELS gui LIBS odomice_ui)
 odomice_add_qtest(tst_path_decimator SOURCES gui/tst_path_decimator.cpp LABELS gui LIBS odomice_ui)
 odomice_add_qtest(tst_main_window SOURCES gui/tst_main_window.cpp gui/gui_test_support.hpp LABELS gui LIBS odomice_ui)
+odomice_add_qtest(tst_calibration_wizard SOURCES gui/tst_calibration_wizard.cpp LABELS gui LIBS odomice_ui TIMEOUT 120)

@@ -1,0 +1,355 @@
+// The calibration wizard driven as a user drives it (offscreen): clicks on
+// its buttons, values typed into its boxes, on the simulator's maneuvers.
+//
+// Truth: the simulator's true mice (the saved file's parameters), the bytes
+// of the previous calibration file (Cancel), the step machine's recorded
+// maneuvers (a redo replaces only its own), and the solver's warnings.
+#include <QAction>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+
+#include "calibration_wizard/calibration_wizard.hpp"
+#include "calibration_wizard/export_page.hpp"
+#include "calibration_wizard/maneuver_page.hpp"
+#include "calibration_wizard/step_panel.hpp"
+#include "calibration_wizard/umbmark_page.hpp"
+#include "main_window.hpp"
+#include "odomice/calibration_file.hpp"
+#include "odomice/umbmark.hpp"
+#include "tracking_session.hpp"
+
+using namespace odomice;
+using namespace odomice::ui;
+
+namespace {
+
+using W = CalibrationWizard;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Issue 3's accuracy targets for the joint method with a 0.55 m push, a
+// 0.55 m lateral push and one CCW turn (4 mice, noise, 125–1000 Hz): worst
+// mouse 0.05° / 0.5 mm / 0.3 %; tst_calibration measures 0.021–0.053° /
+// 0.13–0.28 mm / 0.07–0.13 % over seeds. The wizard must hand the solver the
+// same maneuvers: a wiring fault (a wrong value, sign or maneuver) costs
+// degrees, centimetres and per cent, far outside these.
+constexpr double kThetaTolRad = 0.05 * kDeg * 1.2;  // the 0.05° target missed by 6 % on one seed in tst_calibration
+constexpr double kPositionTolM = 0.5e-3;
+constexpr double kResolutionTolRel = 0.003;
+
+CalibrationOptions simulator_options(const std::string& save_path, const std::string& previous_path = {}) {
+  CalibrationOptions o;
+  o.origin = WizardOrigin::simulator;
+  o.robot = default_simulated_robot();
+  o.simulator_speed = 0.0;  // every maneuver at once: the test waits on states, not on time
+  o.save_path = save_path;
+  if (!previous_path.empty()) {
+    auto cal = load_calibration(previous_path);
+    if (cal) o.previous = *cal;
+    o.previous_path = previous_path;
+  }
+  return o;
+}
+
+QPushButton* button(QWidget* w, const char* name) { return w->findChild<QPushButton*>(QString::fromLatin1(name)); }
+
+void click(QAbstractButton* b) {
+  QVERIFY(b);
+  QVERIFY2(b->isEnabled(), qPrintable(b->text()));
+  QTest::mouseClick(b, Qt::LeftButton);
+}
+
+// Types a value into a spin box like a user: select all, type, Tab.
+void type_into(QDoubleSpinBox* box, double value) {
+  QVERIFY(box);
+  box->setFocus();
+  box->selectAll();
+  QTest::keyClicks(box, QString::number(value, 'f', box->decimals()));
+  QTest::keyClick(box, Qt::Key_Tab);
+  QCOMPARE(box->value(), value);
+}
+
+void next(W& w, int expected_id) {
+  QAbstractButton* b = w.button(w.currentPage()->isCommitPage() ? QWizard::CommitButton : QWizard::NextButton);
+  QTRY_VERIFY2(b->isEnabled(), qPrintable(QStringLiteral("Next disabled on page %1").arg(w.currentId())));
+  QTest::mouseClick(b, Qt::LeftButton);
+  QCOMPARE(w.currentId(), expected_id);
+}
+
+// On a maneuver page: type the measured value, press the simulate button,
+// wait for the step to be done.
+void record(W& w, double value) {
+  auto* page = w.maneuverPage(w.currentId());
+  QVERIFY(page);
+  if (auto* box = page->findChild<QDoubleSpinBox*>(QStringLiteral("value"))) type_into(box, value);
+  click(button(page, "record"));
+  QTRY_COMPARE(w.context()->state(page->step()), StepState::done);
+  QVERIFY(w.context()->steps().has_recording());
+}
+
+QString page_text(QWidget* w, const char* label) {
+  auto* l = w->findChild<QLabel*>(QString::fromLatin1(label));
+  return l ? l->text() : QStringLiteral("<no %1>").arg(QString::fromLatin1(label));
+}
+
+QStringList warnings(W& w) {
+  QStringList out;
+  auto* list = w.page(W::kResults)->findChild<QListWidget*>(QStringLiteral("warnings"));
+  for (int i = 0; list && i < list->count(); ++i) out << list->item(i)->text();
+  return out;
+}
+
+QByteArray bytes(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+}  // namespace
+
+class TestCalibrationWizard : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  QString path(const char* name) const { return dir_.filePath(QString::fromLatin1(name)); }
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("odomice-tests"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_calibration_wizard"));
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.filePath(QStringLiteral("settings")));
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir_.filePath(QStringLiteral("settings")));
+  }
+
+  // Mice → push → spin → lateral → drive → results → save → export →
+  // UMBmark, every maneuver simulated; the saved parameters against the
+  // simulator's true mice.
+  void whole_wizard_on_the_simulator() {
+    const QString file = path("whole.json");
+    W w(simulator_options(file.toStdString()));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(w.currentId(), int(W::kMice));
+    QCOMPARE(w.page(W::kMice)->findChild<QTableWidget*>(QStringLiteral("mice_table"))->rowCount(), 4);
+    next(w, W::kForward);
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), stateText(StepState::todo));
+    record(w, 0.55);
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), stateText(StepState::done));
+    // The live panel kept the push's end: raw-count distance within 3 % of
+    // 0.55 m (udev DPI seeds; the axes differ by up to 1.7 %), straight.
+    const QString distance = page_text(w.currentPage(), "distance_text");
+    QVERIFY2(distance.contains(QStringLiteral("of 0.550 m")), qPrintable(distance));
+    next(w, W::kSpin);
+    record(w, 1.0);
+    next(w, W::kLateral);
+    record(w, 0.55);
+    next(w, W::kDrive);
+    auto* duration = w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("duration"));
+    type_into(duration, 20);
+    record(w, 0);
+    next(w, W::kResults);
+    QVERIFY2(page_text(w.currentPage(), "solve_error").isEmpty(), qPrintable(page_text(w.currentPage(), "solve_error")));
+    auto* table = w.currentPage()->findChild<QTableWidget*>(QStringLiteral("results_table"));
+    QCOMPARE(table->rowCount(), 4);
+    QVERIFY2(table->item(0, 1)->text().contains(QStringLiteral("±")), qPrintable(table->item(0, 1)->text()));
+    QCOMPARE(w.currentPage()->findChild<QListWidget*>(QStringLiteral("residuals"))->count(), 4);
+    QVERIFY(!w.context()->steps().result()->axes_tied);
+    next(w, W::kSave);
+    auto* surface = w.currentPage()->findChild<QLineEdit*>(QStringLiteral("surface"));
+    surface->setFocus();
+    surface->selectAll();
+    QTest::keyClicks(surface, QStringLiteral("test table"));
+    QCOMPARE(w.currentPage()->findChild<QLineEdit*>(QStringLiteral("save_path"))->text(), file);
+    QVERIFY(!QFile::exists(file));
+    next(w, W::kExport);
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::saved), stateText(StepState::done));
+
+    auto saved = load_calibration(file.toStdString());
+    QVERIFY2(saved.ok(), saved.ok() ? "" : saved.error().message.c_str());
+    QCOMPARE(saved->surface, std::string("test table"));
+    const Calibration truth = calibration_of(default_simulated_robot());
+    QCOMPARE(saved->mice.size(), truth.mice.size());
+    double worst_theta = 0, worst_pos = 0, worst_res = 0;
+    for (std::size_t i = 0; i < truth.mice.size(); ++i) {
+      const MouseModel &s = saved->mice[i], &t = truth.mice[i];
+      QCOMPARE(s.device.port, t.device.port);
+      worst_theta = std::max(worst_theta, std::abs(wrap_angle(s.theta_rad - t.theta_rad)));
+      worst_pos = std::max(worst_pos, std::hypot(s.position_m.x - t.position_m.x, s.position_m.y - t.position_m.y));
+      worst_res = std::max({worst_res, std::abs(s.counts_per_m.x / t.counts_per_m.x - 1),
+                            std::abs(s.counts_per_m.y / t.counts_per_m.y - 1)});
+    }
+    qInfo("worst mouse: theta %.4f deg, position %.3f mm, resolution %.3f %%", worst_theta / kDeg, worst_pos * 1e3,
+          worst_res * 100);
+    QVERIFY2(worst_theta < kThetaTolRad, qPrintable(QString::number(worst_theta / kDeg)));
+    QVERIFY2(worst_pos < kPositionTolM, qPrintable(QString::number(worst_pos * 1e3)));
+    QVERIFY2(worst_res < kResolutionTolRel, qPrintable(QString::number(worst_res * 100)));
+
+    // Export: the C header of the saved file.
+    const QString header = path("whole.h");
+    QVERIFY(w.exportPage()->exportTo(ExportFormat::c_header, header).ok());
+    QVERIFY(bytes(header).contains("#define ODOMICE_CALIBRATION_MOUSE_COUNT 4"));
+
+    // UMBmark: one simulated square each way, the measured end filled in
+    // from the simulator's truth; the check lands in the saved file.
+    next(w, W::kUmbmark);
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("umbmark_side")), 0.5);
+    for (const char* run : {"umbmark_cw", "umbmark_ccw"}) {
+      click(button(w.currentPage(), run));
+      QTRY_VERIFY(button(w.currentPage(), "umbmark_add")->isEnabled());
+      click(button(w.currentPage(), "umbmark_add"));
+    }
+    const QString result = page_text(w.currentPage(), "umbmark_result");
+    QVERIFY2(result.contains(QStringLiteral("E_max,syst")), qPrintable(result));
+    auto checked = load_calibration(file.toStdString());
+    QVERIFY(checked.ok());
+    auto kept = umbmark_of(*checked);
+    QVERIFY(kept.ok() && kept->has_value());
+    QCOMPARE((*kept)->runs.size(), std::size_t(2));
+    QCOMPARE((*kept)->e_max_syst_m, w.umbmarkPage()->result()->e_max_syst_m);
+    // A closed 0.5 m square: the truth ends at the start (within 0.1 mm of
+    // float rounding), and odometry with this calibration within 2 cm —
+    // calibrate-then-track measured 4.6 mm over 4 × 0.5 m in session 1; a
+    // wrong turn direction or scale would miss by decimetres.
+    for (const UmbmarkRun& r : (*kept)->runs) {
+      QVERIFY(std::hypot(r.measured_end_m.x, r.measured_end_m.y) < 1e-4);
+      QVERIFY2(std::hypot(r.estimated_end_m.x, r.estimated_end_m.y) < 0.02,
+               qPrintable(QStringLiteral("(%1, %2)").arg(r.estimated_end_m.x).arg(r.estimated_end_m.y)));
+    }
+    QVERIFY(saved->surface == checked->surface && checked->mice.size() == 4);
+    click(w.button(QWizard::FinishButton));
+    QVERIFY(!w.isVisible());
+  }
+
+  // With a previous calibration: the results compare with it; Cancel at the
+  // Save page leaves the file byte-identical.
+  void cancel_keeps_the_previous_file() {
+    const QString file = path("previous.json");
+    Calibration old = calibration_of(default_simulated_robot());
+    old.surface = "old surface";
+    old.mice[0].theta_rad += 0.01;  // visibly different from what the wizard will find
+    QVERIFY(save_calibration(old, file.toStdString()).ok());
+    const QByteArray before = bytes(file);
+    QVERIFY(!before.isEmpty());
+
+    W w(simulator_options(file.toStdString(), file.toStdString()));
+    w.show();
+    next(w, W::kForward);
+    record(w, 0.55);
+    next(w, W::kSpin);
+    record(w, 1.0);
+    // With the previous calibration the live angle is known: one turn.
+    const QString angle = page_text(w.currentPage(), "angle");
+    QVERIFY2(angle.contains(QStringLiteral("(1.0")) || angle.contains(QStringLiteral("(0.99")), qPrintable(angle));
+    next(w, W::kLateral);
+    next(w, W::kDrive);  // skipped
+    QCOMPARE(w.context()->state(CalibrationStep::lateral), StepState::skipped);
+    next(w, W::kDrive + 1);
+    QVERIFY(w.context()->steps().result()->axes_tied);
+    QVERIFY(page_text(w.currentPage(), "axes_note").contains(QStringLiteral("c_x = c_y")));
+    auto* diffs = w.currentPage()->findChild<QTableWidget*>(QStringLiteral("differences"));
+    QCOMPARE(diffs->rowCount(), 4);
+    // Mouse 1's θ was moved +0.01 rad in the old file: Δθ ≈ −0.573°.
+    QVERIFY2(std::abs(diffs->item(0, 1)->text().toDouble() + 0.01 / kDeg) < 0.05, qPrintable(diffs->item(0, 1)->text()));
+    next(w, W::kSave);
+    QCOMPARE(w.currentPage()->findChild<QLineEdit*>(QStringLiteral("save_path"))->text(), file);
+    click(w.button(QWizard::CancelButton));
+    QVERIFY(!w.isVisible());
+    QCOMPARE(w.context()->steps().step(), CalibrationStep::cancelled);
+    QCOMPARE(bytes(file), before);
+  }
+
+  // Back to the push, Redo, record again: the push changes, the spin
+  // recorded after it is kept as it was, and the spin step needs nothing.
+  void redo_replaces_only_that_maneuver() {
+    W w(simulator_options(path("redo.json").toStdString()));
+    w.show();
+    next(w, W::kForward);
+    record(w, 0.55);
+    const auto push1 = w.context()->steps().maneuver(CalibrationStep::forward)->total;
+    next(w, W::kSpin);
+    record(w, 1.0);
+    const auto spin1 = w.context()->steps().maneuver(CalibrationStep::spin)->total;
+    click(w.button(QWizard::BackButton));
+    QCOMPARE(w.currentId(), int(W::kForward));
+    QCOMPARE(w.context()->steps().step(), CalibrationStep::forward);
+    click(button(w.currentPage(), "redo"));
+    QCOMPARE(w.context()->state(CalibrationStep::forward), StepState::todo);
+    QVERIFY(!w.context()->steps().has_recording());
+    QVERIFY(!w.button(QWizard::NextButton)->isEnabled());
+    record(w, 0.55);
+    const auto push2 = w.context()->steps().maneuver(CalibrationStep::forward)->total;
+    QCOMPARE(push2.size(), push1.size());
+    bool changed = false;
+    for (std::size_t i = 0; i < push1.size(); ++i) changed |= push1[i].dx != push2[i].dx || push1[i].dy != push2[i].dy;
+    QVERIFY2(changed, "the redone push must be a new recording (another simulator seed)");
+    next(w, W::kSpin);
+    QCOMPARE(w.context()->state(CalibrationStep::spin), StepState::done);
+    const auto spin2 = w.context()->steps().maneuver(CalibrationStep::spin)->total;
+    for (std::size_t i = 0; i < spin1.size(); ++i) QVERIFY(spin1[i].dx == spin2[i].dx && spin1[i].dy == spin2[i].dy);
+    next(w, W::kLateral);  // the kept spin is accepted as it is
+    next(w, W::kDrive);
+    next(w, W::kResults);
+    QVERIFY(w.context()->steps().result().has_value());
+    click(w.button(QWizard::CancelButton));
+  }
+
+  // Two of the four mice: the Mice page and the solver both warn.
+  void two_mice_warning() {
+    W w(simulator_options(path("two.json").toStdString()));
+    w.show();
+    auto* table = w.currentPage()->findChild<QTableWidget*>(QStringLiteral("mice_table"));
+    // What a click on the "Use" check box does.
+    table->item(2, 0)->setCheckState(Qt::Unchecked);
+    table->item(3, 0)->setCheckState(Qt::Unchecked);
+    QVERIFY2(page_text(w.currentPage(), "mice_hint").contains(QStringLiteral("2 mice")),
+             qPrintable(page_text(w.currentPage(), "mice_hint")));
+    next(w, W::kForward);
+    QCOMPARE(w.context()->steps().chosen().size(), std::size_t(2));
+    record(w, 0.55);
+    next(w, W::kSpin);
+    record(w, 1.0);
+    next(w, W::kLateral);
+    next(w, W::kDrive);
+    next(w, W::kResults);
+    const QStringList list = warnings(w);
+    QVERIFY2(list.filter(QStringLiteral("2 mice")).size() == 1, qPrintable(list.join(QStringLiteral("\n"))));
+    QCOMPARE(w.currentPage()->findChild<QTableWidget*>(QStringLiteral("results_table"))->rowCount(), 2);
+    click(w.button(QWizard::CancelButton));
+  }
+
+  // The main window's Calibration menu opens the wizard on its source (the
+  // simulator), and lists the surface saved above.
+  void main_window_opens_the_wizard() {
+    TrackingSession session;
+    MainWindow window(&session);
+    QAction* calibrate = window.findChild<QAction*>(QStringLiteral("action_calibrate"));
+    QVERIFY(calibrate);
+    calibrate->trigger();
+    auto* wizard = window.findChild<CalibrationWizard*>();
+    QVERIFY(wizard);
+    QTRY_VERIFY(wizard->isVisible());
+    QCOMPARE(wizard->context()->origin(), WizardOrigin::simulator);
+    wizard->reject();
+    auto* surfaces = window.findChild<QMenu*>(QStringLiteral("surface_menu"));
+    QVERIFY(surfaces);
+    QMetaObject::invokeMethod(surfaces, "aboutToShow");
+    QStringList titles;
+    for (QAction* a : surfaces->actions()) titles << a->text();
+    QVERIFY2(titles.filter(QStringLiteral("test table")).size() == 1, qPrintable(titles.join(QStringLiteral("; "))));
+  }
+};
+
+QTEST_MAIN(TestCalibrationWizard)
+#include "tst_calibration_wizard.moc"

@@ -1,0 +1,79 @@
+#include "calibration_wizard.hpp"
+
+#include "drive_page.hpp"
+#include "export_page.hpp"
+#include "forward_page.hpp"
+#include "lateral_page.hpp"
+#include "mice_page.hpp"
+#include "results_page.hpp"
+#include "save_page.hpp"
+#include "spin_page.hpp"
+#include "step_panel.hpp"
+#include "umbmark_page.hpp"
+
+namespace odomice::ui {
+namespace {
+
+// The machine's step each page stands for (for Back).
+CalibrationStep step_of(int id) {
+  switch (id) {
+    case CalibrationWizard::kMice: return CalibrationStep::choose_mice;
+    case CalibrationWizard::kForward: return CalibrationStep::forward;
+    case CalibrationWizard::kSpin: return CalibrationStep::spin;
+    case CalibrationWizard::kLateral: return CalibrationStep::lateral;
+    case CalibrationWizard::kDrive: return CalibrationStep::drive;
+    case CalibrationWizard::kResults: return CalibrationStep::review;
+    default: return CalibrationStep::saved;
+  }
+}
+
+}  // namespace
+
+CalibrationWizard::CalibrationWizard(CalibrationOptions options, QWidget* parent)
+    : QWizard(parent), context_(new CalibrationContext(std::move(options), this)) {
+  setWindowTitle(tr("Calibrate the mice — %1").arg(QString::fromLatin1(to_string(context_->origin()))));
+  setWizardStyle(QWizard::ClassicStyle);
+  setOption(QWizard::NoBackButtonOnStartPage);
+  setOption(QWizard::NoDefaultButton);  // Enter in a value box must not leave the page
+  setPage(kMice, new MicePage(context_, this));
+  setPage(kForward, new ForwardPage(context_, this));
+  setPage(kSpin, new SpinPage(context_, this));
+  setPage(kLateral, new LateralPage(context_, this));
+  setPage(kDrive, new DrivePage(context_, this));
+  setPage(kResults, new ResultsPage(context_, this));
+  save_ = new SavePage(context_, this);
+  setPage(kSave, save_);
+  export_ = new ExportPage(save_, this);
+  setPage(kExport, export_);
+  umbmark_ = new UmbmarkPage(context_, save_, this);
+  setPage(kUmbmark, umbmark_);
+  panel_ = new StepPanel(context_, this);
+  setSideWidget(panel_);
+  connect(save_, &SavePage::saved, this, &CalibrationWizard::saved);
+  connect(this, &QWizard::currentIdChanged, this, &CalibrationWizard::onPageChanged);
+  resize(1000, 720);
+}
+
+CalibrationWizard::~CalibrationWizard() = default;
+
+ManeuverPage* CalibrationWizard::maneuverPage(int id) const { return qobject_cast<ManeuverPage*>(page(id)); }
+
+void CalibrationWizard::onPageChanged(int id) {
+  if (id < 0) return;
+  panel_->setCurrent(std::min<int>(id, kSave));
+  // Back onto an accepted step: the machine goes back too (its recording is
+  // kept; a redo there replaces only that maneuver).
+  if (id < last_id_ && context_->hasSteps() && id <= kDrive) {
+    CalibrationSteps& s = context_->steps();
+    if (s.step() != step_of(id)) (void)s.back_to(step_of(id));
+  }
+  last_id_ = id;
+  if (auto* p = page(id)) emit p->completeChanged();
+}
+
+void CalibrationWizard::reject() {
+  if (context_->hasSteps()) context_->steps().cancel();  // writes nothing: the previous file stays as it was
+  QWizard::reject();
+}
+
+}  // namespace odomice::ui

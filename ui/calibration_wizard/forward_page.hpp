@@ -1,0 +1,13 @@
+// The forward push: θ of every mouse and its resolution along the push.
+#pragma once
+
+#include "maneuver_page.hpp"
+
+namespace odomice::ui {
+
+class ForwardPage : public ManeuverPage {
+ public:
+  explicit ForwardPage(CalibrationContext* context, QWidget* parent = nullptr);
+};
+
+}  // namespace odomice::ui

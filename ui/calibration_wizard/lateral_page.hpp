@@ -1,0 +1,14 @@
+// The lateral push (optional): the only maneuver that separates a mouse's
+// two axis resolutions (DESIGN.md §4).
+#pragma once
+
+#include "maneuver_page.hpp"
+
+namespace odomice::ui {
+
+class LateralPage : public ManeuverPage {
+ public:
+  explicit LateralPage(CalibrationContext* context, QWidget* parent = nullptr);
+};
+
+}  // namespace odomice::ui

@@ -1,0 +1,258 @@
+#include "maneuver_page.hpp"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+#include "wizard_context.hpp"
+
+namespace odomice::ui {
+namespace {
+constexpr int kRefreshMs = 100;  // the live panel: 10 updates per second are plenty to watch
+}
+
+ManeuverPage::ManeuverPage(CalibrationContext* context, ManeuverSpec spec, QWidget* parent)
+    : QWizardPage(parent), context_(context), spec_(std::move(spec)) {
+  setTitle(spec_.title);
+  auto* layout = new QVBoxLayout(this);
+  auto* text = new QLabel(spec_.instructions, this);
+  text->setWordWrap(true);
+  text->setTextFormat(Qt::RichText);
+  layout->addWidget(text);
+  extra_ = new QVBoxLayout;
+  layout->addLayout(extra_);
+
+  auto* form = new QFormLayout;
+  if (!spec_.value_label.isEmpty()) {
+    value_ = new QDoubleSpinBox(this);
+    value_->setObjectName(QStringLiteral("value"));
+    value_->setDecimals(spec_.decimals);
+    value_->setRange(spec_.value_min, spec_.value_max);
+    value_->setValue(spec_.value_default);
+    value_->setSuffix(spec_.value_suffix);
+    value_->setSingleStep(spec_.decimals >= 3 ? 0.01 : 1.0);
+    form->addRow(spec_.value_label, value_);
+    connect(value_, &QDoubleSpinBox::valueChanged, this, [this] { valueChanged(); refresh(); });
+  }
+  if (spec_.has_direction) {
+    direction_ = new QComboBox(this);
+    direction_->setObjectName(QStringLiteral("direction"));
+    direction_->addItems({tr("counter-clockwise (seen from above)"), tr("clockwise (seen from above)")});
+    form->addRow(tr("Direction:"), direction_);
+    connect(direction_, &QComboBox::currentIndexChanged, this, [this] { valueChanged(); });
+  }
+  if (context_->origin() == WizardOrigin::simulator && spec_.simulated_duration_s > 0) {
+    duration_ = new QDoubleSpinBox(this);
+    duration_->setObjectName(QStringLiteral("duration"));
+    duration_->setRange(5, 600);
+    duration_->setDecimals(0);
+    duration_->setValue(spec_.simulated_duration_s);
+    duration_->setSuffix(tr(" s"));
+    form->addRow(tr("Simulated driving time:"), duration_);
+  }
+  layout->addLayout(form);
+
+  auto* buttons = new QHBoxLayout;
+  record_ = new QPushButton(this);
+  record_->setObjectName(QStringLiteral("record"));
+  switch (context_->origin()) {
+    case WizardOrigin::simulator: record_->setText(spec_.simulate_text); break;
+    case WizardOrigin::recordings: record_->setText(tr("Choose the recording of this step…")); break;
+    case WizardOrigin::live: record_->setText(tr("Start recording")); break;
+  }
+  redo_ = new QPushButton(tr("Redo"), this);
+  redo_->setObjectName(QStringLiteral("redo"));
+  redo_->setToolTip(tr("Discard this step's recording and record it again"));
+  buttons->addWidget(record_);
+  buttons->addWidget(redo_);
+  buttons->addStretch(1);
+  layout->addLayout(buttons);
+  connect(record_, &QPushButton::clicked, this, &ManeuverPage::record);
+  connect(redo_, &QPushButton::clicked, this, [this] {
+    if (Status st = context_->redo(); !st) showMessage(QString::fromStdString(st.error().message), true);
+    else showMessage(tr("Discarded: record it again."), false);
+    refresh();
+    emit completeChanged();
+  });
+
+  state_ = new QLabel(this);
+  state_->setObjectName(QStringLiteral("state"));
+  layout->addWidget(state_);
+
+  // The live panel.
+  auto* live = new QFormLayout;
+  distance_ = new QProgressBar(this);
+  distance_->setObjectName(QStringLiteral("distance_bar"));
+  distance_->setTextVisible(false);
+  distance_text_ = new QLabel(this);
+  distance_text_->setObjectName(QStringLiteral("distance_text"));
+  auto* bar = new QHBoxLayout;
+  bar->addWidget(distance_, 1);
+  bar->addWidget(distance_text_);
+  if (spec_.step != CalibrationStep::spin) live->addRow(tr("Distance (raw counts):"), bar);
+  straightness_ = new QLabel(this);
+  straightness_->setObjectName(QStringLiteral("straightness"));
+  if (spec_.step == CalibrationStep::forward || spec_.step == CalibrationStep::lateral)
+    live->addRow(tr("Straightness:"), straightness_);
+  angle_ = new QLabel(this);
+  angle_->setObjectName(QStringLiteral("angle"));
+  if (spec_.step == CalibrationStep::spin) live->addRow(tr("Angle turned:"), angle_);
+  if (spec_.step != CalibrationStep::spin) {
+    distance_->hide();
+  }
+  layout->addLayout(live);
+  silent_ = new QLabel(this);
+  silent_->setObjectName(QStringLiteral("silent_warning"));
+  silent_->setStyleSheet(QStringLiteral("color: #c00; font-weight: bold"));
+  silent_->setWordWrap(true);
+  layout->addWidget(silent_);
+  message_ = new QLabel(this);
+  message_->setObjectName(QStringLiteral("message"));
+  message_->setWordWrap(true);
+  layout->addWidget(message_);
+  if (spec_.optional && !spec_.skip_note.isEmpty()) {
+    auto* skip = new QLabel(spec_.skip_note, this);
+    skip->setWordWrap(true);
+    skip->setStyleSheet(QStringLiteral("color: #555"));
+    layout->addWidget(skip);
+  }
+  layout->addStretch(1);
+
+  refresh_timer_.setInterval(kRefreshMs);
+  connect(&refresh_timer_, &QTimer::timeout, this, &ManeuverPage::refresh);
+  connect(context_, &CalibrationContext::maneuverEnded, this, [this](bool ok, const QString& message) {
+    if (!isVisible() && context_->hasSteps() && context_->steps().step() != spec_.step) return;
+    refresh_timer_.stop();
+    showMessage(message, !ok);
+    refresh();
+    emit completeChanged();
+  });
+}
+
+double ManeuverPage::value() const {
+  if (!value_) return 0.0;
+  double v = value_->value();
+  if (direction_ && direction_->currentIndex() == 1) v = -v;
+  return v;
+}
+
+QString ManeuverPage::message() const { return message_->text(); }
+
+void ManeuverPage::showMessage(const QString& text, bool problem) {
+  message_->setText(text);
+  message_->setStyleSheet(problem ? QStringLiteral("color: #c00") : QString());
+}
+
+void ManeuverPage::initializePage() {
+  message_->clear();
+  refresh();
+}
+
+void ManeuverPage::record() {
+  if (!context_->hasSteps() || context_->steps().step() != spec_.step) return;
+  Status st;
+  if (context_->origin() == WizardOrigin::live && context_->busy()) {
+    st = context_->stopLive(value());
+  } else {
+    if (context_->steps().has_recording()) (void)context_->redo();  // recording again replaces it
+    switch (context_->origin()) {
+      case WizardOrigin::simulator:
+        st = context_->simulate(duration_ ? duration_->value() : value());
+        break;
+      case WizardOrigin::recordings: {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Recording of the %1").arg(title()), QString(),
+                                                          tr("Recordings (*.yaml *.yml *.evemu *.events);;All files (*)"));
+        if (path.isEmpty()) return;
+        st = context_->replay(path.toStdString(), value());
+        break;
+      }
+      case WizardOrigin::live:
+        st = context_->startLive();
+        break;
+    }
+    if (st && context_->busy()) {
+      showMessage(context_->origin() == WizardOrigin::live ? tr("Recording… press Stop when the maneuver is done.")
+                                                           : tr("Recording…"),
+                  false);
+      refresh_timer_.start();
+    }
+  }
+  if (!st) showMessage(QString::fromStdString(st.error().message), true);
+  refresh();
+  emit completeChanged();
+}
+
+void ManeuverPage::refresh() {
+  if (!context_->hasSteps()) return;
+  const CalibrationSteps& steps = context_->steps();
+  const StepState s = context_->state(spec_.step);
+  const QString note = context_->note(spec_.step);
+  state_->setText(tr("State: <b>%1</b>%2").arg(stateText(s), note.isEmpty() ? QString() : QStringLiteral(" — ") + note.toHtmlEscaped()));
+  const bool here = steps.step() == spec_.step;
+  const bool busy = context_->busy();
+  record_->setEnabled(here && (!busy || context_->origin() == WizardOrigin::live));
+  if (context_->origin() == WizardOrigin::live) record_->setText(busy ? tr("Stop recording") : tr("Start recording"));
+  redo_->setEnabled(here && !busy && steps.has_recording());
+
+  LiveManeuver l = steps.live();
+  if (!l.recording) {
+    auto last = context_->lastLive(spec_.step);
+    if (!last || busy) {
+      distance_text_->clear();
+      straightness_->clear();
+      angle_->clear();
+      silent_->clear();
+      return;
+    }
+    l = *last;  // what the finished recording ended at
+  }
+  const double target = spec_.step == CalibrationStep::drive ? 0.0 : std::abs(value());
+  if (target > 0) {
+    distance_->show();
+    distance_->setRange(0, int(std::lround(target * 1200)));  // mm, to 120 % of the measured distance
+    distance_->setValue(std::min(distance_->maximum(), int(std::lround(l.distance_m * 1000))));
+    distance_text_->setText(tr("%1 m of %2 m").arg(l.distance_m, 0, 'f', 3).arg(target, 0, 'f', 3));
+  } else {
+    distance_->hide();
+    distance_text_->setText(tr("%1 m").arg(l.distance_m, 0, 'f', 3));
+  }
+  straightness_->setText(tr("%1 (1 = straight; below 0.98 the robot turned)").arg(l.straightness, 0, 'f', 3));
+  if (std::isnan(l.angle_rad))
+    angle_->setText(tr("— (shown with a previous calibration of these mice)"));
+  else
+    angle_->setText(tr("%1° (%2 turns)").arg(l.angle_rad * 180 / M_PI, 0, 'f', 1).arg(l.angle_rad / (2 * M_PI), 0, 'f', 3));
+  QStringList silent;
+  for (std::size_t m : l.silent_mice) silent << QString::number(m + 1);
+  silent_->setText(silent.isEmpty() ? QString()
+                                    : tr("Mouse %1 sends nothing while the others move: lifted? unplugged? "
+                                         "Check it, then redo this step.").arg(silent.join(QStringLiteral(", "))));
+}
+
+bool ManeuverPage::isComplete() const {
+  if (!context_->hasSteps() || context_->busy()) return false;
+  const CalibrationSteps& s = context_->steps();
+  if (s.step() != spec_.step) return true;  // already accepted (e.g. shown while going back)
+  return s.has_recording() || spec_.optional;
+}
+
+bool ManeuverPage::validatePage() {
+  CalibrationSteps& s = context_->steps();
+  if (s.step() != spec_.step) return true;
+  Status st = s.has_recording() ? s.next() : s.skip();
+  if (!st) {
+    showMessage(QString::fromStdString(st.error().message), true);
+    return false;
+  }
+  if (!s.maneuver(spec_.step)) context_->setState(spec_.step, StepState::skipped);
+  return true;
+}
+
+}  // namespace odomice::ui

@@ -1,0 +1,82 @@
+// ManeuverPage: what the forward push, spin, lateral push and free drive
+// pages share — the measured value, the controls that record the maneuver
+// from the wizard's origin (a "Simulate" button, a recording chooser, or
+// Start/Stop for live mice), Redo, the step's state, and the live panel
+// (distance bar from raw counts, straightness, spin angle, silent-mouse
+// warning) read from CalibrationSteps::live(). Subclasses only describe
+// their step (ManeuverSpec) and may add a picture.
+#pragma once
+
+#include <QString>
+#include <QTimer>
+#include <QWizardPage>
+
+#include "odomice/calibration_steps.hpp"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QVBoxLayout;
+
+namespace odomice::ui {
+
+class CalibrationContext;
+
+struct ManeuverSpec {
+  CalibrationStep step = CalibrationStep::forward;
+  QString title, instructions;
+  QString value_label;      // empty: no measured value (free drive)
+  double value_default = 0.55, value_min = -10.0, value_max = 10.0;
+  int decimals = 3;
+  QString value_suffix = QStringLiteral(" m");
+  bool has_direction = false;  // spin: CCW / CW
+  bool optional = false;
+  QString skip_note;           // shown on optional pages: what skipping means
+  QString simulate_text;       // "Simulate the push"
+  // The simulator only: drive duration (s); 0 = not shown.
+  double simulated_duration_s = 0.0;
+};
+
+class ManeuverPage : public QWizardPage {
+  Q_OBJECT
+ public:
+  ManeuverPage(CalibrationContext* context, ManeuverSpec spec, QWidget* parent = nullptr);
+
+  bool isComplete() const override;
+  bool validatePage() override;
+  void initializePage() override;
+
+  CalibrationStep step() const { return spec_.step; }
+  double value() const;  // signed turns for the spin
+  QString message() const;
+
+ protected:
+  QVBoxLayout* extraArea() const { return extra_; }
+  virtual void valueChanged() {}
+
+ private:
+  void record();
+  void refresh();
+  void showMessage(const QString& text, bool problem);
+
+  CalibrationContext* context_;
+  ManeuverSpec spec_;
+  QVBoxLayout* extra_ = nullptr;
+  QDoubleSpinBox* value_ = nullptr;
+  QDoubleSpinBox* duration_ = nullptr;
+  QComboBox* direction_ = nullptr;
+  QPushButton* record_ = nullptr;
+  QPushButton* redo_ = nullptr;
+  QLabel* state_ = nullptr;
+  QLabel* message_ = nullptr;
+  QProgressBar* distance_ = nullptr;
+  QLabel* distance_text_ = nullptr;
+  QLabel* straightness_ = nullptr;
+  QLabel* angle_ = nullptr;
+  QLabel* silent_ = nullptr;
+  QTimer refresh_timer_;
+};
+
+}  // namespace odomice::ui

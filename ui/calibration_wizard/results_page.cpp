@@ -1,0 +1,175 @@
+#include "results_page.hpp"
+
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+#include "robot_picture.hpp"
+#include "wizard_context.hpp"
+
+namespace odomice::ui {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+// "value ± sigma" with the unit's scale; σ unknown (NaN) shows as "± ?".
+QString with_sigma(double value, double sigma, double scale, int decimals) {
+  const QString s = std::isfinite(sigma) ? QString::number(sigma * scale, 'f', decimals) : QStringLiteral("?");
+  return QStringLiteral("%1 ± %2").arg(value * scale, 0, 'f', decimals).arg(s);
+}
+
+QTableWidget* make_table(QWidget* parent, const QString& name, const QStringList& headers) {
+  auto* t = new QTableWidget(parent);
+  t->setObjectName(name);
+  t->setColumnCount(int(headers.size()));
+  t->setHorizontalHeaderLabels(headers);
+  t->verticalHeader()->setVisible(false);
+  t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  t->setSelectionMode(QAbstractItemView::NoSelection);
+  return t;
+}
+
+}  // namespace
+
+ResultsPage::ResultsPage(CalibrationContext* context, QWidget* parent) : QWizardPage(parent), context_(context) {
+  setTitle(tr("Results"));
+  setSubTitle(tr("The joint least-squares calibration of every mouse over all maneuvers. ± is one standard "
+                 "deviation. Go Back to redo a maneuver marked “needs redo”."));
+  auto* layout = new QVBoxLayout(this);
+  error_ = new QLabel(this);
+  error_->setObjectName(QStringLiteral("solve_error"));
+  error_->setStyleSheet(QStringLiteral("color: #c00; font-weight: bold"));
+  error_->setWordWrap(true);
+  layout->addWidget(error_);
+
+  auto* top = new QHBoxLayout;
+  table_ = make_table(this, QStringLiteral("results_table"),
+                      {tr("Mouse"), tr("θ (°)"), tr("x (cm)"), tr("y (cm)"), tr("c_x (counts/cm)"), tr("c_y (counts/cm)")});
+  top->addWidget(table_, 3);
+  picture_ = new RobotPicture(this);
+  picture_->setObjectName(QStringLiteral("results_picture"));
+  top->addWidget(picture_, 2);
+  layout->addLayout(top, 3);
+  axes_note_ = new QLabel(this);
+  axes_note_->setObjectName(QStringLiteral("axes_note"));
+  axes_note_->setWordWrap(true);
+  layout->addWidget(axes_note_);
+
+  auto* bottom = new QHBoxLayout;
+  auto* rbox = new QGroupBox(tr("Residual per maneuver (RMS)"), this);
+  residuals_ = new QListWidget(rbox);
+  residuals_->setObjectName(QStringLiteral("residuals"));
+  (new QVBoxLayout(rbox))->addWidget(residuals_);
+  bottom->addWidget(rbox, 1);
+  auto* wbox = new QGroupBox(tr("Warnings"), this);
+  warnings_ = new QListWidget(wbox);
+  warnings_->setObjectName(QStringLiteral("warnings"));
+  warnings_->setWordWrap(true);
+  (new QVBoxLayout(wbox))->addWidget(warnings_);
+  bottom->addWidget(wbox, 2);
+  layout->addLayout(bottom, 2);
+
+  auto* dbox = new QGroupBox(tr("Difference to the previous calibration (new − old)"), this);
+  auto* dl = new QVBoxLayout(dbox);
+  differences_note_ = new QLabel(dbox);
+  differences_note_->setWordWrap(true);
+  dl->addWidget(differences_note_);
+  differences_ = make_table(dbox, QStringLiteral("differences"),
+                            {tr("Mouse"), tr("Δθ (°)"), tr("Δx (mm)"), tr("Δy (mm)"), tr("Δc_x (%)"), tr("Δc_y (%)")});
+  dl->addWidget(differences_);
+  layout->addWidget(dbox, 2);
+}
+
+void ResultsPage::initializePage() {
+  CalibrationSteps& s = context_->steps();
+  error_->clear();
+  if (s.step() == CalibrationStep::solve) {
+    if (Status st = s.solve(CalibrationMethod::joint); !st) error_->setText(QString::fromStdString(st.error().message));
+    context_->markFromResult();
+  }
+  showResult();
+  emit completeChanged();
+}
+
+bool ResultsPage::isComplete() const {
+  return context_->hasSteps() && context_->steps().result().has_value() &&
+         context_->steps().step() == CalibrationStep::review;
+}
+
+void ResultsPage::showResult() {
+  const auto& result = context_->steps().result();
+  table_->setRowCount(0);
+  residuals_->clear();
+  warnings_->clear();
+  differences_->setRowCount(0);
+  if (!result) {
+    picture_->setMice({});
+    axes_note_->clear();
+    return;
+  }
+  const Calibration& cal = result->calibration;
+  table_->setRowCount(int(cal.mice.size()));
+  for (std::size_t i = 0; i < cal.mice.size(); ++i) {
+    const MouseModel& m = cal.mice[i];
+    const MouseSigma sg = i < result->sigma.size() ? result->sigma[i] : MouseSigma{NAN, {NAN, NAN}, {NAN, NAN}};
+    const QStringList cells{QString::number(i + 1) + QStringLiteral("  ") + QString::fromStdString(m.device.name),
+                            with_sigma(m.theta_rad, sg.theta_rad, kDegPerRad, 3),
+                            with_sigma(m.position_m.x, sg.position_m.x, 100.0, 2),
+                            with_sigma(m.position_m.y, sg.position_m.y, 100.0, 2),
+                            with_sigma(m.counts_per_m.x, sg.counts_per_m.x, 0.01, 1),
+                            with_sigma(m.counts_per_m.y, sg.counts_per_m.y, 0.01, 1)};
+    for (int c = 0; c < cells.size(); ++c) table_->setItem(int(i), c, new QTableWidgetItem(cells[c]));
+  }
+  table_->resizeColumnsToContents();
+  axes_note_->setText(result->axes_tied
+                          ? tr("<b>c_x = c_y was kept</b> for every mouse: without a lateral push the two axis "
+                               "resolutions cannot be told apart (a stretch of the robot's lateral axis is invisible "
+                               "to pushes, spins and driving). Go Back to the lateral push to calibrate them apart.")
+                          : tr("Both axis resolutions of every mouse were calibrated (the lateral push separates them)."));
+  for (const ManeuverResidual& r : result->residuals) {
+    QStringList per;
+    for (double v : r.per_mouse_m) per << QString::number(v * 1e3, 'f', 2);
+    residuals_->addItem(tr("%1: %2 mm (per mouse %3)")
+                            .arg(QString::fromStdString(r.origin))
+                            .arg(r.rms_m * 1e3, 0, 'f', 2)
+                            .arg(per.join(QStringLiteral(", "))));
+  }
+  for (const std::string& w : result->warnings) warnings_->addItem(QString::fromStdString(w));
+  if (result->warnings.empty()) warnings_->addItem(tr("none"));
+
+  std::vector<MouseModel> previous;
+  if (context_->previous()) previous = context_->previous()->mice;
+  picture_->setMice(cal.mice, previous);
+  const auto diffs = context_->steps().differences();
+  if (!context_->previous()) {
+    differences_note_->setText(tr("No previous calibration of this surface to compare with."));
+    differences_->hide();
+    return;
+  }
+  differences_->show();
+  differences_note_->setText(tr("Compared with %1 (surface “%2”).")
+                                 .arg(QString::fromStdString(context_->previousPath()),
+                                      QString::fromStdString(context_->previous()->surface)));
+  differences_->setRowCount(int(diffs.size()));
+  for (std::size_t r = 0; r < diffs.size(); ++r) {
+    const MouseDifference& d = diffs[r];
+    QStringList cells{QString::number(d.mouse + 1)};
+    if (d.previous < 0) {
+      cells << tr("new mouse") << QString() << QString() << QString() << QString();
+    } else {
+      cells << QString::number(d.theta_rad * kDegPerRad, 'f', 3) << QString::number(d.position_m.x * 1e3, 'f', 2)
+            << QString::number(d.position_m.y * 1e3, 'f', 2) << QString::number(d.counts_per_m_rel.x * 100, 'f', 2)
+            << QString::number(d.counts_per_m_rel.y * 100, 'f', 2);
+    }
+    for (int c = 0; c < cells.size(); ++c) differences_->setItem(int(r), c, new QTableWidgetItem(cells[c]));
+  }
+  differences_->resizeColumnsToContents();
+}
+
+}  // namespace odomice::ui

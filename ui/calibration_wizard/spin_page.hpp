@@ -1,0 +1,23 @@
+// The spin: N turns about the robot's centre of rotation, timed with the
+// paper's laser-pointer procedure (Section 5.3), four illustrated steps.
+// Gives every mouse's position.
+#pragma once
+
+#include "maneuver_page.hpp"
+
+namespace odomice::ui {
+
+class LaserIllustration;
+
+class SpinPage : public ManeuverPage {
+ public:
+  explicit SpinPage(CalibrationContext* context, QWidget* parent = nullptr);
+
+ protected:
+  void valueChanged() override;
+
+ private:
+  LaserIllustration* pictures_;
+};
+
+}  // namespace odomice::ui

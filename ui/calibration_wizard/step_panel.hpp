@@ -1,0 +1,37 @@
+// StepPanel: the wizard's side list of steps with their state (to do / in
+// progress / done / needs redo / skipped), the current one in bold, and the
+// reason a step needs a redo as its tooltip — the way calibration tools
+// show progress. It reads the CalibrationContext; it decides nothing.
+#pragma once
+
+#include <QWidget>
+
+#include <vector>
+
+#include "odomice/calibration_steps.hpp"
+
+class QLabel;
+
+namespace odomice::ui {
+
+class CalibrationContext;
+
+class StepPanel : public QWidget {
+ public:
+  StepPanel(CalibrationContext* context, QWidget* parent = nullptr);
+  void setCurrent(int index);  // index into the rows (the wizard's page order)
+  void refresh();
+  QString stateOf(CalibrationStep step) const;  // the text shown, for tests
+
+ private:
+  struct Row {
+    CalibrationStep step;
+    QString title;
+    QLabel* label;
+  };
+  CalibrationContext* context_;
+  std::vector<Row> rows_;
+  int current_ = 0;
+};
+
+}  // namespace odomice::ui
