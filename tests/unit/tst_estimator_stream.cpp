@@ -413,6 +413,131 @@ class TestEstimatorStream : public QObject {
     QVERIFY(position_error(r.pose, s.truth) < 50e-6);
   }
 
+  // The provisional pose (estimator.hpp) at every frame, against the truth
+  // at its stamp, while the time-aligned step pose lags by up to a step plus
+  // the slowest report period. Inside the motion each mouse's extrapolated
+  // count (its latest rate over < one period) is within ~1.5 counts per
+  // axis of the truth (the rate of one 125 Hz report is ±1 count over its
+  // period, plus 0.5 count of rounding): 1.5·√2/63300 m ≈ 34 µm per mouse;
+  // the fit's translation is within that, its heading within 2 × 34 µm over
+  // the mice's 0.16 m baseline ≈ 0.4 mrad, which over a step moves the
+  // pose by < 10 µm. Bounds: 40 µm + the pose's own end error (30 µm, see
+  // constant_twist) → 70 µm; 0.6 mrad. At the velocity jumps (start, stop)
+  // a mouse's rate is stale for up to one 125 Hz period: ≤ v·8 ms per mouse.
+  void provisional_pose_tracks_the_newest_frame_data() {
+    QTest::addColumn<double>("period_ms");
+    QTest::addColumn<double>("vx");
+    QTest::addColumn<double>("vy");
+    QTest::addColumn<double>("omega");
+    for (double p : {1.0, 10.0}) {
+      const QByteArray ms = QByteArray::number(p) + " ms";
+      QTest::newRow("forward " + ms) << p << 0.2 << 0.0 << 0.0;
+      QTest::newRow("arc " + ms) << p << 0.15 << 0.0 << 0.6;
+      QTest::newRow("spin " + ms) << p << 0.0 << 0.0 << -0.8;
+      QTest::newRow("diagonal arc " + ms) << p << 0.1 << 0.05 << -0.3;
+    }
+  }
+  void provisional_pose_tracks_the_newest_frame() {
+    QFETCH(double, period_ms);
+    QFETCH(double, vx);
+    QFETCH(double, vy);
+    QFETCH(double, omega);
+    const auto mice = three_mice();
+    const double motion_s = 2.0;
+    const Synth s = synthesize(mice, StepTwist{vx, vy, omega}, motion_s);
+    EstimatorOptions o;
+    o.period_s = period_ms * 1e-3;
+    Estimator est(models(mice), {0, 1, 2}, o);
+    const StepCallback cb = [](const Step&) {};
+    const double t_move = kStartUs * 1e-6 + kIdleS;
+    auto truth_at = [&](double t_s) {
+      const double tau = std::clamp(t_s - t_move, 0.0, motion_s);
+      return integrate_se2(Pose2{}, StepTwist{vx * tau, vy * tau, omega * tau});
+    };
+    double worst_inside = 0, worst_heading = 0, worst_any = 0, worst_lag = 0;
+    std::size_t inside = 0;
+    for (const Frame& f : s.frames) {
+      est.push(f, cb);
+      const TimedPose p = est.provisional_pose();
+      QCOMPARE(p.t_s, f.t_us * 1e-6);
+      const Pose2 t = truth_at(p.t_s);
+      const double e = position_error(p.pose, t), eh = std::abs(wrap_angle(p.pose.phi_rad - t.phi_rad));
+      worst_any = std::max(worst_any, e);
+      // Inside the motion, 10 ms away from the velocity jumps.
+      if (p.t_s > t_move + 0.01 && p.t_s < t_move + motion_s - 0.01) {
+        ++inside;
+        worst_inside = std::max(worst_inside, e);
+        worst_heading = std::max(worst_heading, eh);
+        // Lag as the displacement of a point 0.2 m out (a spin moves no position).
+        const Pose2 q = est.pose();
+        worst_lag = std::max(worst_lag, position_error(q, t) + 0.2 * std::abs(wrap_angle(q.phi_rad - t.phi_rad)));
+      }
+    }
+    qInfo("provisional vs truth: inside the motion %.1f um %.3f mrad, anywhere %.1f um; step pose lags up to %.0f um",
+          worst_inside * 1e6, worst_heading * 1e3, worst_any * 1e6, worst_lag * 1e6);
+    QVERIFY(inside > 300);
+    QVERIFY2(worst_inside < 70e-6, qPrintable(QStringLiteral("%1 um").arg(worst_inside * 1e6)));
+    QVERIFY2(worst_heading < 6e-4, qPrintable(QStringLiteral("%1 rad").arg(worst_heading)));
+    // Near the jumps: one 125 Hz period of stale rate on one mouse moves the
+    // fit by less than v·8 ms (translation, plus the heading over the lever).
+    const double v_max = std::hypot(vx, vy) + std::abs(omega) * 0.21;  // fastest sensor
+    QVERIFY2(worst_any < v_max * 0.008, qPrintable(QStringLiteral("%1 um").arg(worst_any * 1e6)));
+    // The step pose is older: it lags by up to a step + 8 ms of motion, so
+    // the provisional pose is the newer estimate (not vacuous).
+    QVERIFY2(worst_lag > 5 * (worst_inside + 0.2 * worst_heading),
+             qPrintable(QStringLiteral("lag %1 um").arg(worst_lag * 1e6)));
+    // Once every step is closed, nothing is pending: it is the step pose.
+    est.finish(cb);
+    const TimedPose end = est.provisional_pose();
+    QVERIFY2(position_error(end.pose, est.pose()) < 1e-12 && std::abs(end.pose.phi_rad - est.pose().phi_rad) < 1e-12,
+             qPrintable(QStringLiteral("%1 um").arg(position_error(end.pose, est.pose()) * 1e6)));
+  }
+
+  // Faults: a 20 % scale mouse, a glitch report (±32767), a dropped marker,
+  // an unplug mid-motion, a mouse never heard. The provisional pose stays
+  // finite; inside the motion within the fault's effect on the step pose
+  // itself (outlier_is_rejected bounds it at 0.5 mm) plus the extrapolation
+  // error above (70 µm): 0.6 mm; at the velocity jumps within v·8 ms as
+  // above (2.1 mm at 0.2 m/s and 0.3 rad/s 0.21 m out).
+  void provisional_pose_is_finite_under_faults_data() {
+    QTest::addColumn<QString>("fault");
+    for (const char* f : {"scale", "glitch", "dropped", "removed", "unmapped"}) QTest::newRow(f) << QString::fromLatin1(f);
+  }
+  void provisional_pose_is_finite_under_faults() {
+    QFETCH(QString, fault);
+    auto mice = three_mice();
+    if (fault == QStringLiteral("scale")) mice[1].scale = 1.2;
+    const double motion_s = 2.0, vx = 0.2, omega = 0.3;
+    Synth s = synthesize(mice, StepTwist{vx, 0.0, omega}, motion_s);
+    const std::int64_t mid = kStartUs + static_cast<std::int64_t>((kIdleS + 1.0) * 1e6);
+    if (fault == QStringLiteral("glitch")) insert_sorted(s.frames, Frame{mid, 1, FrameKind::motion, 32767, -32767});
+    if (fault == QStringLiteral("dropped")) insert_sorted(s.frames, Frame{mid, 2, FrameKind::dropped, 0, 0});
+    if (fault == QStringLiteral("removed")) {
+      s.frames.erase(std::remove_if(s.frames.begin(), s.frames.end(),
+                                    [&](const Frame& f) { return f.device == 0 && f.t_us > mid; }),
+                     s.frames.end());
+      insert_sorted(s.frames, Frame{mid, 0, FrameKind::device_removed, 0, 0});
+    }
+    Estimator est(models(mice), fault == QStringLiteral("unmapped") ? std::vector<int>{0, -1, 2} : std::vector<int>{0, 1, 2},
+                  EstimatorOptions{});
+    const StepCallback cb = [](const Step&) {};
+    const double t_move = kStartUs * 1e-6 + kIdleS;
+    double worst = 0.0, worst_inside = 0.0;
+    for (const Frame& f : s.frames) {
+      est.push(f, cb);
+      const TimedPose p = est.provisional_pose();
+      QVERIFY(std::isfinite(p.pose.x_m) && std::isfinite(p.pose.y_m) && std::isfinite(p.pose.phi_rad));
+      const double tau = std::clamp(p.t_s - t_move, 0.0, motion_s);
+      const double e = position_error(p.pose, integrate_se2(Pose2{}, StepTwist{vx * tau, 0.0, omega * tau}));
+      worst = std::max(worst, e);
+      if (p.t_s > t_move + 0.01 && p.t_s < t_move + motion_s - 0.01) worst_inside = std::max(worst_inside, e);
+    }
+    qInfo("%s: provisional pose at most %.0f um from the truth inside the motion, %.0f um anywhere",
+          qPrintable(fault), worst_inside * 1e6, worst * 1e6);
+    QVERIFY2(worst_inside < 0.6e-3, qPrintable(QStringLiteral("%1 um").arg(worst_inside * 1e6)));
+    QVERIFY2(worst < 2.1e-3, qPrintable(QStringLiteral("%1 um").arg(worst * 1e6)));
+  }
+
   void push_does_not_allocate() {
     const auto mice = three_mice();
     const Synth s = synthesize(mice, StepTwist{0.2, 0.0, 0.3}, 3.0);
@@ -426,7 +551,12 @@ class TestEstimatorStream : public QObject {
       const std::size_t warm = s.frames.size() / 4;
       for (std::size_t i = 0; i < warm; ++i) est.push(s.frames[i], cb);
       const long before = g_allocations.load();
-      for (std::size_t i = warm; i < s.frames.size(); ++i) est.push(s.frames[i], cb);
+      double sink = 0.0;
+      for (std::size_t i = warm; i < s.frames.size(); ++i) {
+        est.push(s.frames[i], cb);
+        sink += est.provisional_pose().pose.x_m;  // provisional_pose() neither
+      }
+      QVERIFY(std::isfinite(sink));
       const long during = g_allocations.load() - before;
       QVERIFY(steps > 1000);
       QVERIFY2(during == 0, qPrintable(QStringLiteral("%1 allocations in steady state").arg(during)));

@@ -163,6 +163,20 @@ class Estimator {
   Pose2 pose() const noexcept;
   void reset_pose(const Pose2& pose = {});
 
+  // The newest pose, including every frame pushed so far, for a consumer
+  // that wants it at once (a robot's controller): pose() — the last closed
+  // step — composed with ONE twist fitted to the counts still pending (the
+  // steps not closed yet), each mouse's counts extrapolated at its current
+  // count rate from its latest report to the newest frame's stamp (at most
+  // one report period: a mouse that sends nothing did not move), over the
+  // mice the last step trusted (not removed, dropped, silent or outlier).
+  // PROVISIONAL: it is not cut at common step boundaries, has no outlier
+  // test of its own, and is never fed back: the time-aligned step poses
+  // delivered through the callback replace it. t_s is the newest frame's
+  // stamp (0 and pose() before the first frame). O(k + pending frames), no
+  // allocation; call it from the thread that pushes.
+  TimedPose provisional_pose() const noexcept;
+
   const std::vector<MouseModel>& mice() const noexcept;
   const EstimatorOptions& options() const noexcept;
 

@@ -161,7 +161,16 @@ void Problem::residuals(const Eigen::VectorXd& p, Eigen::VectorXd& r) const {
   unpack(p, mice);
   r.resize(n_residuals_);
   Eigen::Index n = 0;
-  for_each_residual(mice, [&](std::size_t, std::size_t, const Eigen::Vector2d& e, double w) {
+  for_each_residual(mice, [&](std::size_t j, std::size_t i, const Eigen::Vector2d& e, double w) {
+    if (maneuvers_[j].kind == ManeuverKind::drive) {
+      // In the mouse's counts ÷ c_ref (header): the noise is in counts.
+      const MouseModel& m = mice[i];
+      const double c = std::cos(m.theta_rad), sn = std::sin(m.theta_rad);
+      const double fwd = c * e.x() + sn * e.y(), left = -sn * e.x() + c * e.y();
+      r[n++] = w * fwd * m.counts_per_m.y / c_ref_[i];
+      r[n++] = w * left * m.counts_per_m.x / c_ref_[i];
+      return;
+    }
     r[n++] = w * e.x();
     r[n++] = w * e.y();
   });

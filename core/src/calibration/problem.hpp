@@ -7,7 +7,10 @@
 // Residual of mouse i in a maneuver of known twist (V, Ω):
 //     w_i · (R(θ_i)·[−Σdy·u_y, −Σdx·u_x]/c_ref_i − V − Ω·J·m_i)
 // and, per free-drive step, the same against the twist fitted to that step
-// (variable projection: the twist is eliminated in closed form). Weights
+// (variable projection: the twist is eliminated in closed form), expressed
+// in the mouse's counts (÷ c_ref): in metres, shrinking resolutions would
+// shrink every drive residual, and an untied fit without a lateral push
+// collapses that way (measured: c off by 10⁸ %). Weights
 // w = 1/σ, σ² = f²·path + q²: f = 5e-4 m/√m is the count-noise random walk
 // of the estimator's model, q one count (quantisation of the sums; two
 // interpolated boundaries per drive step).

@@ -148,8 +148,22 @@ int levenberg_marquardt(const Problem& problem, Eigen::VectorXd& p) {
   return it + 1;
 }
 
-// 1σ from s² · (JᵀJ)⁻¹ (J of the weighted residuals). s² is the residual
-// variance when the fit has redundancy, else 1 (the weights' noise model).
+// The factor s² on the noise model's covariance. The weights are that model,
+// so s² = 1 while the weighted residuals' χ² is consistent with it; above
+// its 99 % quantile (the data are noisier than the model, or the model is
+// wrong) s² = χ² / dof. The residual variance alone is a poor estimate with
+// the few degrees of freedom of push + lateral + spin (1 per mouse: with 4
+// mice χ²₄ / 4 spans 0.12–2.8 at 95 %): measured over 20 seeds of the
+// issue-3 setup, the θ errors were 1.23 of the σ it gave, 1.01 of this one.
+double variance_factor(double chi2, double dof) {
+  if (dof < 1.0) return 1.0;
+  // Wilson–Hilferty: χ²_p(k) ≈ k·(1 − 2/(9k) + z_p·√(2/(9k)))³, z_0.99 = 2.326.
+  const double a = 2.0 / (9.0 * dof);
+  const double q99 = dof * std::pow(1.0 - a + 2.326 * std::sqrt(a), 3.0);
+  return chi2 > q99 ? chi2 / dof : 1.0;
+}
+
+// 1σ from s² · (JᵀJ)⁻¹ (J of the weighted residuals), s² from variance_factor().
 std::vector<MouseSigma> uncertainties(const Problem& problem, const Eigen::VectorXd& p,
                                       bool& singular) {
   Eigen::VectorXd r;
@@ -158,7 +172,7 @@ std::vector<MouseSigma> uncertainties(const Problem& problem, const Eigen::Vecto
   const Eigen::MatrixXd a = jac.transpose() * jac;
   const auto dof = static_cast<double>(problem.residual_count() - problem.parameter_count()) -
                    static_cast<double>(problem.eliminated_count());
-  const double s2 = dof >= 1.0 ? r.squaredNorm() / dof : 1.0;
+  const double s2 = variance_factor(r.squaredNorm(), dof);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
   singular = !lu.isInvertible();
   const Eigen::MatrixXd cov = singular ? Eigen::MatrixXd::Constant(a.rows(), a.cols(), NAN)

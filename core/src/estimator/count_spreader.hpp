@@ -59,6 +59,17 @@ class CountSpreader {
 
   std::size_t pending() const noexcept { return size_; }
 
+  // Adds to (dx, dy) every count not taken yet, whatever its time (the
+  // provisional pose's input). O(pending intervals).
+  void pending_counts(double& dx, double& dy) const noexcept {
+    for (std::size_t i = 0; i < size_; ++i) {
+      const Interval& iv = ring_[(head_ + i) & (ring_.size() - 1)];
+      const double f = i == 0 ? 1.0 - consumed_ : 1.0;
+      dx += f * iv.dx;
+      dy += f * iv.dy;
+    }
+  }
+
  private:
   struct Interval {
     double begin_us, end_us, dx, dy;

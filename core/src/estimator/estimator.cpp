@@ -68,6 +68,10 @@ struct Estimator::Impl {
   std::vector<Vec2> d;
   std::vector<std::uint8_t> eligible, in_drop;
   std::vector<double> timing_m;  // per mouse: displacement of uncertain timing in the step
+  // provisional_pose(): quantisation weights as the step fit's, and scratch.
+  std::vector<double> quant_weight;
+  std::vector<Vec2> prov_pos, prov_d;
+  std::vector<double> prov_w;
 
   // Outlier window: the last window_steps steps' displacements per mouse
   // (ring, n mice per slot) and their running sums.
@@ -109,6 +113,13 @@ struct Estimator::Impl {
     eligible.assign(n, 0);
     in_drop.assign(n, 0);
     timing_m.assign(n, 0.0);
+    for (const MouseModel& m : mice) {
+      const double cx = std::abs(m.counts_per_m.x), cy = std::abs(m.counts_per_m.y);
+      quant_weight.push_back(1.0 / (1.0 / (cx * cx) + 1.0 / (cy * cy)));
+    }
+    prov_pos.assign(n, Vec2{});
+    prov_d.assign(n, Vec2{});
+    prov_w.assign(n, 0.0);
     markers.reserve(16);
     window_steps = static_cast<std::size_t>(
         std::max(1.0, std::round(std::max(0.0, options.outlier_window_s) / options.period_s)));
@@ -261,6 +272,42 @@ struct Estimator::Impl {
       m.drop_end_us = e;
     }
     m.last_drop_us = static_cast<double>(t);
+  }
+
+  TimedPose provisional() {
+    TimedPose out{static_cast<double>(now_us) * 1e-6, pose};
+    if (!started) return TimedPose{0.0, pose};
+    const double now = static_cast<double>(now_us);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < ms.size(); ++i) {
+      const MouseState& m = ms[i];
+      // Counts pending inside a drop window are incomplete; an outlier of
+      // the last step is likely one still.
+      bool removed = m.removed;  // as of the pending markers, newest last
+      for (std::size_t q = marker_head; q < markers.size(); ++q)
+        if (markers[q].mouse == static_cast<int>(i)) removed = markers[q].kind == FrameKind::device_removed;
+      if (!m.mapped || removed || m.silent || step.outlier[i] || m.drop_end_us > closed_until_us) continue;
+      double cx = 0.0, cy = 0.0;
+      m.counts.pending_counts(cx, cy);
+      if (spread && m.t_prev_us >= 0) {
+        // What it accrued since its latest report, at its latest rate: for at
+        // most one report period (no report means no motion), and not in
+        // steps already closed (they counted its silence as standing still).
+        const double since = std::max(static_cast<double>(m.t_prev_us), closed_until_us);
+        const double until = std::min(now, static_cast<double>(m.t_prev_us) + m.period.estimate_us());
+        const double ahead = until - since;
+        if (ahead > 0.0) {
+          cx += m.rate_x * ahead;
+          cy += m.rate_y * ahead;
+        }
+      }
+      prov_pos[k] = mice[i].position_m;
+      prov_d[k] = Vec2{m.per_count_x.x * cx + m.per_count_y.x * cy, m.per_count_x.y * cx + m.per_count_y.y * cy};
+      prov_w[k] = quant_weight[i];
+      ++k;
+    }
+    out.pose = integrate_se2(pose, fit_twist(prov_pos.data(), prov_d.data(), prov_w.data(), k));
+    return out;
   }
 
   void close_due(double complete_until_us, const StepCallback& cb) {
@@ -420,6 +467,7 @@ void Estimator::advance(std::int64_t t_us, const StepCallback& on_step) {
 }
 Pose2 Estimator::pose() const noexcept { return impl_->pose; }
 void Estimator::reset_pose(const Pose2& pose) { impl_->pose = pose; }
+TimedPose Estimator::provisional_pose() const noexcept { return impl_->provisional(); }
 const std::vector<MouseModel>& Estimator::mice() const noexcept { return impl_->mice; }
 const EstimatorOptions& Estimator::options() const noexcept { return impl_->options; }
 
