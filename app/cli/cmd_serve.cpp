@@ -218,6 +218,8 @@ int run_serve(const ServeArgs& args) {
 
   const auto wall_start = Clock::now();
   std::optional<std::int64_t> t0_us;
+  std::optional<std::int64_t> last_frame_us;  // newest stamp seen (live: for advance())
+  Clock::time_point last_frame_wall = wall_start;
   double max_lag_s = 0.0;
   std::vector<Frame> frames(4096);
   int exit_code = kExitOk;
@@ -229,7 +231,17 @@ int run_serve(const ServeArgs& args) {
     }
     if (*n == 0) {
       if (source->at_end()) break;
-      pub.maybe_stats();  // a live source with still mice
+      // Live mice all still for a read timeout: the stream's clock went on
+      // without frames. Advance the estimator by the wall time since the last
+      // frame so the viewer sees the robot stop (the last steps close) rather
+      // than one step short. Extrapolated from the last stamp, not read from
+      // a clock, so it holds whatever clock the stamps use.
+      if (last_frame_us)
+        estimator.advance(*last_frame_us + std::chrono::duration_cast<std::chrono::microseconds>(
+                                               Clock::now() - last_frame_wall).count(),
+                          on_step);
+      pub.flush_frames();  // the last batch must not wait for the next motion
+      pub.maybe_stats();
       continue;
     }
     for (std::size_t i = 0; i < *n && !stop_requested(); ++i) {
@@ -243,7 +255,9 @@ int run_serve(const ServeArgs& args) {
       }
       pub.on_frame(f);
       if (f.device < device_to_mouse->size()) estimator.push(f, on_step);
+      if (!last_frame_us || f.t_us > *last_frame_us) last_frame_us = f.t_us;
     }
+    last_frame_wall = Clock::now();
     pub.maybe_stats();
   }
   estimator.finish(on_step);

@@ -16,3 +16,13 @@ add_dependencies(tst_remote_serve odomice)
 target_include_directories(tst_remote_serve PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/remote)
 target_compile_definitions(tst_remote_serve PRIVATE
   ODOMICE_REMOTE_NODE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/remote/node")
+
+# Live (fake) mice served to the Node.js client: label device, under
+# umockdev-run like tst_live_cli (device.cmake defines odomice_fake_mice).
+find_program(UMOCKDEV_RUN umockdev-run REQUIRED)
+odomice_add_qtest(tst_remote_live SOURCES remote/tst_remote_live.cpp LABELS device TIMEOUT 60
+  LIBS odomice_fake_mice)
+add_dependencies(tst_remote_live odomice)
+target_include_directories(tst_remote_live PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/device/support)
+target_compile_definitions(tst_remote_live PRIVATE UMOCKDEV_RUN="${UMOCKDEV_RUN}"
+  ODOMICE_REMOTE_NODE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/remote/node")

@@ -276,6 +276,33 @@ class TestRemoteServe : public QObject {
     QCOMPARE(clients.at(0).toObject().value(QStringLiteral("id")).toInt(), 1);
     QVERIFY(clients.at(0).toObject().value(QStringLiteral("dropped_messages")).toInt() > 0);
     QCOMPARE(clients.at(1).toObject().value(QStringLiteral("dropped_messages")).toInt(), 0);
+    qInfo("stalled client: %lld messages sent, %lld dropped", stalled_sum.sent, stalled_sum.dropped);
+
+    // As fast as possible (--speed 0), alone and with only the stalled
+    // client subscribed to pose, tf, health and frames. The difference is the JSON encoding
+    // of four channels that nobody asked for when alone (measured 0.29 s vs
+    // 0.56 s for 6,100 steps on the loaded 2-core machine); 4x + 1 s bounds
+    // it, while a producer that waited on the shut TCP window would never end.
+    const QStringList fast{QStringLiteral("--params"), params_, QStringLiteral("--speed"), QStringLiteral("0"),
+                           QStringLiteral("--exit-at-end"), path("long.yaml")};
+    Server fast_alone;
+    QVERIFY2(fast_alone.start(fast, &why), qPrintable(why));
+    QCOMPARE(fast_alone.finish(), 0);
+    Server fast_stalled;
+    QVERIFY2(fast_stalled.start(QStringList{QStringLiteral("--wait-for-subscribers"), QStringLiteral("1")} + fast, &why),
+             qPrintable(why));
+    RawWsClient stalled2;
+    QVERIFY2(stalled2.connect_and_handshake(fast_stalled.port, 4096, &error), error.c_str());
+    QVERIFY(stalled2.send_frame(0x1, R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":1},)"
+                                     R"({"id":2,"channelId":2},{"id":3,"channelId":3},{"id":4,"channelId":4}]})"));
+    QCOMPARE(fast_stalled.finish(), 0);
+    const Replay fa = replay_line(fast_alone.err);
+    const Replay fs = replay_line(fast_stalled.err);
+    qInfo("--speed 0: %.3f s alone, %.3f s with a stalled client on pose, tf, health and frames (%lld dropped)", fa.wall_s,
+          fs.wall_s, client_summary(fast_stalled.err, 1).dropped);
+    QCOMPARE(fs.steps, truth.rows);
+    QVERIFY2(fs.wall_s <= 4 * fa.wall_s + 1.0, qPrintable(fast_stalled.err));
+    QVERIFY2(client_summary(fast_stalled.err, 1).dropped > 0, qPrintable(fast_stalled.err));
   }
 
   // Malformed, oversized, unknown and publish-attempt messages get status

@@ -12,7 +12,8 @@
 // status replies. Writes one JSON summary to FILE (or stdout):
 //   {"serverInfo", "channels", "status":[...], "counts":{topic:n},
 //    "last":{topic:message}, "first":{topic:message}, "log_time_ordered":{topic:bool},
-//    "last_log_time_ns":{topic:"n"}, "closed":bool, "timed_out":bool}
+//    "last_log_time_ns":{topic:"n"}, "closed":bool, "timed_out":bool,
+//    "frames":{port:{"motion","dropped","sum_dx","sum_dy"}}}   (from /odomice/frames)
 "use strict";
 
 const fs = require("fs");
@@ -46,6 +47,7 @@ const summary = {
   log_time_ordered: {},
   last_log_time_ns: {},
   errors: [],
+  frames: {},
   closed: false,
   timed_out: false,
 };
@@ -110,6 +112,20 @@ client.on("message", ({ subscriptionId, timestamp, data }) => {
   if (summary.counts[topic] === 0) summary.first[topic] = message;
   summary.counts[topic] += 1;
   summary.last[topic] = message;
+  if (topic === "/odomice/frames") {
+    // What a remote estimator would consume: raw counts per device port.
+    for (const f of message.frames) {
+      const port = message.devices[f.device].port;
+      const d = (summary.frames[port] ??= { motion: 0, dropped: 0, sum_dx: 0, sum_dy: 0 });
+      if (f.kind === "motion") {
+        d.motion += 1;
+        d.sum_dx += f.dx;
+        d.sum_dy += f.dy;
+      } else if (f.kind === "dropped") {
+        d.dropped += 1;
+      }
+    }
+  }
   const previous = summary.last_log_time_ns[topic];
   if (previous !== undefined && BigInt(previous) > timestamp) summary.log_time_ordered[topic] = false;
   summary.last_log_time_ns[topic] = timestamp.toString();
