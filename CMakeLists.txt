@@ -46,5 +46,6 @@ if(ODOMICE_BUILD_TESTS)
 endif()
 
 add_subdirectory(packaging)
+include(packaging/cpack.cmake)  # last: after every install() rule
 
 feature_summary(WHAT ALL FATAL_ON_MISSING_REQUIRED_PACKAGES)

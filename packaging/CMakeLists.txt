@@ -1,10 +1,30 @@
-# Packaging (udev rule, .desktop, AppStream, CPack, CMake package): see the
-# packaging issue. For now: the exported CMake package for odomice::core.
+# What the package installs besides the programs and the library: the CMake
+# package for find_package(odomice), the udev rule, and (with the GUI) the
+# desktop entry, its icon and the AppStream metainfo. CPack: cpack.cmake.
 include(CMakePackageConfigHelpers)
-install(EXPORT odomiceTargets NAMESPACE odomice:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odomice)
+
+# --- CMake package: find_package(odomice 1.0) -> odomice::core ---------------
+# Relocatable: the config finds itself (PACKAGE_INIT), the targets file uses
+# ${_IMPORT_PREFIX}; odomice_core's dependencies are private to the shared
+# library (no Eigen / json / libevdev in its headers), so a consumer needs none.
+set(ODOMICE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/odomice)
+install(EXPORT odomiceTargets NAMESPACE odomice:: DESTINATION ${ODOMICE_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/odomiceConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 configure_package_config_file(odomiceConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/odomiceConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odomice)
+  INSTALL_DESTINATION ${ODOMICE_CMAKE_DIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/odomiceConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/odomiceConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odomice)
+  DESTINATION ${ODOMICE_CMAKE_DIR})
+
+# --- udev: the `input` group reads mice (DESIGN.md; device_discovery.hpp) ----
+# lib/udev/rules.d under the prefix: /usr/lib/udev/rules.d in the package
+# (merged /usr, kUdevRuleInstalledPath).
+install(FILES 70-odomice.rules DESTINATION lib/udev/rules.d)
+
+# --- desktop integration -------------------------------------------------------
+if(ODOMICE_BUILD_GUI)
+  install(FILES io.github.odomice.odomice.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES io.github.odomice.odomice.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/odomice.svg
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+endif()

@@ -14,6 +14,7 @@ packages=(
   libbenchmark-dev libyaml-cpp-dev
   libinput-tools python3-libevdev python3-yaml
   xvfb xauth imagemagick
+  desktop-file-utils appstream
 )
 
 if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi

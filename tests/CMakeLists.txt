@@ -32,6 +32,7 @@ include(unit/recording.cmake)
 include(unit/calibration.cmake)
 include(unit/runtime.cmake)
 include(cli/cli.cmake)
+include(packaging/packaging.cmake)  # CMake package + example, .desktop, metainfo, udev-rule
 include(interop/interop.cmake)  # MCAP export (writer bytes; @mcap/core read-back)
 include(remote/remote.cmake)
 include(device/device.cmake)

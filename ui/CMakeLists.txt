@@ -22,6 +22,7 @@ add_library(odomice_ui STATIC
   app_settings.cpp app_settings.hpp
   exporters.cpp exporters.hpp
   end_mark_dialog.cpp end_mark_dialog.hpp
+  udev_rule_dialog.cpp udev_rule_dialog.hpp
   main_window.cpp main_window.hpp)
 include(calibration_wizard/sources.cmake)
 set_target_properties(odomice_ui PROPERTIES AUTOMOC ON)

@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "odomice/calibration_file.hpp"
+#include "odomice/udev_rule.hpp"
 #include "odomice/log.hpp"
 
 #include "app_settings.hpp"
@@ -34,6 +35,7 @@
 #include "source_picker.hpp"
 #include "tracking_session.hpp"
 #include "twist_plot.hpp"
+#include "udev_rule_dialog.hpp"
 
 namespace odomice::ui {
 namespace {
@@ -186,6 +188,8 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&Simulator"), this, [this] { pickSource(SourceKind::simulator); });
   file->addAction(tr("&Live mice"), this, [this] { pickSource(SourceKind::live); });
   file->addAction(tr("&Calibration…"), this, &MainWindow::chooseCalibration);
+  file->addAction(tr("&Hide calibrated mice from the desktop…"), this, &MainWindow::showUdevRule)
+      ->setObjectName(QStringLiteral("action_udev_rule"));
   file->addSeparator();
   file->addAction(record_action_);
   file->addAction(tr("Export path &CSV…"), this, &MainWindow::exportCsv)
@@ -501,6 +505,22 @@ CalibrationWizard* MainWindow::openCalibrationWizard() {
   });
   wizard->open();
   return wizard;
+}
+
+// The calibration being tracked with (else the last one, else ask): its mice's
+// ports are what the rule hides.
+void MainWindow::showUdevRule() {
+  QString path = QString::fromStdString(session_->spec().calibration_path);
+  if (path.isEmpty()) path = settings_->lastCalibration();
+  if (path.isEmpty()) path = askCalibration();
+  if (path.isEmpty()) return;
+  auto calibration = load_calibration(path.toStdString());
+  if (!calibration) return showError(QString::fromStdString(calibration.error().message));
+  auto rule = udev_hide_rule(*calibration, path.toStdString());
+  if (!rule) return showError(QString::fromStdString(rule.error().message));
+  auto* dialog = new UdevRuleDialog(QString::fromStdString(*rule), QFileInfo(path).fileName(), this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->open();
 }
 
 }  // namespace odomice::ui

@@ -90,6 +90,7 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void showLiveCounters();
   QString askCalibration();
+  void showUdevRule();  // Hide calibrated mice from the desktop… (udev_rule_dialog.hpp)
 
   TrackingSession* session_;
   std::unique_ptr<AppSettings> settings_;

@@ -9,6 +9,7 @@ add_executable(odomice
   cmd_export.cpp
   cmd_devices.cpp
   cmd_record.cpp
+  cmd_udev_rule.cpp
   cmd_serve.cpp
   live_cli.cpp)
 target_link_libraries(odomice PRIVATE odomice::core odomice::remote odomice_warnings CLI11::CLI11

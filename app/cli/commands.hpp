@@ -17,6 +17,7 @@ Runner add_calibrate(CLI::App& app);
 Runner add_export(CLI::App& app);
 Runner add_devices(CLI::App& app);
 Runner add_record(CLI::App& app);
+Runner add_udev_rule(CLI::App& app);
 Runner add_serve(CLI::App& app);
 
 }  // namespace odomice::cli

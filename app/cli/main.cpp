@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
       {"export", add_export(app)},
       {"devices", add_devices(app)},
       {"record", add_record(app)},
+      {"udev-rule", add_udev_rule(app)},
       {"serve", add_serve(app)},
   };
 

@@ -1,0 +1,44 @@
+// odomice udev-rule: print a udev rule that hides the calibrated mice from the
+// desktop (DESIGN.md §6; the text and its reasons: odomice/udev_rule.hpp).
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "odomice/calibration_file.hpp"
+#include "odomice/udev_rule.hpp"
+
+namespace odomice::cli {
+namespace {
+
+struct UdevRuleArgs {
+  std::string calibration;
+  std::string output;
+};
+
+int run_udev_rule(const UdevRuleArgs& args) {
+  auto calibration = load_calibration(args.calibration);
+  if (!calibration) return report(calibration.error());
+  auto rule = udev_hide_rule(*calibration, args.calibration);
+  if (!rule) return report(rule.error());
+  if (args.output.empty() || args.output == "-") {
+    std::fwrite(rule->data(), 1, rule->size(), stdout);
+    return std::fflush(stdout) == 0 ? kExitOk : report(Error{Errc::io_error, "stdout: write failed"});
+  }
+  if (Status st = write_file_atomically(args.output, *rule); !st) return report(st.error());
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_udev_rule(CLI::App& app) {
+  auto args = std::make_shared<UdevRuleArgs>();
+  auto* sub = app.add_subcommand("udev-rule", "Print a udev rule hiding the calibrated mice from the desktop");
+  sub->add_option("calibration", args->calibration, "Calibration JSON")->required();
+  sub->add_option("-o,--output", args->output,
+                  "File to write (default: stdout), e.g. /etc/udev/rules.d/71-odomice-hide.rules");
+  return [args] { return run_udev_rule(*args); };
+}
+
+}  // namespace odomice::cli

@@ -1,0 +1,26 @@
+# Packaging tests (label packaging; CI runs them: `ctest -LE bench`).
+#  - the installed CMake package builds and runs examples/robot-runtime;
+#  - the .desktop entry and the AppStream metainfo pass their validators;
+#  - `odomice udev-rule` (label cli).
+add_test(NAME tst_packaging_example
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging-example -DGENERATOR=${CMAKE_GENERATOR}
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/install_and_build_example.cmake)
+# The first run compiles the example (~15 s on a busy 2-core machine; ccache then).
+set_tests_properties(tst_packaging_example PROPERTIES LABELS packaging TIMEOUT 120)
+
+add_test(NAME tst_packaging_desktop
+  COMMAND desktop-file-validate ${PROJECT_SOURCE_DIR}/packaging/io.github.odomice.odomice.desktop)
+add_test(NAME tst_packaging_metainfo
+  COMMAND appstreamcli validate --no-net --pedantic
+          ${PROJECT_SOURCE_DIR}/packaging/io.github.odomice.odomice.metainfo.xml)
+# The validators print warnings but exit 0 on some of them: fail on any output line
+# that is not the success message.
+set_tests_properties(tst_packaging_desktop tst_packaging_metainfo PROPERTIES LABELS packaging TIMEOUT 30)
+set_tests_properties(tst_packaging_desktop PROPERTIES FAIL_REGULAR_EXPRESSION "error|warning|hint")
+set_tests_properties(tst_packaging_metainfo PROPERTIES FAIL_REGULAR_EXPRESSION "^[EWI]:|error|warning")
+
+odomice_add_qtest(tst_cli_udev_rule SOURCES cli/tst_cli_udev_rule.cpp LABELS cli TIMEOUT 60)
+add_dependencies(tst_cli_udev_rule odomice)
