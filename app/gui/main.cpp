@@ -5,12 +5,32 @@
 #include <QCommandLineParser>
 #include <QStatusBar>
 
+#include <string_view>
+
 #include "app_settings.hpp"
 #include "main_window.hpp"
 #include "startup.hpp"
 #include "tracking_session.hpp"
 
+namespace {
+
+// --help needs no display: without one, it is answered on Qt's offscreen
+// platform, so it works on a headless robot computer (ssh, the .deb's smoke
+// test) instead of aborting for want of a platform plugin.
+bool wants_help_only(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "-h" || a == "--help" || a == "-?" || a == "--help-all") return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (wants_help_only(argc, argv) && qEnvironmentVariableIsEmpty("DISPLAY") &&
+      qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+    qputenv("QT_QPA_PLATFORM", "offscreen");
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("odomice"));
   QApplication::setOrganizationName(QStringLiteral("odomice"));

@@ -24,3 +24,15 @@ set_tests_properties(tst_packaging_metainfo PROPERTIES FAIL_REGULAR_EXPRESSION "
 
 odomice_add_qtest(tst_cli_udev_rule SOURCES cli/tst_cli_udev_rule.cpp LABELS cli TIMEOUT 60)
 add_dependencies(tst_cli_udev_rule odomice)
+
+if(ODOMICE_BUILD_GUI)
+  # The GUI's udev-rule action (label gui, offscreen).
+  odomice_add_qtest(tst_udev_rule_dialog SOURCES packaging/tst_udev_rule_dialog.cpp LABELS gui LIBS odomice_ui
+                    TIMEOUT 60)
+  # `odomice-gui --help` with no display at all (a headless robot, ssh) prints
+  # the options instead of aborting for want of a platform plugin.
+  add_test(NAME tst_packaging_gui_help
+    COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:odomice-gui> --help)
+  set_tests_properties(tst_packaging_gui_help PROPERTIES LABELS packaging TIMEOUT 30
+                       PASS_REGULAR_EXPRESSION "--simulate")
+endif()
