@@ -30,6 +30,7 @@ endfunction()
 
 odomice_add_device_test(tst_live_discovery SOURCES device/tst_live_discovery.cpp)
 odomice_add_device_test(tst_live_source SOURCES device/tst_live_source.cpp)
+odomice_add_device_test(tst_live_odometer SOURCES device/tst_live_odometer.cpp)  # robot runtime, live
 odomice_add_qtest(tst_ps2_mouse SOURCES device/tst_ps2_mouse.cpp LABELS device TIMEOUT 60)
 odomice_add_qtest(tst_live_cli SOURCES device/tst_live_cli.cpp LABELS device TIMEOUT 60
   LIBS odomice_fake_mice)
