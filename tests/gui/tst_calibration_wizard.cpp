@@ -5,6 +5,7 @@
 // of the previous calibration file (Cancel), the step machine's recorded
 // maneuvers (a redo replaces only its own), and the solver's warnings.
 #include <QAction>
+#include <QApplication>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -24,6 +25,7 @@
 
 #include "calibration_wizard/calibration_wizard.hpp"
 #include "calibration_wizard/export_page.hpp"
+#include "calibration_wizard/frame_feed.hpp"
 #include "calibration_wizard/maneuver_page.hpp"
 #include "calibration_wizard/step_panel.hpp"
 #include "calibration_wizard/umbmark_page.hpp"
@@ -112,10 +114,44 @@ QStringList warnings(W& w) {
   return out;
 }
 
+// ODOMICE_WIZARD_SCREENSHOTS=DIR: each page as a user sees it, into
+// DIR/wizard-NAME.png (docs/screenshots/ holds the committed ones).
+void shot(QWidget& w, const char* name) {
+  const QString dir = qEnvironmentVariable("ODOMICE_WIZARD_SCREENSHOTS");
+  if (dir.isEmpty()) return;
+  QApplication::processEvents();
+  QVERIFY(w.grab().save(dir + QStringLiteral("/wizard-%1.png").arg(QString::fromLatin1(name))));
+}
+
 QByteArray bytes(const QString& path) {
   QFile f(path);
   return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
+
+// Live mice stood in for by the simulator: a forward push handed over in
+// small batches, with "nothing new" between them as a live reader's queue
+// (the wizard drains it on its timer), then silence.
+class FakeLiveSource final : public Source {
+ public:
+  FakeLiveSource() {
+    SimulationOptions o;
+    o.scenario = Scenario::forward;
+    o.seed = 7;
+    inner_ = make_simulator(default_simulated_robot(), o);
+  }
+  std::vector<DeviceInfo> devices() const override { return inner_->devices(); }
+  Result<std::size_t> read(std::span<Frame> out) override {
+    if ((calls_++ % 2) == 1) return std::size_t{0};
+    return inner_->read(out.first(std::min<std::size_t>(out.size(), 400)));
+  }
+  bool at_end() const override { return false; }  // live mice never end
+  std::string description() const override { return "fake live mice"; }
+  bool drained() const { return inner_->at_end(); }
+
+ private:
+  std::unique_ptr<Source> inner_;
+  int calls_ = 0;
+};
 
 }  // namespace
 
@@ -143,6 +179,7 @@ class TestCalibrationWizard : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QCOMPARE(w.currentId(), int(W::kMice));
     QCOMPARE(w.page(W::kMice)->findChild<QTableWidget*>(QStringLiteral("mice_table"))->rowCount(), 4);
+    shot(w, "1-mice");
     next(w, W::kForward);
     QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), stateText(StepState::todo));
     record(w, 0.55);
@@ -151,14 +188,18 @@ class TestCalibrationWizard : public QObject {
     // 0.55 m (udev DPI seeds; the axes differ by up to 1.7 %), straight.
     const QString distance = page_text(w.currentPage(), "distance_text");
     QVERIFY2(distance.contains(QStringLiteral("of 0.550 m")), qPrintable(distance));
+    shot(w, "2-forward");
     next(w, W::kSpin);
     record(w, 1.0);
+    shot(w, "3-spin");
     next(w, W::kLateral);
     record(w, 0.55);
+    shot(w, "4-lateral");
     next(w, W::kDrive);
     auto* duration = w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("duration"));
     type_into(duration, 20);
     record(w, 0);
+    shot(w, "5-drive");
     next(w, W::kResults);
     QVERIFY2(page_text(w.currentPage(), "solve_error").isEmpty(), qPrintable(page_text(w.currentPage(), "solve_error")));
     auto* table = w.currentPage()->findChild<QTableWidget*>(QStringLiteral("results_table"));
@@ -166,6 +207,7 @@ class TestCalibrationWizard : public QObject {
     QVERIFY2(table->item(0, 1)->text().contains(QStringLiteral("±")), qPrintable(table->item(0, 1)->text()));
     QCOMPARE(w.currentPage()->findChild<QListWidget*>(QStringLiteral("residuals"))->count(), 4);
     QVERIFY(!w.context()->steps().result()->axes_tied);
+    shot(w, "6-results");
     next(w, W::kSave);
     auto* surface = w.currentPage()->findChild<QLineEdit*>(QStringLiteral("surface"));
     surface->setFocus();
@@ -173,6 +215,7 @@ class TestCalibrationWizard : public QObject {
     QTest::keyClicks(surface, QStringLiteral("test table"));
     QCOMPARE(w.currentPage()->findChild<QLineEdit*>(QStringLiteral("save_path"))->text(), file);
     QVERIFY(!QFile::exists(file));
+    shot(w, "7-save");
     next(w, W::kExport);
     QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::saved), stateText(StepState::done));
 
@@ -200,6 +243,7 @@ class TestCalibrationWizard : public QObject {
     const QString header = path("whole.h");
     QVERIFY(w.exportPage()->exportTo(ExportFormat::c_header, header).ok());
     QVERIFY(bytes(header).contains("#define ODOMICE_CALIBRATION_MOUSE_COUNT 4"));
+    shot(w, "8-export");
 
     // UMBmark: one simulated square each way, the measured end filled in
     // from the simulator's truth; the check lands in the saved file.
@@ -212,6 +256,7 @@ class TestCalibrationWizard : public QObject {
     }
     const QString result = page_text(w.currentPage(), "umbmark_result");
     QVERIFY2(result.contains(QStringLiteral("E_max,syst")), qPrintable(result));
+    shot(w, "9-umbmark");
     auto checked = load_calibration(file.toStdString());
     QVERIFY(checked.ok());
     auto kept = umbmark_of(*checked);
@@ -262,6 +307,7 @@ class TestCalibrationWizard : public QObject {
     QCOMPARE(diffs->rowCount(), 4);
     // Mouse 1's θ was moved +0.01 rad in the old file: Δθ ≈ −0.573°.
     QVERIFY2(std::abs(diffs->item(0, 1)->text().toDouble() + 0.01 / kDeg) < 0.05, qPrintable(diffs->item(0, 1)->text()));
+    shot(w, "6b-results-vs-previous");
     next(w, W::kSave);
     QCOMPARE(w.currentPage()->findChild<QLineEdit*>(QStringLiteral("save_path"))->text(), file);
     click(w.button(QWizard::CancelButton));
@@ -315,6 +361,7 @@ class TestCalibrationWizard : public QObject {
     table->item(3, 0)->setCheckState(Qt::Unchecked);
     QVERIFY2(page_text(w.currentPage(), "mice_hint").contains(QStringLiteral("2 mice")),
              qPrintable(page_text(w.currentPage(), "mice_hint")));
+    shot(w, "1b-two-mice");
     next(w, W::kForward);
     QCOMPARE(w.context()->steps().chosen().size(), std::size_t(2));
     record(w, 0.55);
@@ -326,6 +373,42 @@ class TestCalibrationWizard : public QObject {
     const QStringList list = warnings(w);
     QVERIFY2(list.filter(QStringLiteral("2 mice")).size() == 1, qPrintable(list.join(QStringLiteral("\n"))));
     QCOMPARE(w.currentPage()->findChild<QTableWidget*>(QStringLiteral("results_table"))->rowCount(), 2);
+    click(w.button(QWizard::CancelButton));
+  }
+
+  // Live origin: frames come from the live source on the wizard's timer; a
+  // moving mouse lights up on the Mice page; Start … Stop records the push.
+  void live_mice_push() {
+    auto fake = std::make_unique<FakeLiveSource>();
+    FakeLiveSource* live = fake.get();
+    CalibrationOptions o;
+    o.origin = WizardOrigin::live;
+    o.live = std::move(fake);
+    o.save_path = path("live.json").toStdString();
+    W w(std::move(o));
+    w.show();
+    QCOMPARE(w.page(W::kMice)->findChild<QTableWidget*>(QStringLiteral("mice_table"))->rowCount(), 4);
+    QTRY_VERIFY(w.context()->movedRecently(0));  // the push is under way: mouse 1 "wiggles"
+    next(w, W::kForward);
+    auto* record = button(w.currentPage(), "record");
+    QCOMPARE(record->text(), QStringLiteral("Start recording"));
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), 0.55);
+    click(record);
+    QCOMPARE(w.context()->state(CalibrationStep::forward), StepState::in_progress);
+    QCOMPARE(record->text(), QStringLiteral("Stop recording"));
+    QVERIFY(!w.button(QWizard::NextButton)->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(live->drained(), 20000);
+    QTest::qWait(2 * FrameFeed::kTickMs);  // the last batch drained
+    click(record);
+    QCOMPARE(w.context()->state(CalibrationStep::forward), StepState::done);
+    // Recording started after part of the push (mouse 1 moved on the Mice
+    // page already), so less than 0.55 m was seen — but the push went on
+    // long enough to be seen, and straight.
+    const auto l = w.context()->lastLive(CalibrationStep::forward);
+    QVERIFY(l && l->frames > 100);
+    QVERIFY2(l->distance_m > 0.05 && l->distance_m < 0.55 * 1.03, qPrintable(QString::number(l->distance_m)));
+    QVERIFY2(l->straightness > 0.99, qPrintable(QString::number(l->straightness)));
+    QVERIFY(w.button(QWizard::NextButton)->isEnabled());
     click(w.button(QWizard::CancelButton));
   }
 

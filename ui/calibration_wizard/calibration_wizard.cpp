@@ -51,7 +51,7 @@ CalibrationWizard::CalibrationWizard(CalibrationOptions options, QWidget* parent
   setSideWidget(panel_);
   connect(save_, &SavePage::saved, this, &CalibrationWizard::saved);
   connect(this, &QWizard::currentIdChanged, this, &CalibrationWizard::onPageChanged);
-  resize(1000, 720);
+  resize(1100, 820);
 }
 
 CalibrationWizard::~CalibrationWizard() = default;

@@ -47,7 +47,10 @@ void LaserIllustration::drawPanel(QPainter& p, const QRectF& r, int which) const
   p.drawLine(QPointF(wall_x + 3, scene.top()), QPointF(wall_x + 3, scene.bottom()));
 
   // The robot, rotated in picture 3 (short of the mark) and 4 (on it).
-  const double angle_deg = which == 2 ? (turns_ >= 0 ? -12.0 : 12.0) : 0.0;
+  // Screen y points down, so a counter-clockwise turn seen from above is a
+  // negative rotate(); just short of N CCW turns the robot still points a
+  // little clockwise of the mark.
+  const double angle_deg = which == 2 ? (turns_ >= 0 ? 12.0 : -12.0) : 0.0;
   p.save();
   p.translate(robot);
   p.rotate(angle_deg);
@@ -76,11 +79,15 @@ void LaserIllustration::drawPanel(QPainter& p, const QRectF& r, int which) const
     p.setPen(QPen(QColor(0, 120, 60), 2));
     p.setBrush(Qt::NoBrush);
     p.drawArc(ring, 30 * 16, 300 * 16);
-    const double a = (turns_ >= 0 ? 30.0 : 330.0) * M_PI / 180.0;
-    const QPointF tip(robot.x() + size * 0.85 * std::cos(a), robot.y() - size * 0.85 * std::sin(a));
-    p.setBrush(QColor(0, 120, 60));
+    // The arrow head at the arc's end in the direction of the turn (screen
+    // angles count counter-clockwise as seen, y down).
     const double d = turns_ >= 0 ? 1.0 : -1.0;
-    p.drawPolygon(QPolygonF{tip, tip + QPointF(-8, -2 * d + 6 * d), tip + QPointF(2, 8 * d)});
+    const double a = (turns_ >= 0 ? 330.0 : 30.0) * M_PI / 180.0;
+    const double radius = size * 0.85;
+    const QPointF radial(std::cos(a), -std::sin(a)), tangent(-d * std::sin(a), -d * std::cos(a));
+    const QPointF tip = robot + radial * radius + tangent * 6.0;
+    p.setBrush(QColor(0, 120, 60));
+    p.drawPolygon(QPolygonF{tip, tip - tangent * 9.0 + radial * 5.0, tip - tangent * 9.0 - radial * 5.0});
     p.setPen(QColor(0, 90, 40));
     p.drawText(QRectF(scene.left(), scene.top(), scene.width() * 0.6, 16), Qt::AlignLeft,
                tr("N = %1 %2").arg(std::abs(turns_), 0, 'g', 3).arg(turns_ >= 0 ? tr("CCW") : tr("CW")));

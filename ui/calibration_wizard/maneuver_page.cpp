@@ -87,7 +87,8 @@ ManeuverPage::ManeuverPage(CalibrationContext* context, ManeuverSpec spec, QWidg
   state_->setObjectName(QStringLiteral("state"));
   layout->addWidget(state_);
 
-  // The live panel.
+  // The live panel: the rows this step has (a spin shows its angle, a push
+  // its distance and straightness, a drive its distance).
   auto* live = new QFormLayout;
   distance_ = new QProgressBar(this);
   distance_->setObjectName(QStringLiteral("distance_bar"));
@@ -97,17 +98,17 @@ ManeuverPage::ManeuverPage(CalibrationContext* context, ManeuverSpec spec, QWidg
   auto* bar = new QHBoxLayout;
   bar->addWidget(distance_, 1);
   bar->addWidget(distance_text_);
-  if (spec_.step != CalibrationStep::spin) live->addRow(tr("Distance (raw counts):"), bar);
+  live->addRow(tr("Distance (raw counts):"), bar);
   straightness_ = new QLabel(this);
   straightness_->setObjectName(QStringLiteral("straightness"));
-  if (spec_.step == CalibrationStep::forward || spec_.step == CalibrationStep::lateral)
-    live->addRow(tr("Straightness:"), straightness_);
+  live->addRow(tr("Straightness:"), straightness_);
   angle_ = new QLabel(this);
   angle_->setObjectName(QStringLiteral("angle"));
-  if (spec_.step == CalibrationStep::spin) live->addRow(tr("Angle turned:"), angle_);
-  if (spec_.step != CalibrationStep::spin) {
-    distance_->hide();
-  }
+  live->addRow(tr("Angle turned:"), angle_);
+  const bool push = spec_.step == CalibrationStep::forward || spec_.step == CalibrationStep::lateral;
+  live->setRowVisible(0, spec_.step != CalibrationStep::spin);
+  live->setRowVisible(1, push);
+  live->setRowVisible(2, spec_.step == CalibrationStep::spin);
   layout->addLayout(live);
   silent_ = new QLabel(this);
   silent_->setObjectName(QStringLiteral("silent_warning"));
@@ -216,8 +217,8 @@ void ManeuverPage::refresh() {
   }
   const double target = spec_.step == CalibrationStep::drive ? 0.0 : std::abs(value());
   if (target > 0) {
-    distance_->show();
-    distance_->setRange(0, int(std::lround(target * 1200)));  // mm, to 120 % of the measured distance
+    distance_->setVisible(spec_.step != CalibrationStep::spin);
+    distance_->setRange(0, int(std::lround(target * 1000)));  // mm: full at the measured distance
     distance_->setValue(std::min(distance_->maximum(), int(std::lround(l.distance_m * 1000))));
     distance_text_->setText(tr("%1 m of %2 m").arg(l.distance_m, 0, 'f', 3).arg(target, 0, 'f', 3));
   } else {

@@ -46,7 +46,8 @@ MicePage::MicePage(CalibrationContext* context, QWidget* parent) : QWizardPage(p
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->setSelectionMode(QAbstractItemView::NoSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  left->addWidget(table_, 1);
+  table_->setMinimumHeight(150);
+  left->addWidget(table_, 0);
   connect(table_, &QTableWidget::itemChanged, this, [this] {
     updateHint();
     emit completeChanged();
@@ -61,6 +62,7 @@ MicePage::MicePage(CalibrationContext* context, QWidget* parent) : QWizardPage(p
   hint_->setWordWrap(true);
   hint_->setTextFormat(Qt::RichText);
   left->addWidget(hint_);
+  left->addStretch(1);
   layout->addLayout(left, 3);
   picture_ = new RobotPicture(this);
   layout->addWidget(picture_, 2);

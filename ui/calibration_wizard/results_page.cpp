@@ -48,32 +48,35 @@ ResultsPage::ResultsPage(CalibrationContext* context, QWidget* parent) : QWizard
   error_->setWordWrap(true);
   layout->addWidget(error_);
 
-  auto* top = new QHBoxLayout;
   table_ = make_table(this, QStringLiteral("results_table"),
                       {tr("Mouse"), tr("θ (°)"), tr("x (cm)"), tr("y (cm)"), tr("c_x (counts/cm)"), tr("c_y (counts/cm)")});
-  top->addWidget(table_, 3);
-  picture_ = new RobotPicture(this);
-  picture_->setObjectName(QStringLiteral("results_picture"));
-  top->addWidget(picture_, 2);
-  layout->addLayout(top, 3);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  layout->addWidget(table_, 0);
   axes_note_ = new QLabel(this);
   axes_note_->setObjectName(QStringLiteral("axes_note"));
   axes_note_->setWordWrap(true);
   layout->addWidget(axes_note_);
 
-  auto* bottom = new QHBoxLayout;
-  auto* rbox = new QGroupBox(tr("Residual per maneuver (RMS)"), this);
+  auto* middle = new QHBoxLayout;
+  picture_ = new RobotPicture(this);
+  picture_->setObjectName(QStringLiteral("results_picture"));
+  picture_->setToolTip(tr("The robot from above, x forward up: each mouse at its calibrated pose, nose along θ"));
+  middle->addWidget(picture_, 2);
+  auto* lists = new QVBoxLayout;
+  auto* rbox = new QGroupBox(tr("Residual per maneuver (RMS over the mice)"), this);
   residuals_ = new QListWidget(rbox);
   residuals_->setObjectName(QStringLiteral("residuals"));
+  residuals_->setWordWrap(true);
   (new QVBoxLayout(rbox))->addWidget(residuals_);
-  bottom->addWidget(rbox, 1);
+  lists->addWidget(rbox, 1);
   auto* wbox = new QGroupBox(tr("Warnings"), this);
   warnings_ = new QListWidget(wbox);
   warnings_->setObjectName(QStringLiteral("warnings"));
   warnings_->setWordWrap(true);
   (new QVBoxLayout(wbox))->addWidget(warnings_);
-  bottom->addWidget(wbox, 2);
-  layout->addLayout(bottom, 2);
+  lists->addWidget(wbox, 1);
+  middle->addLayout(lists, 3);
+  layout->addLayout(middle, 4);
 
   auto* dbox = new QGroupBox(tr("Difference to the previous calibration (new − old)"), this);
   auto* dl = new QVBoxLayout(dbox);
@@ -84,6 +87,7 @@ ResultsPage::ResultsPage(CalibrationContext* context, QWidget* parent) : QWizard
                             {tr("Mouse"), tr("Δθ (°)"), tr("Δx (mm)"), tr("Δy (mm)"), tr("Δc_x (%)"), tr("Δc_y (%)")});
   dl->addWidget(differences_);
   layout->addWidget(dbox, 2);
+  differences_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
 }
 
 void ResultsPage::initializePage() {
@@ -118,15 +122,20 @@ void ResultsPage::showResult() {
   for (std::size_t i = 0; i < cal.mice.size(); ++i) {
     const MouseModel& m = cal.mice[i];
     const MouseSigma sg = i < result->sigma.size() ? result->sigma[i] : MouseSigma{NAN, {NAN, NAN}, {NAN, NAN}};
-    const QStringList cells{QString::number(i + 1) + QStringLiteral("  ") + QString::fromStdString(m.device.name),
+    const QStringList cells{QString::number(i + 1),
                             with_sigma(m.theta_rad, sg.theta_rad, kDegPerRad, 3),
                             with_sigma(m.position_m.x, sg.position_m.x, 100.0, 2),
                             with_sigma(m.position_m.y, sg.position_m.y, 100.0, 2),
                             with_sigma(m.counts_per_m.x, sg.counts_per_m.x, 0.01, 1),
                             with_sigma(m.counts_per_m.y, sg.counts_per_m.y, 0.01, 1)};
     for (int c = 0; c < cells.size(); ++c) table_->setItem(int(i), c, new QTableWidgetItem(cells[c]));
+    table_->item(int(i), 0)->setToolTip(QString::fromStdString(m.device.name + " (" + m.device.port + ")"));
   }
-  table_->resizeColumnsToContents();
+  // Every mouse visible without scrolling.
+  table_->resizeRowsToContents();
+  int h = table_->horizontalHeader()->height() + 2 * table_->frameWidth();
+  for (int r = 0; r < table_->rowCount(); ++r) h += table_->rowHeight(r);
+  table_->setFixedHeight(h);
   axes_note_->setText(result->axes_tied
                           ? tr("<b>c_x = c_y was kept</b> for every mouse: without a lateral push the two axis "
                                "resolutions cannot be told apart (a stretch of the robot's lateral axis is invisible "
@@ -135,7 +144,7 @@ void ResultsPage::showResult() {
   for (const ManeuverResidual& r : result->residuals) {
     QStringList per;
     for (double v : r.per_mouse_m) per << QString::number(v * 1e3, 'f', 2);
-    residuals_->addItem(tr("%1: %2 mm (per mouse %3)")
+    residuals_->addItem(tr("%1: %2 mm   (per mouse: %3 mm)")
                             .arg(QString::fromStdString(r.origin))
                             .arg(r.rms_m * 1e3, 0, 'f', 2)
                             .arg(per.join(QStringLiteral(", "))));
@@ -169,7 +178,6 @@ void ResultsPage::showResult() {
     }
     for (int c = 0; c < cells.size(); ++c) differences_->setItem(int(r), c, new QTableWidgetItem(cells[c]));
   }
-  differences_->resizeColumnsToContents();
 }
 
 }  // namespace odomice::ui

@@ -88,6 +88,11 @@ void RobotPicture::paintEvent(QPaintEvent*) {
     fill.setAlpha(highlight_ == i ? 230 : 110);
     draw_mouse(mice_[i], fill, mouse_color(i).darker(150), QString::number(i + 1));
   }
+  if (mice_.empty() && previous_.empty()) {
+    p.setPen(QColor(100, 100, 100));
+    p.drawText(QRectF(6, height() - 40, width() - 12, 36), Qt::AlignCenter | Qt::TextWordWrap,
+               tr("The mice are drawn here at their poses once they are calibrated."));
+  }
   if (!previous_.empty()) {
     p.setPen(QColor(120, 120, 120));
     p.drawText(QRectF(6, height() - 22, width() - 12, 18), Qt::AlignLeft, tr("grey: previous calibration"));

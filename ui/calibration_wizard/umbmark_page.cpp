@@ -17,14 +17,15 @@
 namespace odomice::ui {
 namespace {
 
-QString cm(const Vec2& v) { return QStringLiteral("(%1, %2)").arg(v.x * 100, 0, 'f', 1).arg(v.y * 100, 0, 'f', 1); }
+// Millimetres: what a tape measure reads, and what a calibrated robot misses by.
+QString mm(const Vec2& v) { return QStringLiteral("(%1, %2)").arg(v.x * 1e3, 0, 'f', 1).arg(v.y * 1e3, 0, 'f', 1); }
 
-QDoubleSpinBox* cm_box(QWidget* parent, const QString& name) {
+QDoubleSpinBox* mm_box(QWidget* parent, const QString& name) {
   auto* b = new QDoubleSpinBox(parent);
   b->setObjectName(name);
-  b->setRange(-500, 500);
+  b->setRange(-5000, 5000);
   b->setDecimals(1);
-  b->setSuffix(QObject::tr(" cm"));
+  b->setSuffix(QObject::tr(" mm"));
   return b;
 }
 
@@ -81,10 +82,10 @@ UmbmarkPage::UmbmarkPage(CalibrationContext* context, SavePage* save, QWidget* p
   layout->addWidget(end_);
   auto* measured = new QHBoxLayout;
   measured->addWidget(new QLabel(tr("Measured end: x"), this));
-  measured_x_ = cm_box(this, QStringLiteral("measured_x"));
+  measured_x_ = mm_box(this, QStringLiteral("measured_x"));
   measured->addWidget(measured_x_);
   measured->addWidget(new QLabel(tr("y"), this));
-  measured_y_ = cm_box(this, QStringLiteral("measured_y"));
+  measured_y_ = mm_box(this, QStringLiteral("measured_y"));
   measured->addWidget(measured_y_);
   add_ = new QPushButton(tr("Add this run"), this);
   add_->setObjectName(QStringLiteral("umbmark_add"));
@@ -97,8 +98,9 @@ UmbmarkPage::UmbmarkPage(CalibrationContext* context, SavePage* save, QWidget* p
   runs_table_ = new QTableWidget(this);
   runs_table_->setObjectName(QStringLiteral("umbmark_runs"));
   runs_table_->setColumnCount(5);
-  runs_table_->setHorizontalHeaderLabels({tr("Run"), tr("Direction"), tr("Odometry end (cm)"), tr("Measured end (cm)"),
-                                          tr("Error = odometry − measured (cm)")});
+  runs_table_->setHorizontalHeaderLabels({tr("Run"), tr("Direction"), tr("Odometry end (mm)"), tr("Measured end (mm)"),
+                                          tr("Error = odometry − measured (mm)")});
+  runs_table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   runs_table_->verticalHeader()->setVisible(false);
   runs_table_->horizontalHeader()->setStretchLastSection(true);
   runs_table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -158,11 +160,11 @@ void UmbmarkPage::ended(bool ok, const QString& message, const UmbmarkRunEnd& ru
     return;
   }
   pending_ = run;
-  QString text = tr("%1 run: odometry says the robot ended at %2 cm. Measure the true end and add the run.")
-                     .arg(run.direction == UmbmarkDirection::cw ? tr("Clockwise") : tr("Counter-clockwise"), cm(run.estimated_end_m));
+  QString text = tr("%1 run: odometry says the robot ended at %2 mm. Measure the true end and add the run.")
+                     .arg(run.direction == UmbmarkDirection::cw ? tr("Clockwise") : tr("Counter-clockwise"), mm(run.estimated_end_m));
   if (run.true_end_m) {  // the simulator knows where it really ended: what a tape measure would give
-    measured_x_->setValue(run.true_end_m->x * 100);
-    measured_y_->setValue(run.true_end_m->y * 100);
+    measured_x_->setValue(run.true_end_m->x * 1e3);
+    measured_y_->setValue(run.true_end_m->y * 1e3);
     text += tr(" (Simulator: the measured end is filled in from its truth.)");
   }
   end_->setText(text);
@@ -172,7 +174,7 @@ void UmbmarkPage::ended(bool ok, const QString& message, const UmbmarkRunEnd& ru
 void UmbmarkPage::addRun() {
   if (!pending_ || !calibration_) return;
   runs_.push_back(UmbmarkRun{pending_->direction, pending_->estimated_end_m,
-                             Vec2{measured_x_->value() / 100, measured_y_->value() / 100}});
+                             Vec2{measured_x_->value() / 1e3, measured_y_->value() / 1e3}});
   pending_.reset();
   add_->setEnabled(false);
   auto r = evaluate_umbmark(runs_, side_->value());
@@ -191,8 +193,8 @@ void UmbmarkPage::showRuns() {
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const UmbmarkRun& r = runs_[i];
     const Vec2 e{r.estimated_end_m.x - r.measured_end_m.x, r.estimated_end_m.y - r.measured_end_m.y};
-    const QStringList cells{QString::number(i + 1), QString::fromLatin1(to_string(r.direction)), cm(r.estimated_end_m),
-                            cm(r.measured_end_m), cm(e)};
+    const QStringList cells{QString::number(i + 1), QString::fromLatin1(to_string(r.direction)), mm(r.estimated_end_m),
+                            mm(r.measured_end_m), mm(e)};
     for (int c = 0; c < cells.size(); ++c) runs_table_->setItem(int(i), c, new QTableWidgetItem(cells[c]));
   }
   std::size_t cw = 0, ccw = 0;
@@ -203,11 +205,11 @@ void UmbmarkPage::showRuns() {
     return;
   }
   result_label_->setText(
-      tr("Centres of gravity of the errors: clockwise %1 cm (r = %2 mm), counter-clockwise %3 cm (r = %4 mm).<br>"
+      tr("Centres of gravity of the errors: clockwise %1 mm (r = %2 mm), counter-clockwise %3 mm (r = %4 mm).<br>"
          "<b>E_max,syst = %5 mm</b> — the larger of the two; kept in %6.")
-          .arg(cm(result_->cg_cw_m))
+          .arg(mm(result_->cg_cw_m))
           .arg(result_->r_cg_cw_m * 1e3, 0, 'f', 1)
-          .arg(cm(result_->cg_ccw_m))
+          .arg(mm(result_->cg_ccw_m))
           .arg(result_->r_cg_ccw_m * 1e3, 0, 'f', 1)
           .arg(result_->e_max_syst_m * 1e3, 0, 'f', 1)
           .arg(save_->savedPath().toHtmlEscaped()));

@@ -201,7 +201,8 @@ void CalibrationContext::finishManeuver(const Status& feed_status) {
     setState(step, StepState::done, summary);
   else
     setState(step, StepState::needs_redo, problems.join(QStringLiteral("; ")));
-  emit maneuverEnded(problems.isEmpty(), problems.isEmpty() ? summary : problems.join(QStringLiteral("; ")));
+  emit maneuverEnded(problems.isEmpty(), problems.isEmpty() ? tr("Recorded. Go on with Next, or Redo it.")
+                                                            : tr("Redo this step: %1").arg(problems.join(QStringLiteral("; "))));
 }
 
 Status CalibrationContext::redo() {
