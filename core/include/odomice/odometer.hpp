@@ -13,7 +13,7 @@
 //   if (!calibration) { /* calibration.error().message: one line */ }
 //   auto odometer = odomice::Odometer::open_live(*calibration);
 //   if (!odometer) { /* e.g. permission_denied: join the `input` group */ }
-//   (*odometer)->start();
+//   if (odomice::Status st = (*odometer)->start(); !st) { /* already started */ }
 //   for (;;) {                                  // the robot's control loop
 //     odomice::OdometryUpdate u = (*odometer)->latest();
 //     use(u.pose.x_m, u.pose.y_m, u.pose.phi_rad);
