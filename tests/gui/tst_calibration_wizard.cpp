@@ -9,6 +9,8 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -22,6 +24,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "calibration_wizard/calibration_wizard.hpp"
 #include "calibration_wizard/export_page.hpp"
@@ -29,8 +32,10 @@
 #include "calibration_wizard/maneuver_page.hpp"
 #include "calibration_wizard/step_panel.hpp"
 #include "calibration_wizard/umbmark_page.hpp"
+#include "gui_test_support.hpp"
 #include "main_window.hpp"
 #include "odomice/calibration_file.hpp"
+#include "odomice/recording.hpp"
 #include "odomice/umbmark.hpp"
 #include "tracking_session.hpp"
 
@@ -409,6 +414,70 @@ class TestCalibrationWizard : public QObject {
     QVERIFY2(l->distance_m > 0.05 && l->distance_m < 0.55 * 1.03, qPrintable(QString::number(l->distance_m)));
     QVERIFY2(l->straightness > 0.99, qPrintable(QString::number(l->straightness)));
     QVERIFY(w.button(QWizard::NextButton)->isEnabled());
+    click(w.button(QWizard::CancelButton));
+  }
+
+  // Recordings origin: the mice listed from one file, each step replayed
+  // from its own file chosen in the file dialog (answered as a user would);
+  // the result equals `odomice calibrate` on the same files (same frames,
+  // same solver: within 1e-12 of each parameter's scale).
+  void recordings_one_file_per_step() {
+    const QString fwd = path("rec-forward.yaml"), spin = path("rec-spin.yaml");
+    QVERIFY(gui_test::write_simulated_recording(fwd.toStdString(), Scenario::forward, 11));
+    QVERIFY(gui_test::write_simulated_recording(spin.toStdString(), Scenario::spin, 12));
+    CalibrationOptions o;
+    o.origin = WizardOrigin::recordings;
+    o.simulator_speed = 0.0;
+    o.save_path = path("rec.json").toStdString();
+    W w(std::move(o));
+    w.show();
+    QVERIFY(!w.button(QWizard::NextButton)->isEnabled());  // no mice before a recording is listed
+    auto answer_file = [](const QString& file) {
+      return [file](QWidget* dialog) {
+        auto* d = qobject_cast<QFileDialog*>(dialog);
+        QVERIFY(d);
+        d->setDirectory(QFileInfo(file).absolutePath());
+        d->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"))->setText(QFileInfo(file).fileName());
+        static_cast<QDialog*>(d)->accept();
+      };
+    };
+    gui_test::ModalAnswers answers({answer_file(fwd), answer_file(fwd), answer_file(spin)});
+    click(button(w.currentPage(), "list_from_recording"));
+    QTRY_COMPARE(w.page(W::kMice)->findChild<QTableWidget*>(QStringLiteral("mice_table"))->rowCount(), 4);
+    next(w, W::kForward);
+    click(button(w.currentPage(), "record"));
+    QTRY_COMPARE(w.context()->state(CalibrationStep::forward), StepState::done);
+    next(w, W::kSpin);
+    click(button(w.currentPage(), "record"));
+    QTRY_COMPARE(w.context()->state(CalibrationStep::spin), StepState::done);
+    QCOMPARE(answers.answered(), 3);
+    next(w, W::kLateral);
+    next(w, W::kDrive);
+    next(w, W::kResults);
+    QVERIFY(w.context()->steps().result().has_value());
+    // The same maneuvers read in batch, as `odomice calibrate` does.
+    const auto devices = w.context()->steps().devices();
+    std::vector<int> map{0, 1, 2, 3};
+    CalibrationInput in;
+    for (const DeviceInfo& d : devices) {
+      in.mice.push_back(DeviceRef{d.port, d.name, d.node});
+      in.mouse_dpi.push_back(d.mouse_dpi);
+    }
+    for (const auto& [file, kind, value] : {std::tuple{fwd, ManeuverKind::forward, 0.55}, std::tuple{spin, ManeuverKind::spin, 1.0}}) {
+      auto src = open_recording(file.toStdString());
+      QVERIFY(src.ok());
+      auto m = record_maneuver(**src, map, 4, kind, value, kind == ManeuverKind::forward ? "forward push" : "spin");
+      QVERIFY(m.ok());
+      in.maneuvers.push_back(*m);
+    }
+    auto batch = solve_calibration(in);
+    QVERIFY(batch.ok());
+    const auto& mine = w.context()->steps().result()->calibration.mice;
+    for (std::size_t i = 0; i < 4; ++i) {
+      QVERIFY(std::abs(mine[i].theta_rad - batch->calibration.mice[i].theta_rad) < 1e-12);
+      QVERIFY(std::abs(mine[i].position_m.x - batch->calibration.mice[i].position_m.x) < 1e-12);
+      QVERIFY(std::abs(mine[i].counts_per_m.y / batch->calibration.mice[i].counts_per_m.y - 1) < 1e-12);
+    }
     click(w.button(QWizard::CancelButton));
   }
 
