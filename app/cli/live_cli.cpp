@@ -1,6 +1,8 @@
 #include "live_cli.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <vector>
 
@@ -28,10 +30,25 @@ void install_stop_signals() {
 
 bool stop_requested() { return g_stop != 0; }
 
+void StreamClock::saw(std::int64_t stamp_us) {
+  if (stamp_us < stamp_us_) return;
+  stamp_us_ = stamp_us;
+  read_at_ = std::chrono::steady_clock::now();
+}
+
+std::int64_t StreamClock::now_us() const {
+  const auto since = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - read_at_);
+  return stamp_us_ + since.count();
+}
+
 int run_track_live(const Calibration& calibration, const std::string& params_path,
                    const EstimatorOptions& options, const std::string& output) {
   install_stop_signals();
-  auto source = LiveSource::open({});
+  // read() returns at least once a step (5–50 ms) while the mice are still,
+  // so the rows that say "standing still" come out one step late, not 50 ms.
+  LiveOptions live;
+  live.read_timeout = std::chrono::milliseconds(std::clamp(static_cast<int>(std::lround(options.period_s * 1e3)), 5, 50));
+  auto source = LiveSource::open({}, live);
   if (!source) return report(source.error());
   const auto devices = (*source)->devices();
   auto device_to_mouse = match_devices(calibration, devices);
@@ -53,12 +70,24 @@ int run_track_live(const Calibration& calibration, const std::string& params_pat
     std::fflush(out.get());
   };
 
+  // Steps close on wall-clock time too: a mouse that does not move sends
+  // nothing, and a robot's runtime must still see rows saying it stands
+  // still. The stream's clock is the kernel stamps (CLOCK_MONOTONIC, or the
+  // clock of a device that refused EVIOCSCLOCKID, or a replayed file's), so
+  // "now" on it is the newest motion frame's stamp plus the wall-clock time
+  // since that frame was read: a lower bound (it was stamped before it was
+  // read), so no step closes before its frames can be in.
+  StreamClock clock;
   std::vector<Frame> frames(4096);
   while (!stop_requested()) {
     auto n = (*source)->read(frames);
     if (!n) return report(n.error());
-    for (std::size_t i = 0; i < *n; ++i)
-      if (frames[i].device < device_to_mouse->size()) estimator.push(frames[i], on_step);
+    for (std::size_t i = 0; i < *n; ++i) {
+      if (frames[i].device >= device_to_mouse->size()) continue;
+      if (frames[i].kind == FrameKind::motion) clock.saw(frames[i].t_us);
+      estimator.push(frames[i], on_step);
+    }
+    if (clock.known()) estimator.advance(clock.now_us(), on_step);
     if (csv.failed()) break;  // the reader of the pipe went away
   }
   (*source)->stop();
