@@ -381,6 +381,22 @@ class TestCalibrationWizard : public QObject {
     click(w.button(QWizard::CancelButton));
   }
 
+  // A mouse that sends nothing (every report lost, as a lifted mouse): the
+  // push page warns naming it and the step needs a redo.
+  void silent_mouse_is_flagged() {
+    CalibrationOptions o = simulator_options(path("silent.json").toStdString());
+    o.robot.mice[2].dropout_probability = 0.999;  // the simulator refuses 1; 0.1 % of its counts arrive
+    W w(std::move(o));
+    w.show();
+    next(w, W::kForward);
+    click(button(w.currentPage(), "record"));
+    QTRY_COMPARE(w.context()->state(CalibrationStep::forward), StepState::needs_redo);
+    const QString warning = page_text(w.currentPage(), "silent_warning");
+    QVERIFY2(warning.contains(QStringLiteral("Mouse 3 sends nothing")), qPrintable(warning + QStringLiteral(" / ") + w.context()->note(CalibrationStep::forward)));
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), stateText(StepState::needs_redo));
+    click(w.button(QWizard::CancelButton));
+  }
+
   // Live origin: frames come from the live source on the wizard's timer; a
   // moving mouse lights up on the Mice page; Start … Stop records the push.
   void live_mice_push() {
