@@ -3,7 +3,9 @@
 // Compiled as C++17 (remote/CMakeLists.txt): websocketpp 0.8 does not build
 // as C++20. Everything websocketpp touches runs on the one network thread;
 // other threads only lock `mutex_` and post() to it.
-#define ASIO_STANDALONE
+#ifndef ASIO_STANDALONE
+#define ASIO_STANDALONE  // also set by remote/CMakeLists.txt
+#endif
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
@@ -77,6 +79,7 @@ struct FoxgloveServer::Impl {
   mutable std::mutex mutex;
   std::map<std::uint32_t, Client> clients;  // every client seen, by id
   std::map<Hdl, std::uint32_t, std::owner_less<Hdl>> by_hdl;
+  std::deque<std::uint32_t> closed_ids;  // disconnected clients still in `clients`, oldest first
   std::uint32_t next_client_id = 1;
   std::string session_id;
 
@@ -108,6 +111,14 @@ struct FoxgloveServer::Impl {
     websocketpp::lib::error_code ec;
     auto con = ws.get_con_from_hdl(hdl, ec);
     if (ec) return false;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (by_hdl.size() >= options.max_clients) {
+        con->set_status(websocketpp::http::status_code::service_unavailable,
+                        "odomice: too many viewers (" + std::to_string(options.max_clients) + ")");
+        return false;
+      }
+    }
     for (const std::string& p : con->get_requested_subprotocols()) {
       if (p == kSubprotocol) {
         con->select_subprotocol(kSubprotocol, ec);
@@ -183,6 +194,11 @@ struct FoxgloveServer::Impl {
     c.stats.connected = false;
     c.stats.queued = 0;
     by_hdl.erase(it);
+    closed_ids.push_back(c.stats.id);
+    if (closed_ids.size() > kKeptClosedClients) {
+      clients.erase(closed_ids.front());
+      closed_ids.pop_front();
+    }
   }
 
   void on_message(Hdl hdl, WsServer::message_ptr msg) {

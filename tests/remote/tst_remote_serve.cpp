@@ -429,6 +429,15 @@ class TestRemoteServe : public QObject {
     RawWsClient::Frame frame;
     QVERIFY(late.read_frame(frame, 5000));
     QVERIFY(QByteArray::fromStdString(frame.payload).contains("\"serverInfo\""));
+    // At most 32 viewers at once (ServerOptions::max_clients): the 33rd is refused.
+    std::vector<std::unique_ptr<RawWsClient>> crowd;
+    for (int i = 0; i < 31; ++i) {
+      crowd.push_back(std::make_unique<RawWsClient>());
+      QVERIFY2(crowd.back()->connect_and_handshake(server.port, 0, &error), error.c_str());
+    }
+    RawWsClient one_too_many;
+    QVERIFY(!one_too_many.connect_and_handshake(server.port, 0, &error));
+    QVERIFY2(error.find("503") != std::string::npos, error.c_str());
     server.process->terminate();
     QCOMPARE(server.finish(5000), 0);
     QVERIFY2((QString::fromUtf8(err) + server.err).contains(QStringLiteral("client 1 (")), qPrintable(server.err));

@@ -44,7 +44,12 @@ struct ServerOptions {
   std::size_t queue_messages = 1024;               // per client, drop oldest beyond
   std::size_t max_client_message_bytes = 64 * 1024;  // larger client messages are refused
   std::vector<std::pair<std::string, std::string>> metadata;  // serverInfo metadata
+  std::size_t max_clients = 32;  // connected at once; more are refused (HTTP 503)
 };
+
+// Disconnected clients whose statistics are kept (oldest forgotten first),
+// so a viewer reconnecting all day long does not grow the server.
+inline constexpr std::size_t kKeptClosedClients = 256;
 
 // Bytes buffered in websocketpp for one client before the server stops
 // handing it more (the rest waits in the bounded queue).
@@ -80,7 +85,7 @@ class FoxgloveServer {
   // Clients that hold at least one subscription now.
   std::size_t subscribed_clients() const;
 
-  // Every client seen since start (disconnected ones keep their counts), by id.
+  // Connected clients and the last kKeptClosedClients disconnected ones, by id.
   std::vector<ClientStats> client_stats() const;
 
   // Waits up to `drain` for the queues to empty, closes the connections
