@@ -1,15 +1,30 @@
 #!/usr/bin/env bash
-# The unit, cli and device tiers under AddressSanitizer + UndefinedBehaviorSanitizer
-# (CMakePresets.json `asan`: Debug, no GUI, no benchmarks) in build-asan/.
-# Any sanitizer report aborts its test. Run after scripts/install-deps.sh.
-# Not part of scripts/test.sh (CI's 10-minute budget): from a clean clone
-# without ccache this takes 7 m 19 s wall / 6 m 35 s CPU (tst_tracking_accuracy
-# alone 80 s in Debug) against 6 m 02 s for scripts/test.sh, measured on the
-# shared 2-core machine; about 4 + 4.5 min on idle cores, too close to 10.
+# The unit and device tiers under AddressSanitizer + UndefinedBehaviorSanitizer
+# (CMakePresets.json `asan`: Debug at -O1, no GUI, no benchmarks) in
+# build-asan/. Any sanitizer report aborts its test. scripts/test.sh (CI)
+# runs this after the normal tiers; run it alone after scripts/install-deps.sh.
+#
+#   scripts/test-asan.sh                      unit + device tiers
+#   scripts/test-asan.sh -L 'unit|cli|device' extra arguments go to ctest
+#
+# Only the executables of the selected tests are built (their names are
+# their targets'), not the CLI tier's: on this 2-core machine every target
+# costs CI time. The timings are in README "Continuous integration".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-cmake --preset asan "${launcher[@]}"
-cmake --build --preset asan
-ctest --preset asan
+cmake --preset asan "${launcher[@]}" >/dev/null
+
+# The selected tests (`ctest -N` lists them before anything is built) that
+# are also build targets, plus the CLI the fault tests start.
+mapfile -t tests < <(ctest --preset asan -N "$@" | sed -n 's/^ *Test *#[0-9]*: *//p')
+mapfile -t known < <(ninja -C build-asan -t targets all | sed -n 's/^\([A-Za-z0-9_.-]*\): .*/\1/p')
+targets=(odomice)
+for t in "${tests[@]}"; do
+  for k in "${known[@]}"; do
+    if [ "$t" = "$k" ]; then targets+=("$t"); break; fi
+  done
+done
+cmake --build --preset asan --target "${targets[@]}"
+ctest --preset asan "$@"

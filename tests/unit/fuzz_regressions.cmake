@@ -34,3 +34,16 @@ target_compile_definitions(tst_faults_record PRIVATE UMOCKDEV_RUN="${UMOCKDEV_RU
 set_tests_properties(tst_faults_record PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=verify_asan_link_order=0")
 add_dependencies(tst_faults_record odomice)
+
+# A recording larger than 2 GiB streamed in constant memory, in process and
+# through `odomice info` / `odomice track` (label bench: writes ~2.4 GB to
+# /tmp once, then reuses it).
+if(ODOMICE_BUILD_BENCHMARKS)
+  odomice_add_qtest(tst_big_recording SOURCES bench/tst_big_recording.cpp LABELS bench TIMEOUT 1800)
+  add_dependencies(tst_big_recording odomice)
+endif()
+
+# Security properties: paths inside files never opened, udev-rule text
+# never from a file's strings, bounded pose CSV lines (label unit).
+odomice_add_qtest(tst_faults_security SOURCES unit/tst_faults_security.cpp LABELS unit TIMEOUT 120)
+add_dependencies(tst_faults_security odomice)

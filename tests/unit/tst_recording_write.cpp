@@ -127,15 +127,16 @@ class TestRecordingWrite : public QObject {
     const QByteArray s = spool.readAll();
     QVERIFY(s.startsWith("- node: /dev/input/event7\n"));
     QVERIFY(s.contains("- [  0,    200,   2,   1,       4] # EV_REL / REL_Y"));
-    // The main file alone lists 1 of 3 devices: a clear error that says
-    // where the others are.
-    auto partial = open_recording(path);
-    QVERIFY(!partial.ok());
-    QCOMPARE(partial.error().code, Errc::parse_error);
-    QVERIFY2(partial.error().message.starts_with(path + ":4: ndevices is 3 but the file lists 1") &&
-                 partial.error().message.find(".devN.part") != std::string::npos,
-             partial.error().message.c_str());
-    // A crash now: concatenating the parts is the recording.
+    const std::vector<Frame> want{{100, 0, FrameKind::motion, 1, 2}, {200, 1, FrameKind::motion, 3, 4}};
+    // The main file alone lists 1 of 3 devices: the reader takes the
+    // others from the spools beside it (a crash now loses nothing flushed).
+    std::vector<DeviceInfo> devices;
+    auto partial = read_frames(path, &devices);
+    QVERIFY2(partial.ok(), partial.ok() ? "" : partial.error().message.c_str());
+    QCOMPARE(devices.size(), std::size_t(3));
+    QCOMPARE(devices[1].port, std::string("usb-0000:00:14.0-2.1"));
+    QVERIFY(*partial == want);
+    // Concatenating the parts is the same recording.
     const QString joined = QString::fromStdString(path + ".joined.yaml");
     QFile j(joined);
     QVERIFY(j.open(QIODevice::WriteOnly));
@@ -147,7 +148,6 @@ class TestRecordingWrite : public QObject {
     j.close();
     auto got = read_frames(joined.toStdString());
     QVERIFY2(got.ok(), got.ok() ? "" : got.error().message.c_str());
-    const std::vector<Frame> want{{100, 0, FrameKind::motion, 1, 2}, {200, 1, FrameKind::motion, 3, 4}};
     QVERIFY(*got == want);
     QVERIFY((*w)->close().ok());
     QVERIFY((*w)->write({300, 0, FrameKind::motion, 1, 1}).error().code == Errc::invalid_argument);

@@ -6,6 +6,7 @@
 // only the first four columns.
 #pragma once
 
+#include <cstddef>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -31,6 +32,12 @@ class PoseCsvWriter {
 
 // Writes t_s,x_m,y_m,phi_rad rows (e.g. the simulator's truth) atomically.
 Status write_pose_csv(const std::string& path, const std::vector<TimedPose>& poses);
+
+// Bounds of read_pose_csv(), so a corrupt or hostile file cannot size an
+// allocation: a longer line or more rows is a parse_error naming the line.
+// 16 M rows (512 MiB of poses) is 4.4 hours of 1 kHz truth.
+inline constexpr std::size_t kPoseCsvMaxLineBytes = 64 * 1024;
+inline constexpr std::size_t kPoseCsvMaxRows = 16u << 20;
 
 // Reads the first four columns of a pose CSV; the header must start with
 // t_s,x_m,y_m,phi_rad. Errors name the file and line.

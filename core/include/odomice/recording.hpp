@@ -19,8 +19,10 @@
 // device index first); memory is bounded by kMaxDevices buffers, never by
 // the file's length. The writer streams device 0 straight into the file and
 // spools devices 1.. to sidecar files `PATH.devN.part` (flushed with the main
-// file) that close() appends, so a crash leaves `cat PATH PATH.dev*.part` as
-// the recovered recording. device_added / device_removed markers are written
+// file) that close() appends. After a crash (SIGKILL, power loss) the main
+// file lists fewer devices than its `ndevices`: open_recording() then reads
+// devices 1.. from the spools beside it, with a warning, so nothing flushed
+// is lost (`cat PATH PATH.dev1.part PATH.dev2.part ...` makes it one file). device_added / device_removed markers are written
 // as comments `# odomice: device_removed at SEC.USEC` that libinput's tools
 // ignore and our reader turns back into markers.
 #pragma once

@@ -6,41 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_fields.hpp"
+
 namespace odomice {
 namespace {
 
 using nlohmann::json;
-
-// Validation errors carry the JSON path of the offending field.
-struct FieldError {
-  std::string path;
-  std::string expected;
-};
-
-const json& require(const json& obj, const std::string& path, const char* key) {
-  auto it = obj.find(key);
-  if (it == obj.end()) throw FieldError{path + key, "is missing"};
-  return *it;
-}
-
-double finite_number(const json& v, const std::string& path) {
-  if (!v.is_number()) throw FieldError{path, "must be a number"};
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) throw FieldError{path, "must be finite"};
-  return x;
-}
-
-Vec2 vec2(const json& v, const std::string& path) {
-  if (!v.is_array() || v.size() != 2) throw FieldError{path, "must be an array of 2 numbers"};
-  return Vec2{finite_number(v[0], path + "[0]"), finite_number(v[1], path + "[1]")};
-}
-
-std::string optional_string(const json& obj, const std::string& path, const char* key) {
-  auto it = obj.find(key);
-  if (it == obj.end() || it->is_null()) return {};
-  if (!it->is_string()) throw FieldError{path + key, "must be a string"};
-  return it->get<std::string>();
-}
+using namespace json_fields;
 
 MouseModel parse_mouse(const json& m, const std::string& path) {
   if (!m.is_object()) throw FieldError{path, "must be an object"};
@@ -151,13 +123,7 @@ Result<Calibration> parse_calibration(const std::string& json_text, const std::s
     }
     return Error{Errc::parse_error, origin + ": not valid JSON"};
   }
-  try {
-    return parse(doc);
-  } catch (const FieldError& e) {
-    return Error{Errc::parse_error, origin + ": field " + e.path + " " + e.expected};
-  } catch (const json::exception& e) {
-    return Error{Errc::parse_error, origin + ": " + e.what()};
-  }
+  return parse_fields(origin, [&doc] { return parse(doc); });
 }
 
 Result<std::string> read_calibration_text(const std::string& path) {

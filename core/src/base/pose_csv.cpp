@@ -2,7 +2,7 @@
 
 #include <charconv>
 #include <fstream>
-#include <sstream>
+#include <string_view>
 
 #include "odomice/calibration_file.hpp"
 
@@ -40,17 +40,54 @@ Status write_pose_csv(const std::string& path, const std::vector<TimedPose>& pos
   return write_file_atomically(path, text);
 }
 
+namespace {
+
+enum class LineRead { ok, eof, too_long, failed };
+
+// The next line of `in` into `buf` (NUL-free text, no '\n'), at most
+// kPoseCsvMaxLineBytes: std::getline would grow a string as long as the
+// file when it holds no newline.
+LineRead next_line(std::istream& in, std::vector<char>& buf, std::string_view& line) {
+  in.getline(buf.data(), static_cast<std::streamsize>(buf.size()));
+  const auto n = static_cast<std::size_t>(in.gcount());
+  if (in.bad()) return LineRead::failed;
+  if (in.fail()) {
+    if (in.eof() && n == 0) return LineRead::eof;
+    return LineRead::too_long;  // filled buf without meeting a '\n'
+  }
+  // gcount counts the '\n' it extracted (not stored), except at EOF.
+  line = std::string_view(buf.data(), in.eof() ? n : n - 1);
+  return LineRead::ok;
+}
+
+}  // namespace
+
 Result<std::vector<TimedPose>> read_pose_csv(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) return Error{Errc::not_found, path + ": cannot open pose CSV"};
-  std::string line;
-  if (!std::getline(in, line) || !line.starts_with("t_s,x_m,y_m,phi_rad"))
+  std::vector<char> buf(kPoseCsvMaxLineBytes + 1);
+  std::string_view line;
+  std::size_t line_no = 1;
+  const auto bad_line = [&](LineRead r) -> Error {
+    if (r == LineRead::failed) return Error{Errc::io_error, path + ": read failed"};
+    return Error{Errc::parse_error, path + ":" + std::to_string(line_no) + ": line longer than " +
+                                        std::to_string(kPoseCsvMaxLineBytes) + " bytes (not a pose CSV?)"};
+  };
+  if (const LineRead r = next_line(in, buf, line); r == LineRead::too_long || r == LineRead::failed)
+    return bad_line(r);
+  else if (r == LineRead::eof || !line.starts_with("t_s,x_m,y_m,phi_rad"))
     return Error{Errc::parse_error, path + ":1: header must start with t_s,x_m,y_m,phi_rad"};
   std::vector<TimedPose> poses;
-  std::size_t line_no = 1;
-  while (std::getline(in, line)) {
+  for (;;) {
     ++line_no;
+    const LineRead r = next_line(in, buf, line);
+    if (r == LineRead::eof) break;
+    if (r != LineRead::ok) return bad_line(r);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty()) continue;
+    if (poses.size() == kPoseCsvMaxRows)
+      return Error{Errc::parse_error, path + ":" + std::to_string(line_no) + ": more than " +
+                                          std::to_string(kPoseCsvMaxRows) + " rows"};
     double v[4];
     const char* p = line.data();
     const char* end = line.data() + line.size();

@@ -11,8 +11,12 @@
 //     per device: the first streamed live, the others appended on exit);
 //  2. one cursor per device (own file handle and buffer) parses its section
 //     lazily; MergedSource merges them by timestamp.
+// A recording whose writer was killed before close() continues in spool
+// files beside it (PATH.devN.part, see recover_spools()): the pre-scan
+// reads their headers too and their cursors read them.
 // Memory is a fixed buffer per device, whatever the file's length. Unknown
 // keys, comments, `hid:` / `libinput:` entries are skipped by indentation.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
@@ -37,6 +41,7 @@ bool is_item(std::string_view rest) { return rest == "-" || rest.starts_with("- 
 struct DeviceSection {
   DeviceInfo info;
   std::string device_group;  // udev LIBINPUT_DEVICE_GROUP
+  std::string file;          // the recording, or its spool PATH.devN.part
   bool has_events = false;
   std::uint64_t events_begin = 0;
   std::uint64_t events_end = LineReader::kToEof;
@@ -67,11 +72,10 @@ std::optional<std::array<std::uint16_t, 4>> parse_id(std::string_view v) {
 
 // ---- pass 1: headers and section offsets ---------------------------------
 
-Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
-  auto opened = LineReader::open(path);
-  if (!opened) return std::move(opened).error();
-  LineReader& reader = **opened;
-
+// The pre-scan's state, kept across files: an interrupted RecordingWriter
+// leaves devices 1.. in spool files that continue the main file's
+// `devices:` list (see recover_spools()).
+struct HeaderScan {
   std::optional<std::int64_t> ndevices;
   std::uint64_t ndevices_line = 0;
   bool have_version = false;
@@ -82,9 +86,18 @@ Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
   std::size_t di = 0, dk = 0, sub_col = npos;
   bool in_props = false;
 
+  // Scans `path` (the recording, or one of its spools) line by line.
+  Status scan(const std::string& path);
+};
+
+Status HeaderScan::scan(const std::string& path) {
+  auto opened = LineReader::open(path);
+  if (!opened) return std::move(opened).error();
+  LineReader& reader = **opened;
+
   // Lines inside an events section are only checked for where the section
   // ends (a line back at the device's key column).
-  const auto inside_events = [&dk](std::string_view s) {
+  const auto inside_events = [this](std::string_view s) {
     const std::size_t col = leading_spaces(s);
     const std::string_view rest = s.substr(col);
     return rest.empty() || rest[0] == '#' || col > dk || (col == dk && is_item(rest));
@@ -140,6 +153,7 @@ Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
         return parse_error(path, ln.number,
                            "more than " + std::to_string(kRecordingMaxDevices) + " devices in one recording");
       devs.emplace_back();
+      devs.back().file = path;
       in_dev = true;
       di = col;
       std::size_t k = 1;
@@ -219,20 +233,83 @@ Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
     }
   }
   if (reader.failed()) return reader.error();
+  return {};
+}
 
-  if (!have_version) return parse_error(path, 1, "missing 'version:' (not a libinput recording)");
-  if (!ndevices) return parse_error(path, 1, "missing 'ndevices:'");
-  if (static_cast<std::size_t>(*ndevices) != devs.size()) {
-    std::string what = "ndevices is " + std::to_string(*ndevices) + " but the file lists " +
-                       std::to_string(devs.size()) + " device(s)";
-    // An interrupted RecordingWriter leaves the other devices in its spools.
-    const std::string spool = path + ".dev" + std::to_string(devs.size()) + ".part";
-    if (::access(spool.c_str(), F_OK) == 0)
-      what += " (an interrupted recording? append " + path + ".devN.part to it)";
-    return parse_error(path, ndevices_line, what);
+std::string spool_path(const std::string& path, std::size_t device) {
+  return path + ".dev" + std::to_string(device) + ".part";
+}
+
+bool file_exists(const std::string& path) { return ::access(path.c_str(), F_OK) == 0; }
+
+// A RecordingWriter killed before close() (SIGKILL, power loss) leaves
+// devices 1.. in PATH.devN.part, each the next item of the `devices:` list
+// (header, then its events): the main file lists fewer devices than its
+// `ndevices`. When every missing device's spool is beside the file, read
+// them as the rest of the recording, with a warning; else the error says
+// which spool is missing. Only files named after the user's own file are
+// opened. A spool still empty (killed between flushing the main file and
+// it, before its first frame ever reached the disk) holds no device: that
+// device is left out, with a warning — the others' frames still read.
+Status recover_spools(const std::string& path, HeaderScan& scan) {
+  const std::size_t in_file = scan.devs.size();
+  const auto want = static_cast<std::size_t>(*scan.ndevices);
+  for (std::size_t k = in_file; k < want; ++k) {
+    if (!file_exists(spool_path(path, k))) {
+      std::string what = "ndevices is " + std::to_string(want) + " but the file lists " +
+                         std::to_string(in_file) + " device(s)";
+      if (k > in_file || file_exists(spool_path(path, k + 1)))
+        what += " and the spool " + spool_path(path, k) + " of an interrupted recording is missing";
+      return parse_error(path, scan.ndevices_line, what);
+    }
   }
+  std::size_t left_out = 0;
+  for (std::size_t k = in_file; k < want; ++k) {
+    const std::string spool = spool_path(path, k);
+    const std::size_t before = scan.devs.size();
+    // A spool starts at a device item, as if the main file went on.
+    scan.top = HeaderScan::Top::devices;
+    scan.sub = HeaderScan::Sub::none;
+    scan.in_dev = false;
+    if (Status s = scan.scan(spool); !s) return s;
+    if (scan.devs.size() == before) {
+      struct stat st {};
+      if (::stat(spool.c_str(), &st) == 0 && st.st_size == 0) {
+        log_warning(spool + ": empty (the recorder was killed before its first flush); device " +
+                    std::to_string(k) + " is left out");
+        ++left_out;
+        continue;
+      }
+      return parse_error(spool, 1, "holds no device section (not a spool of " + base_name(path) + ")");
+    }
+    if (scan.devs.size() != before + 1)
+      return parse_error(spool, 1, "holds " + std::to_string(scan.devs.size() - before) +
+                                       " device sections (a spool holds one)");
+  }
+  log_warning(path + ": interrupted recording (ndevices " + std::to_string(want) + ", " +
+              std::to_string(in_file) + " in the file): devices " + std::to_string(in_file) + ".." +
+              std::to_string(want - 1) + " read from " + base_name(path) + ".dev" + std::to_string(in_file) +
+              ".part" + (want - 1 > in_file ? ".." + base_name(spool_path(path, want - 1)) : std::string()) +
+              (left_out ? " (" + std::to_string(left_out) + " empty, left out)" : std::string()) +
+              "; `cat` the file and its spools in device order into one file to keep it whole");
+  return {};
+}
+
+Result<std::vector<DeviceSection>> scan_headers(const std::string& path) {
+  HeaderScan scan;
+  if (Status s = scan.scan(path); !s) return s.error();
+  if (!scan.have_version) return parse_error(path, 1, "missing 'version:' (not a libinput recording)");
+  if (!scan.ndevices) return parse_error(path, 1, "missing 'ndevices:'");
+  if (static_cast<std::size_t>(*scan.ndevices) > scan.devs.size()) {
+    if (Status s = recover_spools(path, scan); !s) return s.error();
+  } else if (static_cast<std::size_t>(*scan.ndevices) != scan.devs.size()) {
+    return parse_error(path, scan.ndevices_line,
+                       "ndevices is " + std::to_string(*scan.ndevices) + " but the file lists " +
+                           std::to_string(scan.devs.size()) + " device(s)");
+  }
+  std::vector<DeviceSection> devs = std::move(scan.devs);
   // RecordingWriter refuses to write one: nothing could be tracked from it.
-  if (devs.empty()) return parse_error(path, ndevices_line, "the recording lists no devices (ndevices: 0)");
+  if (devs.empty()) return parse_error(path, scan.ndevices_line, "the recording lists no devices (ndevices: 0)");
   for (auto& d : devs) {
     d.info.port = port_from_phys(d.info.phys);
     if (d.info.port.empty()) d.info.port = port_from_device_group(d.device_group);
@@ -480,7 +557,7 @@ Result<std::unique_ptr<Source>> open_libinput_recording(const std::string& path)
       cursors.push_back(std::make_unique<EmptyCursor>());
       continue;
     }
-    auto reader = LineReader::open(path, d.events_begin, d.events_end, d.events_line, buffer_bytes);
+    auto reader = LineReader::open(d.file, d.events_begin, d.events_end, d.events_line, buffer_bytes);
     if (!reader) return std::move(reader).error();
     cursors.push_back(std::make_unique<LibinputCursor>(std::move(*reader), static_cast<DeviceIndex>(i)));
   }

@@ -5,10 +5,12 @@
 // device 0's header and events stream straight into PATH; devices 1.. are
 // spooled, header first, to sidecar files PATH.devN.part that flush()
 // flushes with the main file and close() appends to it (then deletes). A
-// crash therefore loses nothing flushed: `cat PATH PATH.dev1.part ...` is
-// the recording. Besides libinput's keys we add `phys:` under `evdev:`
-// (ignored by libinput's tools, read back by ours) and write device_added /
-// device_removed markers as comments "# odomice: device_removed at S.U".
+// crash therefore loses nothing flushed: the reader takes devices 1.. from
+// the spools when PATH lists fewer than its `ndevices` (libinput_reader.cpp),
+// and `cat PATH PATH.dev1.part ...` is the same recording. Besides
+// libinput's keys we add `phys:` under `evdev:` (ignored by libinput's
+// tools, read back by ours) and write device_added / device_removed markers
+// as comments "# odomice: device_removed at S.U".
 // Timestamps are written as given (the live recorder subtracts its start).
 #include <sys/utsname.h>
 #include <unistd.h>

@@ -1,11 +1,10 @@
 // Mice files: the calibration schema plus optional "simulation" objects.
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "../base/json_fields.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/simulator.hpp"
 #include "simulated_device.hpp"
@@ -14,23 +13,7 @@ namespace odomice {
 namespace {
 
 using nlohmann::json;
-
-struct FieldError {
-  std::string path;
-  std::string expected;
-};
-
-// Reads an optional number key of `obj` into `value`, checking its range.
-template <class Valid>
-void read_number(const json& obj, const std::string& path, const char* key, double& value,
-                 Valid valid, const char* expected) {
-  auto it = obj.find(key);
-  if (it == obj.end()) return;
-  if (!it->is_number()) throw FieldError{path + key, "must be a number"};
-  const double v = it->get<double>();
-  if (!std::isfinite(v) || !valid(v)) throw FieldError{path + key, expected};
-  value = v;
-}
+using namespace json_fields;
 
 const json* simulation_object(const json& obj, const std::string& path) {
   auto it = obj.find("simulation");
@@ -56,7 +39,7 @@ void reject_unknown_keys(const json& sim, const std::string& path,
 void read_simulation_keys(const json& doc, SimulatedRobot& robot) {
   if (const json* sim = simulation_object(doc, "")) {
     reject_unknown_keys(*sim, "simulation.", {"surface_scale"});
-    read_number(*sim, "simulation.", "surface_scale", robot.surface_scale,
+    optional_number(*sim, "simulation.", "surface_scale", robot.surface_scale,
                 [](double v) { return v >= 0.5 && v <= 2.0; }, "must be a number in [0.5, 2]");
   }
   const json& mice = doc.at("mice");  // validated by parse_calibration
@@ -68,15 +51,15 @@ void read_simulation_keys(const json& doc, SimulatedRobot& robot) {
     SimulatedMouse& m = robot.mice[i];
     reject_unknown_keys(*sim, p, {"poll_hz", "jitter_us", "noise_fraction", "scale_error",
                                   "dropout_probability"});
-    read_number(*sim, p, "poll_hz", m.poll_hz, [](double v) { return v >= 1.0 && v <= 8000.0; },
+    optional_number(*sim, p, "poll_hz", m.poll_hz, [](double v) { return v >= 1.0 && v <= 8000.0; },
                 "must be a polling rate in [1, 8000] Hz");
-    read_number(*sim, p, "jitter_us", m.jitter_us, [](double v) { return v >= 0.0; },
+    optional_number(*sim, p, "jitter_us", m.jitter_us, [](double v) { return v >= 0.0; },
                 "must be a number >= 0 (microseconds)");
-    read_number(*sim, p, "noise_fraction", m.noise_fraction,
+    optional_number(*sim, p, "noise_fraction", m.noise_fraction,
                 [](double v) { return v >= 0.0 && v <= 0.1; }, "must be a number in [0, 0.1]");
-    read_number(*sim, p, "scale_error", m.scale_error,
+    optional_number(*sim, p, "scale_error", m.scale_error,
                 [](double v) { return v >= 0.1 && v <= 10.0; }, "must be a number in [0.1, 10]");
-    read_number(*sim, p, "dropout_probability", m.dropout_probability,
+    optional_number(*sim, p, "dropout_probability", m.dropout_probability,
                 [](double v) { return v >= 0.0 && v < 1.0; }, "must be a probability in [0, 1)");
   }
 }
@@ -94,14 +77,11 @@ Result<SimulatedRobot> parse_simulated_robot(const std::string& json_text,
     m.truth.device = sim::device_ref_for(m.truth, i);
     robot.mice.push_back(std::move(m));
   }
-  try {
+  // parse_calibration() accepted the text: it is valid JSON.
+  return parse_fields(origin, [&] {
     read_simulation_keys(json::parse(json_text), robot);
-  } catch (const FieldError& e) {
-    return Error{Errc::parse_error, origin + ": field " + e.path + " " + e.expected};
-  } catch (const json::exception& e) {
-    return Error{Errc::parse_error, origin + ": " + e.what()};
-  }
-  return robot;
+    return std::move(robot);
+  });
 }
 
 Result<SimulatedRobot> load_simulated_robot(const std::string& path) {
