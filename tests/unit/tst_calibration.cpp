@@ -238,7 +238,7 @@ class TestCalibration : public QObject {
     // see theta_target_statistics), so 0.05° is a 1.8σ bound that the worst
     // of 4 mice exceeds in ~1 run in 4 (7 of 20 seeds). The target is kept;
     // the miss is reported, not hidden.
-    QEXPECT_FAIL("seed 3", "worst-of-4 mice at 2.1 sigma: 0.053 deg against the 0.05 deg target", Continue);
+    QEXPECT_FAIL("seed 3", "worst-of-4 mice at 2.0 sigma (Cramer-Rao bound): 0.053 deg against the 0.05 deg target", Continue);
     QVERIFY2(j.theta_rad < 0.05 * kDeg, qPrintable(QString::number(j.theta_rad / kDeg)));
     QVERIFY2(j.position_m < 0.5e-3, qPrintable(QString::number(j.position_m * 1e3)));
     QVERIFY2(j.cx_rel < 0.003 && j.cy_rel < 0.003, qPrintable(QString::number(j.c_rel() * 100)));
@@ -334,6 +334,8 @@ class TestCalibration : public QObject {
     constexpr int kSeeds = 20;
     std::vector<double> d[4];  // joint − paper: θ (deg), position (mm), c_x, c_y (%)
     int worse[4] = {0, 0, 0, 0};
+    double z2_joint = 0.0, z2_paper = 0.0;  // Σ (θ error / reported σ_θ)²
+    int n_z = 0;
     for (int seed = 1; seed <= kSeeds; ++seed) {
       CalibrationInput in = input_for(robot);
       const auto s = static_cast<std::uint64_t>(seed);
@@ -343,6 +345,13 @@ class TestCalibration : public QObject {
       auto joint = solve_calibration(in, CalibrationMethod::joint);
       auto paper = solve_calibration(in, CalibrationMethod::paper);
       QVERIFY(joint.ok() && paper.ok());
+      for (std::size_t i = 0; i < robot.mice.size(); ++i) {
+        const double ej = wrap_angle(joint->calibration.mice[i].theta_rad - robot.mice[i].truth.theta_rad);
+        const double ep = wrap_angle(paper->calibration.mice[i].theta_rad - robot.mice[i].truth.theta_rad);
+        z2_joint += std::pow(ej / joint->sigma[i].theta_rad, 2);
+        z2_paper += std::pow(ep / paper->sigma[i].theta_rad, 2);
+        ++n_z;
+      }
       const Errors j = errors(joint->calibration, robot), p = errors(paper->calibration, robot);
       const double diff[4] = {(j.theta_rad - p.theta_rad) / kDeg, (j.position_m - p.position_m) * 1e3,
                               (j.cx_rel - p.cx_rel) * 100, (j.cy_rel - p.cy_rel) * 100};
@@ -350,6 +359,19 @@ class TestCalibration : public QObject {
         d[k].push_back(diff[k]);
         worse[k] += diff[k] > 0.0;
       }
+    }
+    const double rms_joint = std::sqrt(z2_joint / n_z), rms_paper = std::sqrt(z2_paper / n_z);
+    qInfo("RMS of theta error / reported sigma: joint %.2f, paper %.2f", rms_joint, rms_paper);
+    // With c_x = c_y enforced, the reported σ includes the unknown axis
+    // ratio (prior: within 2 %, solver.cpp): it must cover the tied-model
+    // bias where the axes differ (measured 0.90 joint, 0.85 paper; without
+    // the ratio in σ it was 16), and be conservative where they do not
+    // (measured 0.08 / 0.10). Bounds: a factor 1.5 either way of 1.
+    if (equal_axes) {
+      QVERIFY2(rms_joint < 1.0 && rms_paper < 1.0, qPrintable(QStringLiteral("%1 %2").arg(rms_joint).arg(rms_paper)));
+    } else {
+      QVERIFY2(rms_joint > 0.67 && rms_joint < 1.5, qPrintable(QString::number(rms_joint)));
+      QVERIFY2(rms_paper > 0.67 && rms_paper < 1.5, qPrintable(QString::number(rms_paper)));
     }
     const char* name[4] = {"theta deg", "position mm", "c_x %", "c_y %"};
     for (int k = 0; k < 4; ++k) {

@@ -21,9 +21,10 @@
 //    enforced: a common stretch of the lateral axis is then (nearly)
 //    unobservable, DESIGN.md §4. Weights follow the count-noise model of the
 //    simulator and estimator: σ² = (5e-4 m/√m)²·path + (1 count)².
-// Both report a 1σ uncertainty per parameter (residual variance × (JᵀWJ)⁻¹;
-// with no redundancy, the a-priori noise model alone) and the residual of
-// each maneuver, and warn (CalibrationResult::warnings, also log_warning())
+// Both report a 1σ uncertainty per parameter (the noise model's (JᵀWJ)⁻¹,
+// scaled by the residual variance when the residuals' χ² exceeds its 99 %
+// quantile; with c_x = c_y enforced it includes the unknown axis ratio,
+// taken to be within 2 %) and the residual of each maneuver, and warn (CalibrationResult::warnings, also log_warning())
 // about 2 mice, a collinear layout, silent mice, crooked pushes and a spin
 // that disagrees with the reference calibration.
 #pragma once

@@ -40,13 +40,17 @@ Eigen::Vector2d displacement(double theta, double cx, double cy, const CountSum&
 }
 
 Problem::Problem(const std::vector<Maneuver>& maneuvers, std::vector<std::vector<bool>> active,
-                 const std::vector<MouseModel>& start, bool tied)
-    : maneuvers_(maneuvers), active_(std::move(active)), tied_(tied) {
+                 const std::vector<MouseModel>& start, bool tied, double axis_ratio_sigma)
+    : maneuvers_(maneuvers),
+      active_(std::move(active)),
+      tied_(tied),
+      axis_ratio_sigma_(tied ? 0.0 : std::max(0.0, axis_ratio_sigma)) {
   const std::size_t k = start.size();
   for (const MouseModel& m : start)
     c_ref_.push_back(tied ? 0.5 * (m.counts_per_m.x + m.counts_per_m.y)
                           : std::sqrt(m.counts_per_m.x * m.counts_per_m.y));
   n_params_ = static_cast<Eigen::Index>(k * (tied ? 4 : 5));
+  if (axis_ratio_sigma_ > 0.0) n_residuals_ += static_cast<Eigen::Index>(k);
   w_.assign(maneuvers.size(), std::vector<double>(k, 0.0));
   w_steps_.resize(maneuvers.size());
   for (std::size_t j = 0; j < maneuvers.size(); ++j) {
@@ -174,6 +178,9 @@ void Problem::residuals(const Eigen::VectorXd& p, Eigen::VectorXd& r) const {
     r[n++] = w * e.x();
     r[n++] = w * e.y();
   });
+  if (axis_ratio_sigma_ > 0.0)  // c = c_ref / u: ln(c_x / c_y) = ln(u_y / u_x)
+    for (std::size_t i = 0; i < mouse_count(); ++i)
+      r[n++] = std::log(p[index(i, 4)] / p[index(i, 3)]) / axis_ratio_sigma_;
 }
 
 Eigen::MatrixXd Problem::jacobian(const Eigen::VectorXd& p) const {

@@ -41,8 +41,12 @@ class Problem {
  public:
   // `active[j][i]`: mouse i takes part in maneuver j. `start` gives the
   // reference resolutions and the weights (fixed during the solve).
+  // `axis_ratio_sigma` > 0 (untied only) adds, per mouse, the prior
+  // residual ln(c_x / c_y) / axis_ratio_sigma ("a sensor's two axes agree
+  // to about this fraction"): the uncertainty of a tied fit, whose c_x = c_y
+  // is an assumption, is taken from this problem at the tied solution.
   Problem(const std::vector<Maneuver>& maneuvers, std::vector<std::vector<bool>> active,
-          const std::vector<MouseModel>& start, bool tied);
+          const std::vector<MouseModel>& start, bool tied, double axis_ratio_sigma = 0.0);
 
   std::size_t mouse_count() const noexcept { return c_ref_.size(); }
   Eigen::Index parameter_count() const noexcept { return n_params_; }
@@ -68,6 +72,7 @@ class Problem {
   std::vector<std::vector<bool>> active_;
   std::vector<double> c_ref_;
   bool tied_;
+  double axis_ratio_sigma_ = 0.0;
   Eigen::Index n_params_ = 0;
   Eigen::Index n_residuals_ = 0;
   std::size_t drive_steps_ = 0;

@@ -43,6 +43,14 @@ constexpr double kSpinMismatchMinRad = 10.0 * kDeg;
 // several per cent, a wrong --distance unit (cm for m) by 100x.
 constexpr double kDpiMismatchFraction = 0.25;
 
+// With c_x = c_y enforced (no lateral push, or the paper's method) the
+// reported uncertainty includes the unknown axis ratio: the untied problem
+// at the tied solution with the prior "a sensor's axes agree within 2 %"
+// (the simulated mice: 0.6–2 %; paper Tables 1 and 3: resolutions within
+// ±3 %). Without it the σ of a tied fit is that of the noise alone: over 20
+// seeds without a lateral push the θ errors were 16× the σ it gave.
+constexpr double kAxisRatioSigma = 0.02;
+
 // A layout is nearly collinear when the smaller principal spread of the
 // sensor positions is below 1 % of the larger (variance ratio 1e-4).
 constexpr double kCollinearRatio = 1e-2;
@@ -315,7 +323,7 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
     // Uncertainty of the exactly determined push + spin system.
     const std::vector<Maneuver> used{forward, spin};
     std::vector<std::vector<bool>> used_active(2, std::vector<bool>(k, true));
-    const Problem problem(used, used_active, mice, /*tied=*/true);
+    const Problem problem(used, used_active, mice, /*tied=*/false, kAxisRatioSigma);
     result.sigma = uncertainties(problem, problem.pack(mice), singular);
     const Problem all(in.maneuvers, active, mice, /*tied=*/true);
     result.residuals = all.maneuver_residuals(mice);
@@ -329,7 +337,12 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
     Eigen::VectorXd p = problem.pack(start);
     result.iterations = levenberg_marquardt(problem, p);
     problem.unpack(p, mice);
-    result.sigma = uncertainties(problem, p, singular);
+    if (result.axes_tied) {
+      const Problem open_axes(in.maneuvers, active, mice, /*tied=*/false, kAxisRatioSigma);
+      result.sigma = uncertainties(open_axes, open_axes.pack(mice), singular);
+    } else {
+      result.sigma = uncertainties(problem, p, singular);
+    }
     result.residuals = problem.maneuver_residuals(mice);
   }
   for (MouseModel& m : mice) m.theta_rad = wrap_angle(m.theta_rad);
