@@ -53,7 +53,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // 0.13–0.28 mm / 0.07–0.13 % over seeds. The wizard must hand the solver the
 // same maneuvers: a wiring fault (a wrong value, sign or maneuver) costs
 // degrees, centimetres and per cent, far outside these.
-constexpr double kThetaTolRad = 0.05 * kDeg * 1.2;  // the 0.05° target missed by 6 % on one seed in tst_calibration
+constexpr double kThetaTolRad = 0.05 * kDeg;
 constexpr double kPositionTolM = 0.5e-3;
 constexpr double kResolutionTolRel = 0.003;
 
@@ -378,6 +378,28 @@ class TestCalibrationWizard : public QObject {
     const QStringList list = warnings(w);
     QVERIFY2(list.filter(QStringLiteral("2 mice")).size() == 1, qPrintable(list.join(QStringLiteral("\n"))));
     QCOMPARE(w.currentPage()->findChild<QTableWidget*>(QStringLiteral("results_table"))->rowCount(), 2);
+    click(w.button(QWizard::CancelButton));
+  }
+
+  // Back while a (paced, real-time) simulated push is being recorded: the
+  // recording is abandoned, nothing of it is kept, nothing keeps running.
+  void back_during_a_recording_abandons_it() {
+    CalibrationOptions o = simulator_options(path("back.json").toStdString());
+    o.simulator_speed = 1.0;  // a 6 s push: still running when Back is pressed
+    W w(std::move(o));
+    w.show();
+    next(w, W::kForward);
+    click(button(w.currentPage(), "record"));
+    QVERIFY(w.context()->busy());
+    QCOMPARE(w.context()->state(CalibrationStep::forward), StepState::in_progress);
+    click(w.button(QWizard::BackButton));
+    QCOMPARE(w.currentId(), int(W::kMice));
+    QVERIFY(!w.context()->busy());
+    QCOMPARE(w.context()->state(CalibrationStep::forward), StepState::todo);
+    QTest::qWait(5 * FrameFeed::kTickMs);  // a feed left running would push or end now
+    QVERIFY(!w.context()->steps().maneuver(CalibrationStep::forward).has_value());
+    next(w, W::kForward);
+    QVERIFY(!w.button(QWizard::NextButton)->isEnabled());
     click(w.button(QWizard::CancelButton));
   }
 

@@ -157,6 +157,14 @@ void ManeuverPage::initializePage() {
   refresh();
 }
 
+void ManeuverPage::cleanupPage() {
+  if (context_->busy() && context_->hasSteps() && context_->steps().step() == spec_.step) {
+    refresh_timer_.stop();
+    context_->abortRun();
+  }
+  QWizardPage::cleanupPage();
+}
+
 void ManeuverPage::record() {
   if (!context_->hasSteps() || context_->steps().step() != spec_.step) return;
   Status st;

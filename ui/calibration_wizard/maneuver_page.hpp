@@ -47,6 +47,7 @@ class ManeuverPage : public QWizardPage {
   bool isComplete() const override;
   bool validatePage() override;
   void initializePage() override;
+  void cleanupPage() override;  // Back while recording abandons the recording
 
   CalibrationStep step() const { return spec_.step; }
   double value() const;  // signed turns for the spin

@@ -128,6 +128,14 @@ void UmbmarkPage::initializePage() {
   showRuns();
 }
 
+void UmbmarkPage::cleanupPage() {
+  context_->abortRun();
+  cw_->setEnabled(true);
+  ccw_->setEnabled(true);
+  if (stop_) stop_->setEnabled(false);
+  QWizardPage::cleanupPage();
+}
+
 void UmbmarkPage::run(UmbmarkDirection direction) {
   if (!calibration_) return;
   std::string recording;

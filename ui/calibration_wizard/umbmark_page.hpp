@@ -29,6 +29,7 @@ class UmbmarkPage : public QWizardPage {
  public:
   UmbmarkPage(CalibrationContext* context, SavePage* save, QWidget* parent = nullptr);
   void initializePage() override;
+  void cleanupPage() override;  // Back during a run abandons it
   const std::optional<UmbmarkResult>& result() const { return result_; }
 
  private:

@@ -220,6 +220,23 @@ std::optional<LiveManeuver> CalibrationContext::lastLive(CalibrationStep step) c
   return it->second;
 }
 
+void CalibrationContext::abortRun() {
+  if (!busy_) return;
+  if (run_feed_) {
+    run_feed_->stop();
+    run_feed_->deleteLater();
+    run_feed_ = nullptr;
+  }
+  busy_ = false;
+  if (umbmark_) {
+    umbmark_.reset();
+  } else if (steps_) {
+    (void)steps_->redo();
+    setState(recording_step_, StepState::todo);
+  }
+  emit changed();
+}
+
 StepState CalibrationContext::state(CalibrationStep step) const {
   auto it = states_.find(step);
   return it == states_.end() ? StepState::todo : it->second.first;

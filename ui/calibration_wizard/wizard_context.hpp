@@ -76,6 +76,9 @@ class CalibrationContext : public QObject {
   Status stopLive(double value);
   Status redo();
   bool busy() const { return busy_; }
+  // Abandons a recording or UMBmark run in progress (the user went Back):
+  // its frames are discarded, the step is "to do" again.
+  void abortRun();
 
   // The live panel's last reading of a step's recording (what it ended at).
   std::optional<LiveManeuver> lastLive(CalibrationStep step) const;
