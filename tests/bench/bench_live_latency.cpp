@@ -192,6 +192,50 @@ void BM_live_read_estimator_1ms(benchmark::State& state) {
   report(state, g_estimator_1ms);
 }
 
+// Without umockdev (which can stall on a loaded machine): the same 4 mice ×
+// 1 kHz stream made in memory, one frame per 250 µs slot, each pushed and
+// then its provisional pose taken; per-frame wall time of push() alone
+// (baseline) and of push() + provisional_pose(), 10 ms steps. The cost of
+// the consumer's side only: add read()'s hand-off from the live runs.
+void BM_in_process_provisional(benchmark::State& state) {
+  std::vector<MouseModel> models(kMice);
+  const double pos[4][2] = {{0.1, 0.1}, {0.1, -0.1}, {-0.1, -0.1}, {-0.1, 0.1}};
+  for (int i = 0; i < kMice; ++i) {
+    models[i].position_m = {pos[i][0], pos[i][1]};
+    models[i].counts_per_m = {40000.0, 40000.0};
+  }
+  auto now_ns = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return std::int64_t{ts.tv_sec} * 1'000'000'000 + ts.tv_nsec;
+  };
+  std::vector<double> push_ns, prov_ns;
+  for (auto _ : state) {
+    Estimator estimator(models, {0, 1, 2, 3});
+    const StepCallback on_step = [](const Step& st) { benchmark::DoNotOptimize(st.pose); };
+    for (int k = 0; k < kReportsPerMouse * kMice; ++k) {
+      const Frame f{1'000'000 + k * kSlotUs, static_cast<DeviceIndex>(k % kMice), FrameKind::motion, 0, -4};
+      const std::int64_t t0 = now_ns();
+      estimator.push(f, on_step);
+      const std::int64_t t1 = now_ns();
+      const TimedPose p = estimator.provisional_pose();
+      benchmark::DoNotOptimize(p);
+      const std::int64_t t2 = now_ns();
+      push_ns.push_back(static_cast<double>(t1 - t0));
+      prov_ns.push_back(static_cast<double>(t2 - t0));
+    }
+  }
+  state.counters["push_p50_ns"] = percentile(push_ns, 0.50);
+  state.counters["push_p99_ns"] = percentile(push_ns, 0.99);
+  state.counters["prov_p50_ns"] = percentile(prov_ns, 0.50);
+  state.counters["prov_p99_ns"] = percentile(prov_ns, 0.99);
+  std::printf("in process, 4 mice x 1 kHz, 10 ms steps: push() p50 %.0f ns p99 %.0f ns; push() + "
+              "provisional_pose() p50 %.0f ns p99 %.0f ns\n",
+              percentile(push_ns, 0.5), percentile(push_ns, 0.99), percentile(prov_ns, 0.5),
+              percentile(prov_ns, 0.99));
+}
+
+BENCHMARK(BM_in_process_provisional)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_live_read_only)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_live_read_estimator)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_live_read_estimator_1ms)->Iterations(1)->Unit(benchmark::kMillisecond);
