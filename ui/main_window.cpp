@@ -474,6 +474,9 @@ void MainWindow::buildCalibrationMenu() {
     spec.calibration_path = path.toStdString();
     openSource(spec);
   });
+  // The surface tracked with now is the checked one.
+  connect(session_, &TrackingSession::sourceChanged, surface_menu_,
+          [this] { surface_menu_->setCurrentPath(QString::fromStdString(session_->spec().calibration_path)); });
 }
 
 CalibrationWizard* MainWindow::openCalibrationWizard() {
