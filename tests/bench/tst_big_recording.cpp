@@ -10,12 +10,11 @@
 //     allocator and still catches anything that keeps ~4 bytes per frame.
 //  2. `odomice info --json` and `odomice track` on the file, as child
 //     processes: exit 0, the right frame counts, and their peak RSS
-//     (wait4's ru_maxrss) exceeds the same command on a 1-second recording
+//     (GNU time's %M) exceeds the same command on a 1-second recording
 //     of the same mice by less than 32 MiB.
 // The file's byte offsets pass 2^31, where a 32-bit offset would wrap.
 #include <fcntl.h>
 #include <spawn.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -28,6 +27,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -111,28 +111,32 @@ struct Child {
   std::string out, err;
 };
 
-// Runs ODOMICE_CLI ARGS with stdout/stderr into files; its own peak RSS from wait4.
+constexpr const char* kGnuTime = "/usr/bin/time";
+
+// Runs ODOMICE_CLI ARGS under GNU time, stdout/stderr into files; its peak
+// RSS as time's %M. Not wait4() here: posix_spawn's child shares this
+// process's memory until exec, and Linux carries that high-water mark
+// (this test's own, ~15 MiB) into the child's ru_maxrss; time's own fork
+// is small.
 Child run_cli(const std::vector<std::string>& args, const std::string& out_path) {
   Child c;
-  const std::string err_path = out_path + ".err";
+  const std::string err_path = out_path + ".err", rss_path = out_path + ".rss";
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> argv_s{ODOMICE_CLI};
+  std::vector<std::string> argv_s{kGnuTime, "-f", "%M", "-o", rss_path, ODOMICE_CLI};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, ODOMICE_CLI, &fa, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, kGnuTime, &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) return c;
   int status = 0;
-  rusage usage{};
-  if (::wait4(pid, &status, 0, &usage) != pid) return c;
+  if (::waitpid(pid, &status, 0) != pid) return c;
   c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  c.max_rss_kib = usage.ru_maxrss;
   const auto slurp = [](const std::string& p) {
     std::ifstream f(p);
     std::ostringstream s;
@@ -141,6 +145,10 @@ Child run_cli(const std::vector<std::string>& args, const std::string& out_path)
   };
   c.err = slurp(err_path);
   if (file_size(out_path) < (1 << 20)) c.out = slurp(out_path);
+  std::string rss = slurp(rss_path);  // "[Command exited with non-zero status N\n]KIB\n"
+  while (!rss.empty() && rss.back() == '\n') rss.pop_back();
+  c.max_rss_kib = std::strtol(rss.c_str() + (rss.rfind('\n') == std::string::npos ? 0 : rss.rfind('\n') + 1),
+                              nullptr, 10);
   return c;
 }
 
@@ -225,6 +233,7 @@ class TestBigRecording : public QObject {
   }
 
   void cli_info_and_track_stream_it() {
+    if (::access(kGnuTime, X_OK) != 0) QSKIP("needs GNU time (Debian package `time`) to measure a child's peak RSS");
     const std::string out = "/tmp/odomice-big-recording-cli.out";
     // info: the small file's peak is the baseline.
     const Child info_small = run_cli({"info", "--json", small_}, out);
