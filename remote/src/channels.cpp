@@ -3,6 +3,7 @@
 // checks that it still does).
 #include "odomice/remote/channels.hpp"
 
+#include <charconv>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -35,22 +36,41 @@ ojson time_json(std::uint64_t t_ns) {
   return t;
 }
 
-ojson xyz(double x, double y, double z) {
-  ojson v = ojson::object();
-  v["x"] = x;
-  v["y"] = y;
-  v["z"] = z;
-  return v;
+// The per-step messages (pose, tf, frames) are built by hand: they go out
+// 100 times a second from the estimator's thread, and nlohmann's ordered
+// objects cost several times more (measured: --speed 0 replay with a client
+// on every channel). Doubles use std::to_chars' shortest round-trip form, so
+// a client parses back exactly the estimator's double.
+void put(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, std::isfinite(v) ? v : 0.0);  // JSON has no NaN
+  out.append(buf, r.ptr);
 }
-
-// Rotation about z by phi as a unit quaternion.
-ojson yaw_quaternion(double phi_rad) {
-  ojson q = ojson::object();
-  q["x"] = 0.0;
-  q["y"] = 0.0;
-  q["z"] = std::sin(phi_rad / 2);
-  q["w"] = std::cos(phi_rad / 2);
-  return q;
+void put(std::string& out, std::int64_t v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+void put_time(std::string& out, std::uint64_t t_ns) {
+  out += R"({"sec":)";
+  put(out, static_cast<std::int64_t>(t_ns / 1000000000u));
+  out += R"(,"nsec":)";
+  put(out, static_cast<std::int64_t>(t_ns % 1000000000u));
+  out += '}';
+}
+void put_xyz0(std::string& out, double x, double y) {
+  out += R"({"x":)";
+  put(out, x);
+  out += R"(,"y":)";
+  put(out, y);
+  out += R"(,"z":0})";
+}
+void put_yaw_quaternion(std::string& out, double phi_rad) {
+  out += R"({"x":0,"y":0,"z":)";
+  put(out, std::sin(phi_rad / 2));
+  out += R"(,"w":)";
+  put(out, std::cos(phi_rad / 2));
+  out += '}';
 }
 
 // Names come from devices and files: never let invalid UTF-8 throw.
@@ -84,24 +104,29 @@ std::uint64_t log_time_ns(std::int64_t t_us) noexcept {
 }
 
 std::string encode_pose(const Step& step) {
-  ojson j = ojson::object();
-  j["timestamp"] = time_json(log_time_ns_from_s(step.t_s));
-  j["frame_id"] = "world";
-  ojson pose = ojson::object();
-  pose["position"] = xyz(step.pose.x_m, step.pose.y_m, 0.0);
-  pose["orientation"] = yaw_quaternion(step.pose.phi_rad);
-  j["pose"] = std::move(pose);
-  return dump(j);
+  std::string out;
+  out.reserve(192);
+  out += R"({"timestamp":)";
+  put_time(out, log_time_ns_from_s(step.t_s));
+  out += R"(,"frame_id":"world","pose":{"position":)";
+  put_xyz0(out, step.pose.x_m, step.pose.y_m);
+  out += R"(,"orientation":)";
+  put_yaw_quaternion(out, step.pose.phi_rad);
+  out += "}}";
+  return out;
 }
 
 std::string encode_transform(const Step& step) {
-  ojson j = ojson::object();
-  j["timestamp"] = time_json(log_time_ns_from_s(step.t_s));
-  j["parent_frame_id"] = "world";
-  j["child_frame_id"] = "robot";
-  j["translation"] = xyz(step.pose.x_m, step.pose.y_m, 0.0);
-  j["rotation"] = yaw_quaternion(step.pose.phi_rad);
-  return dump(j);
+  std::string out;
+  out.reserve(192);
+  out += R"({"timestamp":)";
+  put_time(out, log_time_ns_from_s(step.t_s));
+  out += R"(,"parent_frame_id":"world","child_frame_id":"robot","translation":)";
+  put_xyz0(out, step.pose.x_m, step.pose.y_m);
+  out += R"(,"rotation":)";
+  put_yaw_quaternion(out, step.pose.phi_rad);
+  out += '}';
+  return out;
 }
 
 std::string encode_health(const Step& step, const std::vector<MouseLabel>& mice,
@@ -127,8 +152,8 @@ std::string encode_health(const Step& step, const std::vector<MouseLabel>& mice,
 
 std::string encode_frames(std::int64_t t_us, const std::vector<DeviceInfo>& devices,
                           const Frame* frames, std::size_t count) {
-  ojson j = ojson::object();
-  j["timestamp"] = time_json(log_time_ns(t_us));
+  // The device list (names, ports: any bytes) goes through nlohmann for
+  // escaping; the frames, only numbers and fixed words, by hand.
   ojson list = ojson::array();
   for (std::size_t i = 0; i < devices.size(); ++i) {
     ojson d = ojson::object();
@@ -138,20 +163,30 @@ std::string encode_frames(std::int64_t t_us, const std::vector<DeviceInfo>& devi
     d["node"] = devices[i].node;
     list.push_back(std::move(d));
   }
-  j["devices"] = std::move(list);
-  ojson out = ojson::array();
+  std::string out;
+  out.reserve(128 + 64 * devices.size() + 64 * count);
+  out += R"({"timestamp":)";
+  put_time(out, log_time_ns(t_us));
+  out += R"(,"devices":)";
+  out += dump(list);
+  out += R"(,"frames":[)";
   for (std::size_t i = 0; i < count; ++i) {
     const Frame& f = frames[i];
-    ojson o = ojson::object();
-    o["t_us"] = f.t_us;
-    o["device"] = f.device;
-    o["kind"] = frame_kind_name(f.kind);
-    o["dx"] = f.dx;
-    o["dy"] = f.dy;
-    out.push_back(std::move(o));
+    if (i > 0) out += ',';
+    out += R"({"t_us":)";
+    put(out, f.t_us);
+    out += R"(,"device":)";
+    put(out, static_cast<std::int64_t>(f.device));
+    out += R"(,"kind":")";
+    out += frame_kind_name(f.kind);
+    out += R"(","dx":)";
+    put(out, static_cast<std::int64_t>(f.dx));
+    out += R"(,"dy":)";
+    put(out, static_cast<std::int64_t>(f.dy));
+    out += '}';
   }
-  j["frames"] = std::move(out);
-  return dump(j);
+  out += "]}";
+  return out;
 }
 
 std::string encode_stats(std::uint64_t t_ns, const std::vector<ClientStats>& clients) {

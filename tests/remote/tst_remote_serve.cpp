@@ -280,8 +280,8 @@ class TestRemoteServe : public QObject {
 
     // As fast as possible (--speed 0), alone and with only the stalled
     // client subscribed to pose, tf, health and frames. The difference is the JSON encoding
-    // of four channels that nobody asked for when alone (measured 0.29 s vs
-    // 0.56 s for 6,100 steps on the loaded 2-core machine); 4x + 1 s bounds
+    // of four channels that nobody asked for when alone, and the network
+    // thread's share of the 2 cores (measured 0.11 s vs 0.30 s for 6,100 steps); 4x + 1 s bounds
     // it, while a producer that waited on the shut TCP window would never end.
     const QStringList fast{QStringLiteral("--params"), params_, QStringLiteral("--speed"), QStringLiteral("0"),
                            QStringLiteral("--exit-at-end"), path("long.yaml")};
