@@ -1,17 +1,22 @@
 // `odomice record` killed with SIGKILL mid-run (a laptop running flat is
 // worse, but SIGKILL is the harshest a test can do): nothing that the
 // recorder flushed may be lost, and the file must read back up to its last
-// complete frame. Fake mice under umockdev-run, as tst_live_cli does.
+// complete frame. Fake mice under umockdev-run (umockdev_bed.hpp).
 //
 // The recorder flushes at least every 500 ms (cmd_record.cpp): the test
-// kills it once the file holds as many frames as were injected (0.4 s of
-// motion), and the file must then read back every one, exactly — SIGKILL
-// leaves no chance to close or append anything. A kill can also land
-// while stdio writes a full buffer mid-line; that cut is reproduced by
-// truncating the killed file inside its last frame: the reader must then
-// drop exactly that frame, with a warning naming the file.
+// kills it once the file and its spools hold as many frames as were
+// injected (0.4 s of motion), and the recording must then read back every
+// one, exactly — SIGKILL leaves no chance to close or append anything. With
+// several mice, devices 1.. are still in their spools REC.devN.part: the
+// reader takes them from there by itself (with a warning). A kill can also
+// land while stdio writes a full buffer mid-line; that cut is reproduced by
+// truncating the killed file (or a spool) inside its last frame: the reader
+// must then drop exactly that frame, with a warning naming the file.
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
-#include <QTemporaryDir>
 #include <QTest>
 
 #include <fstream>
@@ -19,6 +24,7 @@
 #include <sstream>
 
 #include "fake_mouse.hpp"
+#include "umockdev_bed.hpp"
 #include "odomice/log.hpp"
 #include "odomice/recording.hpp"
 
@@ -27,49 +33,11 @@ using namespace odomice::test;
 
 namespace {
 
-void write_file(const QString& path, const std::string& text) {
-  std::ofstream f(path.toStdString(), std::ios::binary);
-  f << text;
-}
-
 std::string read_file(const QString& path) {
   std::ifstream f(path.toStdString(), std::ios::binary);
   std::ostringstream s;
   s << f.rdbuf();
   return s.str();
-}
-
-struct Injected {
-  std::string events;
-  long long sum_x = 0, sum_y = 0;
-  int frames = 0;
-  long long last_dx = 0, last_dy = 0;
-};
-
-// `n` <= 200 reports 2 ms apart from 5.1 s (microseconds >= 100000: see
-// fake_mouse.hpp on umockdev's octal reading), known sums.
-Injected motion(int n, int seed) {
-  Injected m;
-  for (int k = 0; k < n; ++k) {
-    const int dx = (k * 7 + seed) % 23 - 11, dy = (k * 5 + 3 * seed) % 19 - 9;
-    const int x = (dx == 0 && dy == 0) ? 1 : dx;
-    m.events += evemu_motion(5'100'000 + k * 2000, x, dy);
-    m.sum_x += x;
-    m.sum_y += dy;
-    m.last_dx = x;
-    m.last_dy = dy;
-    ++m.frames;
-  }
-  return m;
-}
-
-FakeDevice fake(int n, const std::string& phys) {
-  FakeDevice d;
-  d.event_number = n;
-  d.input_number = n + 20;
-  d.name = "Mouse " + std::to_string(n);
-  d.phys = phys;
-  return d;
 }
 
 struct Sums {
@@ -105,52 +73,30 @@ Sums read_back(const std::string& path) {
   }
 }
 
-class Bed {
- public:
-  Bed(const std::vector<FakeDevice>& devices, const std::vector<Injected>& motion) {
-    std::string description;
-    for (std::size_t i = 0; i < devices.size(); ++i) {
-      const auto& d = devices[i];
-      description += umockdev_description(d) + "\n";
-      const QString n = QString::number(d.event_number);
-      const QString ioctl = dir_.filePath(QStringLiteral("event") + n + QStringLiteral(".ioctl"));
-      const QString events = dir_.filePath(QStringLiteral("event") + n + QStringLiteral(".events"));
-      write_file(ioctl, ioctl_dump(d));
-      write_file(events, motion[i].events);
-      args_ << QStringLiteral("-i") << QString::fromStdString(d.node()) + QLatin1Char('=') + ioctl
-            << QStringLiteral("-e") << QString::fromStdString(d.node()) + QLatin1Char('=') + events;
-    }
-    write_file(dir_.filePath(QStringLiteral("mice.umockdev")), description);
-  }
+// Starts `odomice record -o REC`, waits until the file and its spools hold
+// `frames` SYN_REPORTs (flushed, so on disk — a fixed sleep was flaky on a
+// loaded machine), then SIGKILLs it; returns the shell's exit code (that of
+// `wait`: 128 + 9 when the kill landed). Gives up waiting after 20 s.
+int record_and_kill(const Bed& bed, const QString& rec, int frames, QByteArray* err) {
+  const QString script =
+      QStringLiteral("'%1' record -o '%2' & pid=$!; i=0; "
+                     "while [ $(cat '%2' '%2'.dev*.part 2>/dev/null | grep -c SYN_REPORT) -lt %3 ] && [ $i -lt 200 ]; "
+                     "do sleep 0.1; i=$((i+1)); done; kill -KILL $pid; wait $pid")
+          .arg(QStringLiteral(ODOMICE_CLI), rec, QString::number(frames));
+  const Run r = bed.run_shell(script, 60000);
+  *err = r.err;
+  return r.exit_code;
+}
 
-  // Starts `odomice record -o REC`, waits until the file and its spools hold
-  // `frames` SYN_REPORTs (flushed, so on disk — a fixed sleep was flaky on a
-  // loaded machine), then SIGKILLs it; returns the shell's exit code (that of
-  // `wait`: 128 + 9 when the kill landed). Gives up waiting after 20 s.
-  int record_and_kill(const QString& rec, int frames, QByteArray* err) const {
-    const QString script =
-        QStringLiteral("'%1' record -o '%2' & pid=$!; i=0; "
-                       "while [ $(cat '%2' '%2'.dev*.part 2>/dev/null | grep -c SYN_REPORT) -lt %3 ] && [ $i -lt 200 ]; "
-                       "do sleep 0.1; i=$((i+1)); done; kill -KILL $pid; wait $pid")
-            .arg(QStringLiteral(ODOMICE_CLI), rec, QString::number(frames));
-    QStringList args{QStringLiteral("-d"), dir_.filePath(QStringLiteral("mice.umockdev"))};
-    args << args_ << QStringLiteral("--") << QStringLiteral("sh") << QStringLiteral("-c") << script;
-    QProcess p;
-    p.start(QStringLiteral(UMOCKDEV_RUN), args);
-    if (!p.waitForFinished(30000)) {
-      p.kill();
-      p.waitForFinished();
-      return -1;
-    }
-    *err = p.readAllStandardError();
-    return p.exitCode();
-  }
-  QString path(const QString& name) const { return dir_.filePath(name); }
-
- private:
-  QTemporaryDir dir_;
-  QStringList args_;
-};
+// The last frame of a recording's text (from its last "- evdev:" entry)
+// cut after its first event line, before its SYN_REPORT: where a kill in
+// the middle of a write leaves it.
+std::size_t inside_last_frame(const std::string& text) {
+  const auto last_entry = text.rfind("- evdev:");
+  if (last_entry == std::string::npos) return std::string::npos;
+  const auto first_event_end = text.find('\n', text.find("- [", last_entry));
+  return first_event_end == std::string::npos ? first_event_end : first_event_end + 1;
+}
 
 class Warnings {
  public:
@@ -171,6 +117,10 @@ class Warnings {
   std::string text_;
 };
 
+FakeDevice mouse(int n) {
+  return fake(n, "Mouse " + std::to_string(n), "usb-0000:00:14.0-" + std::to_string(n - 9) + "/input0");
+}
+
 }  // namespace
 
 class TestFaultsRecord : public QObject {
@@ -178,10 +128,10 @@ class TestFaultsRecord : public QObject {
  private slots:
   void sigkill_one_mouse_loses_nothing_flushed() {
     const std::vector<Injected> m{motion(200, 3)};
-    const Bed bed({fake(10, "usb-0000:00:14.0-1/input0")}, m);
+    const Bed bed({mouse(10)}, m);
     const QString rec = bed.path(QStringLiteral("killed.yaml"));
     QByteArray err;
-    const int code = bed.record_and_kill(rec, m[0].frames, &err);
+    const int code = record_and_kill(bed, rec, m[0].frames, &err);
     QVERIFY2(code == 128 + 9, qPrintable(QString::number(code) + QLatin1Char(' ') + QString::fromUtf8(err)));
     QVERIFY2(!err.contains("recorded"), err.constData());  // it really died before closing
 
@@ -196,13 +146,11 @@ class TestFaultsRecord : public QObject {
     // The kill landing mid-write: cut the file inside its last frame (after
     // that frame's first event line, before its SYN_REPORT).
     const std::string text = read_file(rec);
-    const auto last_entry = text.rfind("- evdev:");
-    QVERIFY(last_entry != std::string::npos);
-    const auto first_event_end = text.find('\n', text.find("- [", last_entry));
-    QVERIFY(first_event_end != std::string::npos);
-    for (const std::size_t cut : {first_event_end + 1, first_event_end + 9}) {
+    const std::size_t inside = inside_last_frame(text);
+    QVERIFY(inside != std::string::npos);
+    for (const std::size_t cut : {inside, inside + 8}) {
       const QString cut_path = bed.path(QStringLiteral("cut-%1.yaml").arg(cut));
-      write_file(cut_path, text.substr(0, cut));
+      Bed::write_file(cut_path, text.substr(0, cut));
       Warnings warnings;
       const Sums c = read_back(cut_path.toStdString());
       QVERIFY2(c.error.empty(), c.error.c_str());
@@ -215,33 +163,83 @@ class TestFaultsRecord : public QObject {
     }
   }
 
-  void sigkill_two_mice_keeps_both_in_file_and_spool() {
-    // Device 1 lives in the spool REC.dev1.part until close(), which SIGKILL
-    // prevents: the main file alone says where the rest is, and
-    // `cat REC REC.dev1.part` (what the message says) reads back both mice
-    // exactly.
-    const std::vector<Injected> m{motion(150, 1), motion(180, 5)};
-    const Bed bed({fake(10, "usb-0000:00:14.0-1/input0"), fake(11, "usb-0000:00:14.0-2/input0")}, m);
-    const QString rec = bed.path(QStringLiteral("two.yaml"));
+  void sigkill_three_mice_reads_back_from_the_spools() {
+    // Devices 1 and 2 live in REC.dev1.part / REC.dev2.part until close(),
+    // which SIGKILL prevents: opening REC alone must find them, say so, and
+    // read back every mouse exactly — in the library and through the CLI.
+    const std::vector<Injected> m{motion(150, 1), motion(180, 5), motion(120, 7)};
+    const Bed bed({mouse(10), mouse(11), mouse(12)}, m);
+    const QString rec = bed.path(QStringLiteral("three.yaml"));
     QByteArray err;
-    const int code = bed.record_and_kill(rec, m[0].frames + m[1].frames, &err);
+    const int code = record_and_kill(bed, rec, m[0].frames + m[1].frames + m[2].frames, &err);
     QVERIFY2(code == 128 + 9, qPrintable(QString::number(code) + QLatin1Char(' ') + QString::fromUtf8(err)));
+    QVERIFY(QFile::exists(rec + QStringLiteral(".dev1.part")) && QFile::exists(rec + QStringLiteral(".dev2.part")));
 
-    const Sums alone = read_back(rec.toStdString());
-    QVERIFY2(alone.error.find("ndevices is 2 but the file lists 1 device(s)") != std::string::npos &&
-                 alone.error.find("append " + rec.toStdString() + ".devN.part") != std::string::npos,
-             alone.error.c_str());
-
-    const QString joined = bed.path(QStringLiteral("joined.yaml"));
-    write_file(joined, read_file(rec) + read_file(rec + QStringLiteral(".dev1.part")));
-    const Sums s = read_back(joined.toStdString());
-    QVERIFY2(s.error.empty(), s.error.c_str());
-    QCOMPARE(s.frames.size(), std::size_t(2));
-    for (int i = 0; i < 2; ++i) {
-      QCOMPARE(s.frames[i], static_cast<long long>(m[i].frames));
-      QCOMPARE(s.x[i], m[i].sum_x);
-      QCOMPARE(s.y[i], m[i].sum_y);
+    {
+      Warnings warnings;
+      const Sums s = read_back(rec.toStdString());
+      QVERIFY2(s.error.empty(), s.error.c_str());
+      QCOMPARE(s.frames.size(), std::size_t(3));
+      for (int i = 0; i < 3; ++i) {
+        QCOMPARE(s.frames[i], static_cast<long long>(m[i].frames));
+        QCOMPARE(s.x[i], m[i].sum_x);
+        QCOMPARE(s.y[i], m[i].sum_y);
+      }
+      QVERIFY2(warnings.text().find(rec.toStdString() + ": interrupted recording") != std::string::npos &&
+                   warnings.text().find("three.yaml.dev1.part..three.yaml.dev2.part") != std::string::npos,
+               warnings.text().c_str());
     }
+
+    // `odomice info` opens it the same way: exit 0, the ports and frames.
+    QProcess info;
+    info.start(QStringLiteral(ODOMICE_CLI), {QStringLiteral("info"), QStringLiteral("--json"), rec});
+    QVERIFY(info.waitForFinished(20000));
+    const QByteArray info_err = info.readAllStandardError();
+    QVERIFY2(info.exitCode() == 0, info_err.constData());
+    QVERIFY2(info_err.contains("interrupted recording"), info_err.constData());
+    const QJsonArray devices =
+        QJsonDocument::fromJson(info.readAllStandardOutput()).object().value(QStringLiteral("devices")).toArray();
+    QCOMPARE(devices.size(), 3);
+    for (int i = 0; i < 3; ++i) {
+      const QJsonObject d = devices[i].toObject();
+      QCOMPARE(d.value(QStringLiteral("port")).toString(), QStringLiteral("usb-0000:00:14.0-%1").arg(i + 1));
+      QCOMPARE(d.value(QStringLiteral("frames")).toInteger(), static_cast<qint64>(m[i].frames));
+    }
+
+    // Concatenating the parts (what close() would have done) is the same recording.
+    const QString joined = bed.path(QStringLiteral("joined.yaml"));
+    Bed::write_file(joined, read_file(rec) + read_file(rec + QStringLiteral(".dev1.part")) +
+                                read_file(rec + QStringLiteral(".dev2.part")));
+    const Sums j = read_back(joined.toStdString());
+    QVERIFY2(j.error.empty(), j.error.c_str());
+    QCOMPARE(j.frames, read_back(rec.toStdString()).frames);
+
+    // A spool cut inside its last frame loses exactly that frame, with a
+    // warning naming the spool.
+    const QString spool2 = rec + QStringLiteral(".dev2.part");
+    const std::string text2 = read_file(spool2);
+    const std::size_t inside = inside_last_frame(text2);
+    QVERIFY(inside != std::string::npos);
+    Bed::write_file(spool2, text2.substr(0, inside));
+    {
+      Warnings warnings;
+      const Sums c = read_back(rec.toStdString());
+      QVERIFY2(c.error.empty(), c.error.c_str());
+      QCOMPARE(c.frames[0], static_cast<long long>(m[0].frames));
+      QCOMPARE(c.frames[1], static_cast<long long>(m[1].frames));
+      QCOMPARE(c.frames[2], static_cast<long long>(m[2].frames - 1));
+      QCOMPARE(c.x[2], m[2].sum_x - m[2].last_dx);
+      QVERIFY2(warnings.text().find(spool2.toStdString() + ":") != std::string::npos &&
+                   warnings.text().find("ends in the middle of a frame of device 2") != std::string::npos,
+               warnings.text().c_str());
+    }
+
+    // A spool gone: a clear error naming it, not a recording without that mouse.
+    QVERIFY(QFile::remove(rec + QStringLiteral(".dev1.part")));
+    const Sums gone = read_back(rec.toStdString());
+    QVERIFY2(gone.error.find("ndevices is 3 but the file lists 1 device(s) and the spool " + rec.toStdString() +
+                             ".dev1.part of an interrupted recording is missing") != std::string::npos,
+             gone.error.c_str());
   }
 };
 

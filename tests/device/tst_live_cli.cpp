@@ -9,109 +9,13 @@
 #include <QTest>
 
 #include <cmath>
-#include <fstream>
 
 #include "fake_mouse.hpp"
+#include "umockdev_bed.hpp"
 
 using namespace odomice::test;
 
 namespace {
-
-struct Run {
-  int exit_code = -1;
-  QByteArray out, err;
-};
-
-void write_file(const QString& path, const std::string& text) {
-  std::ofstream f(path.toStdString());
-  f << text;
-}
-
-// Motion of one fake mouse: `n` <= 400 reports 2 ms apart, with known sums.
-// The stamps stay within 5.100000..5.898000 s: umockdev 0.17 parses the
-// microseconds of an evemu line with a leading zero as octal ("5.004000"
-// becomes 5.002048), which a kernel device never does.
-struct Injected {
-  std::string events;
-  long long sum_x = 0, sum_y = 0;
-  int frames = 0;
-};
-
-Injected motion(int n, int seed) {
-  Injected m;
-  for (int k = 0; k < n; ++k) {
-    const int dx = (k * 7 + seed) % 23 - 11, dy = (k * 5 + 3 * seed) % 19 - 9;
-    const int x = (dx == 0 && dy == 0) ? 1 : dx;
-    m.events += evemu_motion(5'100'000 + k * 2000, x, dy);
-    m.sum_x += x;
-    m.sum_y += dy;
-    ++m.frames;
-  }
-  return m;
-}
-
-class Bed {
- public:
-  explicit Bed(const std::vector<FakeDevice>& devices, const std::vector<Injected>& motion = {}) {
-    std::string description;
-    for (std::size_t i = 0; i < devices.size(); ++i) {
-      const auto& d = devices[i];
-      description += umockdev_description(d) + "\n";
-      const QString n = QString::number(d.event_number);
-      write_file(dir_.filePath(QStringLiteral("event") + n + QStringLiteral(".ioctl")), ioctl_dump(d));
-      args_ << QStringLiteral("-i")
-            << QString::fromStdString(d.node()) + QStringLiteral("=") + dir_.filePath(QStringLiteral("event") + n + QStringLiteral(".ioctl"));
-      if (i < motion.size()) {
-        write_file(dir_.filePath(QStringLiteral("event") + n + QStringLiteral(".events")), motion[i].events);
-        args_ << QStringLiteral("-e")
-              << QString::fromStdString(d.node()) + QStringLiteral("=") + dir_.filePath(QStringLiteral("event") + n + QStringLiteral(".events"));
-      }
-    }
-    write_file(dir_.filePath(QStringLiteral("mice.umockdev")), description);
-  }
-
-  // odomice ARGS under umockdev-run (or a shell command line with `sh_cmd`).
-  Run run(const QStringList& odomice_args, int timeout_ms = 20000) const {
-    QStringList args{QStringLiteral("-d"), dir_.filePath(QStringLiteral("mice.umockdev"))};
-    args << args_ << QStringLiteral("--") << QStringLiteral(ODOMICE_CLI) << odomice_args;
-    return exec(args, timeout_ms);
-  }
-  Run run_shell(const QString& script, int timeout_ms = 20000) const {
-    QStringList args{QStringLiteral("-d"), dir_.filePath(QStringLiteral("mice.umockdev"))};
-    args << args_ << QStringLiteral("--") << QStringLiteral("sh") << QStringLiteral("-c") << script;
-    return exec(args, timeout_ms);
-  }
-  QString path(const QString& name) const { return dir_.filePath(name); }
-
- private:
-  static Run exec(const QStringList& args, int timeout_ms) {
-    QProcess p;
-    p.start(QStringLiteral(UMOCKDEV_RUN), args);
-    Run r;
-    if (!p.waitForFinished(timeout_ms)) {
-      p.kill();
-      p.waitForFinished();
-      r.err = "timed out";
-      return r;
-    }
-    r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-  }
-
-  QTemporaryDir dir_;
-  QStringList args_;
-};
-
-FakeDevice fake(int n, const std::string& name, const std::string& phys) {
-  FakeDevice d;
-  d.event_number = n;
-  d.input_number = n + 20;
-  d.name = name;
-  d.phys = phys;
-  return d;
-}
 
 Run run_odomice(const QStringList& args) {
   QProcess p;
@@ -162,7 +66,7 @@ class TestLiveCli : public QObject {
 
   void record_then_info_gives_the_injected_sums() {
     // Two mice, 300 reports each (0.6 s in real time as umockdev replays it).
-    const std::vector<Injected> motion{::motion(300, 1), ::motion(300, 4)};
+    const std::vector<Injected> motion{odomice::test::motion(300, 1), odomice::test::motion(300, 4)};
     const Bed bed({fake(10, "Mouse A", "usb-0000:00:14.0-1/input0"), fake(11, "Mouse B", "usb-0000:00:14.0-2/input0")},
                   motion);
     const QString rec = bed.path(QStringLiteral("run.yaml"));
@@ -191,7 +95,7 @@ class TestLiveCli : public QObject {
   }
 
   void sigterm_closes_the_recording_cleanly() {
-    const std::vector<Injected> motion{::motion(200, 2)};
+    const std::vector<Injected> motion{odomice::test::motion(200, 2)};
     const Bed bed({fake(10, "Mouse A", "usb-0000:00:14.0-1/input0")}, motion);
     const QString rec = bed.path(QStringLiteral("term.yaml"));
     // No --duration: only the signal ends it (after the 0.4 s of motion).
@@ -233,7 +137,7 @@ class TestLiveCli : public QObject {
                    fake(12, "Mouse C", "usb-0000:00:14.0-3/input0")},
                   motion);
     const QString cal = bed.path(QStringLiteral("cal.json"));
-    write_file(cal, R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[
+    Bed::write_file(cal, R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[
       {"device":{"port":"usb-0000:00:14.0-1"},"theta_rad":0,"position_m":[0.1,0.1],"counts_per_m":[10000,10000]},
       {"device":{"port":"usb-0000:00:14.0-2"},"theta_rad":0,"position_m":[0.1,-0.1],"counts_per_m":[10000,10000]},
       {"device":{"port":"usb-0000:00:14.0-3"},"theta_rad":0,"position_m":[-0.1,0.0],"counts_per_m":[10000,10000]}]})");

@@ -1,0 +1,120 @@
+// umockdev_bed.hpp — fake mice for tests that run `umockdev-run ... -- odomice ...`.
+//
+// A Bed writes the umockdev files for its devices (udev description, evdev
+// ioctl dumps from fake_mouse.hpp, evemu events to replay) into a temporary
+// folder and runs the CLI, or a shell script around it, under umockdev-run.
+// Used by the device tier's CLI tests (tst_live_cli, tst_faults_record);
+// the including target defines ODOMICE_CLI and UMOCKDEV_RUN.
+#pragma once
+
+#include <QProcess>
+#include <QStringList>
+#include <QTemporaryDir>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "fake_mouse.hpp"
+
+namespace odomice::test {
+
+struct Run {
+  int exit_code = -1;  // -1: crashed or timed out
+  QByteArray out, err;
+};
+
+// Motion of one fake mouse: `n` <= 400 reports 2 ms apart, with known sums.
+// The stamps stay within 5.100000..5.898000 s: umockdev 0.17 parses the
+// microseconds of an evemu line with a leading zero as octal ("5.004000"
+// becomes 5.002048), which a kernel device never does.
+struct Injected {
+  std::string events;
+  long long sum_x = 0, sum_y = 0;
+  int frames = 0;
+  long long last_dx = 0, last_dy = 0;  // the last report's counts
+};
+
+inline Injected motion(int n, int seed) {
+  Injected m;
+  for (int k = 0; k < n; ++k) {
+    const int dx = (k * 7 + seed) % 23 - 11, dy = (k * 5 + 3 * seed) % 19 - 9;
+    const int x = (dx == 0 && dy == 0) ? 1 : dx;  // no empty report
+    m.events += evemu_motion(5'100'000 + k * 2000, x, dy);
+    m.sum_x += x;
+    m.sum_y += dy;
+    m.last_dx = x;
+    m.last_dy = dy;
+    ++m.frames;
+  }
+  return m;
+}
+
+inline FakeDevice fake(int n, const std::string& name, const std::string& phys) {
+  FakeDevice d;
+  d.event_number = n;
+  d.input_number = n + 20;
+  d.name = name;
+  d.phys = phys;
+  return d;
+}
+
+class Bed {
+ public:
+  // Device i replays motion[i] (none when motion is shorter).
+  explicit Bed(const std::vector<FakeDevice>& devices, const std::vector<Injected>& motion = {}) {
+    std::string description;
+    for (std::size_t i = 0; i < devices.size(); ++i) {
+      const auto& d = devices[i];
+      description += umockdev_description(d) + "\n";
+      const QString node = QString::fromStdString(d.node()) + QLatin1Char('=');
+      const QString stem = dir_.filePath(QStringLiteral("event") + QString::number(d.event_number));
+      write_file(stem + QStringLiteral(".ioctl"), ioctl_dump(d));
+      args_ << QStringLiteral("-i") << node + stem + QStringLiteral(".ioctl");
+      if (i < motion.size()) {
+        write_file(stem + QStringLiteral(".events"), motion[i].events);
+        args_ << QStringLiteral("-e") << node + stem + QStringLiteral(".events");
+      }
+    }
+    write_file(dir_.filePath(QStringLiteral("mice.umockdev")), description);
+  }
+
+  // odomice ARGS under umockdev-run.
+  Run run(const QStringList& odomice_args, int timeout_ms = 20000) const {
+    return exec(QStringList{QStringLiteral(ODOMICE_CLI)} + odomice_args, timeout_ms);
+  }
+  // `sh -c SCRIPT` under umockdev-run (for pipes, signals, waiting on files).
+  Run run_shell(const QString& script, int timeout_ms = 20000) const {
+    return exec({QStringLiteral("sh"), QStringLiteral("-c"), script}, timeout_ms);
+  }
+  QString path(const QString& name) const { return dir_.filePath(name); }
+
+  static void write_file(const QString& path, const std::string& text) {
+    std::ofstream f(path.toStdString(), std::ios::binary);
+    f << text;
+  }
+
+ private:
+  Run exec(const QStringList& command, int timeout_ms) const {
+    QStringList args{QStringLiteral("-d"), dir_.filePath(QStringLiteral("mice.umockdev"))};
+    args << args_ << QStringLiteral("--") << command;
+    QProcess p;
+    p.start(QStringLiteral(UMOCKDEV_RUN), args);
+    Run r;
+    if (!p.waitForFinished(timeout_ms)) {
+      p.kill();
+      p.waitForFinished();
+      r.err = "timed out";
+      return r;
+    }
+    r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+  }
+
+  QTemporaryDir dir_;
+  QStringList args_;
+};
+
+}  // namespace odomice::test
