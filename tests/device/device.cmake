@@ -37,3 +37,8 @@ odomice_add_qtest(tst_live_cli SOURCES device/tst_live_cli.cpp LABELS device TIM
 target_compile_definitions(tst_live_cli PRIVATE UMOCKDEV_RUN="${UMOCKDEV_RUN}")
 add_dependencies(tst_live_cli odomice)
 
+# Live `odomice track` keeps writing rows while the mice are still.
+odomice_add_qtest(tst_live_track_idle SOURCES device/tst_live_track_idle.cpp LABELS device TIMEOUT 60
+  LIBS odomice_fake_mice)
+target_compile_definitions(tst_live_track_idle PRIVATE UMOCKDEV_RUN="${UMOCKDEV_RUN}")
+add_dependencies(tst_live_track_idle odomice)

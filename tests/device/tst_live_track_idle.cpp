@@ -1,0 +1,84 @@
+// Live `odomice track` while the mice are still (issue 4): a mouse that does
+// not move sends nothing, yet a robot's runtime reading the rows must see
+// that the robot stands still, so steps close on wall-clock time too. Three
+// fake mice push the robot 0.3 m and then stay silent; the rows must go on
+// past the motion's end, on the step grid, with the pose unchanged.
+#include <QTest>
+
+#include <cmath>
+
+#include "fake_mouse.hpp"
+#include "umockdev_bed.hpp"
+
+using namespace odomice::test;
+
+class TestLiveTrackIdle : public QObject {
+  Q_OBJECT
+ private slots:
+  void rows_continue_while_the_mice_are_still() {
+    // As tst_live_cli's live track test: nose forward, 10000 counts/m, 150
+    // reports of REL_Y −20 (2 mm) 8 ms apart on each mouse: the motion ends
+    // at stamp 6.292 s. Each file starts with a bare SYN_REPORT at 4.1 s, so
+    // the replay of the motion ends ~2.2 s after the nodes are opened; the
+    // command runs 4 s, so ~1.5 s of stillness follow (less under load).
+    std::vector<Injected> motion(3);
+    for (auto& m : motion) {
+      m.events = "E: 4.100000 0000 0000 0\n";
+      for (int k = 0; k < 150; ++k) {
+        m.events += evemu_motion(5'100'000 + k * 8000, 0, -20);
+        m.sum_y -= 20;
+        ++m.frames;
+      }
+    }
+    const double motion_end_s = 5.1 + 149 * 0.008;
+    const Bed bed({fake(10, "Mouse A", "usb-0000:00:14.0-1/input0"), fake(11, "Mouse B", "usb-0000:00:14.0-2/input0"),
+                   fake(12, "Mouse C", "usb-0000:00:14.0-3/input0")},
+                  motion);
+    const QString cal = bed.path(QStringLiteral("cal.json"));
+    Bed::write_file(cal, R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[
+      {"device":{"port":"usb-0000:00:14.0-1"},"theta_rad":0,"position_m":[0.1,0.1],"counts_per_m":[10000,10000]},
+      {"device":{"port":"usb-0000:00:14.0-2"},"theta_rad":0,"position_m":[0.1,-0.1],"counts_per_m":[10000,10000]},
+      {"device":{"port":"usb-0000:00:14.0-3"},"theta_rad":0,"position_m":[-0.1,0.0],"counts_per_m":[10000,10000]}]})");
+    const QString script = QStringLiteral("'%1' track --params '%2' & pid=$!; sleep 4; kill -TERM $pid; wait $pid")
+                               .arg(QStringLiteral(ODOMICE_CLI), cal);
+    const Run r = bed.run_shell(script);
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const auto lines = r.out.trimmed().split('\n');
+    QVERIFY2(lines.size() > 100, r.out.constData());
+    QVERIFY(lines[0].startsWith("t_s,x_m,y_m,phi_rad"));
+    double previous_t = -1.0;
+    int idle_rows = 0;
+    QList<QByteArray> at_end;  // the first row after the motion
+    for (qsizetype i = 1; i < lines.size(); ++i) {
+      const auto f = lines[i].split(',');
+      const double t = f[0].toDouble();
+      // One row per 10 ms step, in order, none skipped.
+      if (previous_t >= 0) QVERIFY2(std::abs(t - previous_t - 0.010) < 1e-5, lines[i].constData());
+      previous_t = t;
+      if (t < motion_end_s + 0.05) continue;  // the last counts' steps close by then
+      if (at_end.isEmpty()) at_end = f;
+      ++idle_rows;
+      // Standing still: the same pose as when the motion ended (to the last
+      // printed digit).
+      QCOMPARE(f[1], at_end[1]);
+      QCOMPARE(f[2], at_end[2]);
+      QCOMPARE(f[3], at_end[3]);
+    }
+    QVERIFY2(!at_end.isEmpty(), lines.back().constData());
+    // It is the pushed pose. Accuracy is tst_live_cli's test; here only a
+    // sanity bound: umockdev replays each mouse on its own thread, and on a
+    // loaded machine their relative timing drifts by several ms (measured
+    // 3.7 mm off at load 15), while a lost mouse or a mirrored axis is off
+    // by the whole push.
+    QVERIFY2(std::abs(at_end[1].toDouble() - 0.3) < 0.03, lines.back().constData());
+    // Without wall-clock steps the rows stop at the motion's end (~0 idle
+    // rows); with them, ~150 follow. 50 (0.5 s) leaves room for a loaded
+    // machine starting the command late.
+    qInfo("%d rows after the motion ended (last row t = %.3f s, motion ended at %.3f s)", idle_rows, previous_t,
+          motion_end_s);
+    QVERIFY2(idle_rows >= 50, qPrintable(QStringLiteral("%1 idle rows; last: %2").arg(idle_rows).arg(QString::fromLatin1(lines.back()))));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestLiveTrackIdle)
+#include "tst_live_track_idle.moc"
