@@ -1,6 +1,9 @@
 # odomice_ui: Qt 6 Widgets + QCustomPlot views binding to odomice_core.
 # One file per job: the acquisition thread and its buffer, the session the
 # GUI thread drains, the history the views read, then one file per view.
+# Qt WebSockets: the "Connect to robot…" client (remote_source); 6.4 for
+# QWebSocketHandshakeOptions (the Foxglove subprotocol).
+find_package(Qt6 6.4 REQUIRED COMPONENTS WebSockets)
 add_library(odomice_ui STATIC
   source_factory.cpp source_factory.hpp
   step_batch.hpp step_buffer.hpp
@@ -19,6 +22,8 @@ add_library(odomice_ui STATIC
   twist_plot.cpp twist_plot.hpp
   replay_bar.cpp replay_bar.hpp
   source_picker.cpp source_picker.hpp
+  remote_source.cpp remote_source.hpp
+  connect_dialog.cpp connect_dialog.hpp
   app_settings.cpp app_settings.hpp
   exporters.cpp exporters.hpp
   end_mark_dialog.cpp end_mark_dialog.hpp
@@ -32,4 +37,4 @@ target_compile_definitions(odomice_ui PUBLIC QT_NO_CAST_FROM_ASCII)
 find_package(Threads REQUIRED)
 target_link_libraries(odomice_ui
   PUBLIC odomice::core Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 Threads::Threads
-  PRIVATE odomice_warnings)
+  PRIVATE odomice_warnings Qt6::WebSockets)

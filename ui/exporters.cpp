@@ -9,6 +9,8 @@
 #include <qcustomplot.h>
 
 #include "odomice/calibration_file.hpp"
+#include "odomice/run_mcap.hpp"
+#include "source_factory.hpp"
 #include "track_history.hpp"
 
 namespace odomice::ui {
@@ -39,6 +41,16 @@ Status export_plot(QCustomPlot& plot, const QString& path) {
     return Error{Errc::invalid_argument, path.toStdString() + ": choose a .png or .pdf file name"};
   if (!ok) return Error{Errc::io_error, path.toStdString() + ": cannot write the plot"};
   return {};
+}
+
+Status export_run_mcap(const SourceSpec& spec, double until_s, const QString& path) {
+  if (spec.kind == SourceKind::live || spec.kind == SourceKind::remote)
+    return Error{Errc::unsupported, std::string("MCAP export re-runs the source: record the ") +
+                                        to_string(spec.kind) + " first, then export the recording"};
+  auto opened = open_source(spec);
+  if (!opened) return std::move(opened).error();
+  return odomice::export_run_mcap(path.toStdString(), *opened->source, opened->mice,
+                                  opened->device_to_mouse, spec.estimator, {}, until_s);
 }
 
 }  // namespace odomice::ui

@@ -14,6 +14,7 @@
 #include <QStyle>
 #include <QTableView>
 #include <QThread>
+#include <QTimer>
 #include <QToolBar>
 
 #include <cmath>
@@ -26,6 +27,8 @@
 #include "batch_run.hpp"
 #include "calibration_wizard/calibration_wizard.hpp"
 #include "calibration_wizard/surface_menu.hpp"
+#include "connect_dialog.hpp"
+#include "remote_source.hpp"
 #include "end_mark_dialog.hpp"
 #include "exporters.hpp"
 #include "mice_table_model.hpp"
@@ -89,6 +92,13 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
                              "delivered after a later frame of another mouse (placed by the estimator)"));
   live_label_->setVisible(false);
   statusBar()->addPermanentWidget(live_label_);
+  // A robot's connection changes state while no step comes (the network
+  // went away): its status line is refreshed on its own clock as well.
+  auto* status_timer = new QTimer(this);
+  connect(status_timer, &QTimer::timeout, this, [this] {
+    if (session_->realTime()) showLiveCounters();
+  });
+  status_timer->start(250);
   statusBar()->addPermanentWidget(recording_label_);
   statusBar()->addPermanentWidget(pose_label_);
 
@@ -187,6 +197,8 @@ void MainWindow::buildMenus() {
   rebuildRecentMenu();
   file->addAction(tr("&Simulator"), this, [this] { pickSource(SourceKind::simulator); });
   file->addAction(tr("&Live mice"), this, [this] { pickSource(SourceKind::live); });
+  file->addAction(tr("Connect to &robot…"), this, [this] { pickSource(SourceKind::remote); })
+      ->setObjectName(QStringLiteral("action_connect_robot"));
   file->addAction(tr("&Calibration…"), this, &MainWindow::chooseCalibration);
   file->addAction(tr("&Hide calibrated mice from the desktop…"), this, &MainWindow::showUdevRule)
       ->setObjectName(QStringLiteral("action_udev_rule"));
@@ -194,6 +206,8 @@ void MainWindow::buildMenus() {
   file->addAction(record_action_);
   file->addAction(tr("Export path &CSV…"), this, &MainWindow::exportCsv)
       ->setObjectName(QStringLiteral("action_export_csv"));
+  file->addAction(tr("Export run as &MCAP…"), this, &MainWindow::exportMcap)
+      ->setObjectName(QStringLiteral("action_export_mcap"));
   QMenu* plots = file->addMenu(tr("Export &plot"));
   plots->addAction(tr("Path…"), this, [this] { exportPlot(path_view_, tr("path")); })
       ->setObjectName(QStringLiteral("action_export_path_plot"));
@@ -267,6 +281,14 @@ void MainWindow::pickSource(SourceKind kind) {
     return;
   }
   if (kind == SourceKind::recording) return openRecordingDialog();
+  if (kind == SourceKind::remote) {
+    const auto address = ConnectDialog::ask(this, QString::fromStdString(spec.remote_address));
+    if (!address) {
+      source_picker_->setCurrentKind(session_->spec().kind);
+      return;
+    }
+    spec.remote_address = address->toStdString();
+  }
   if (spec.calibration_path.empty()) spec.calibration_path = settings_->lastCalibration().toStdString();
   if (spec.calibration_path.empty()) spec.calibration_path = askCalibration().toStdString();
   if (spec.calibration_path.empty()) {
@@ -327,6 +349,28 @@ bool MainWindow::exportCsvTo(const QString& path) {
     return false;
   }
   statusBar()->showMessage(tr("Path written to %1").arg(path), 5000);
+  return true;
+}
+
+void MainWindow::exportMcap() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export run as MCAP"), settings_->lastDirectory(),
+                                                    tr("MCAP (*.mcap)"));
+  if (!path.isEmpty()) exportMcapTo(path);
+}
+
+bool MainWindow::exportMcapTo(const QString& path) {
+  // A finished run is exported whole (as `odomice track -o RUN.mcap`); a
+  // running one up to the time shown.
+  const auto& t_s = session_->history().t_s();
+  const double until_s = session_->isFinished() || t_s.empty() ? -1.0 : t_s.back();
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const Status st = export_run_mcap(session_->spec(), until_s, path);
+  QApplication::restoreOverrideCursor();
+  if (!st) {
+    showError(QString::fromStdString(st.error().message));
+    return false;
+  }
+  statusBar()->showMessage(tr("Run written to %1").arg(path), 5000);
   return true;
 }
 
@@ -417,6 +461,10 @@ void MainWindow::onSourceChanged() {
   // An A/B run of the previous source must not draw over this one.
   if (ab_running_ && ab_cancel_) ab_cancel_->store(true);
   ab_running_ = false;
+  if (!gap_marks_.empty()) {
+    gap_marks_.clear();
+    path_view_->setGapMarks(gap_marks_);
+  }
   const QString calibration = session_->calibrationLabel();
   setWindowTitle(session_->isOpen()
                      ? tr("odomice — %1 — calibration %2").arg(session_->description(), calibration)
@@ -447,6 +495,25 @@ void MainWindow::onUpdated() {
 }
 
 void MainWindow::showLiveCounters() {
+  if (session_->isOpen() && session_->spec().kind == SourceKind::remote) {
+    // A robot's stream: its connection, and a mark where each loss left a
+    // gap (read from the source itself: no batch comes while it is down).
+    const auto st = RemoteSource::latest_status();
+    live_label_->setVisible(st.has_value());
+    if (!st) return;
+    while (gap_marks_.size() < st->gaps) {
+      const Pose2 p = session_->history().pose();
+      gap_marks_.push_back(Vec2{p.x_m, p.y_m});
+      path_view_->setGapMarks(gap_marks_);
+    }
+    live_label_->setText(tr("%1   gaps: %2   frames lost: %3")
+                             .arg(QString::fromStdString(st->state))
+                             .arg(st->gaps)
+                             .arg(st->dropped_frames));
+    live_label_->setStyleSheet(st->state.rfind("streaming", 0) == 0 ? QString()
+                                                                    : QStringLiteral("color: #c60; font-weight: bold"));
+    return;
+  }
   const auto counters = session_->liveCounters();
   live_label_->setVisible(session_->realTime() && counters.has_value());
   if (!counters) return;

@@ -57,6 +57,7 @@ class MainWindow : public QMainWindow {
   // What the menu actions do once their dialogs were answered (the actions
   // ask for file names, then call these). Errors go to showError().
   bool exportCsvTo(const QString& path);
+  bool exportMcapTo(const QString& path);  // File → Export run as MCAP…
   bool exportPlotTo(QWidget* plot, const QString& path);
   // A/B: re-runs the current source as `b` on a worker thread and overlays
   // its path; abFinished() tells when it is drawn (or failed).
@@ -84,6 +85,7 @@ class MainWindow : public QMainWindow {
   void openRecordingDialog();
   void toggleRecording(bool on);
   void exportCsv();
+  void exportMcap();
   void exportPlot(QWidget* plot, const QString& what);
   void runAb();
   void markEnd();
@@ -112,6 +114,7 @@ class MainWindow : public QMainWindow {
   QPointer<QThread> ab_thread_;
   bool ab_running_ = false;  // until its result (or error) is shown
   std::shared_ptr<std::atomic<bool>> ab_cancel_;
+  std::vector<Vec2> gap_marks_;  // remote source: where its connection was lost
 };
 
 }  // namespace odomice::ui

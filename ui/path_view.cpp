@@ -313,4 +313,22 @@ void PathView::resizeEvent(QResizeEvent* event) {
   refresh();
 }
 
+void PathView::setGapMarks(const std::vector<Vec2>& marks_m) {
+  if (!gaps_) {
+    gaps_ = new QCPGraph(xAxis, yAxis);
+    gaps_->setName(tr("connection lost"));
+    gaps_->setLineStyle(QCPGraph::lsNone);
+    gaps_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(QColor(230, 120, 0), 2), Qt::NoBrush, 12));
+  }
+  QVector<double> x, y;
+  for (const Vec2& m : marks_m) {
+    x.push_back(m.x);
+    y.push_back(m.y);
+  }
+  gaps_->setData(x, y);
+  gap_count_ = marks_m.size();
+  if (marks_m.empty()) gaps_->removeFromLegend(); else gaps_->addToLegend();
+  replot(QCustomPlot::rpQueuedReplot);
+}
+
 }  // namespace odomice::ui

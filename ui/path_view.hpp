@@ -48,6 +48,11 @@ class PathView : public QCustomPlot {
   std::optional<double> endErrorM() const;
   QString endErrorText() const;  // what the label beside the mark says
 
+  // Where a robot's stream was interrupted (RemoteSource gaps): a ring per
+  // gap at the pose the path had when the connection was lost.
+  void setGapMarks(const std::vector<Vec2>& marks_m);
+  std::size_t gapMarkCount() const { return gap_count_; }
+
   QCPCurve* estimatedCurve() const { return estimated_; }
   std::size_t drawnPathPoints() const { return drawn_points_; }
 
@@ -86,6 +91,8 @@ class PathView : public QCustomPlot {
   bool in_refresh_ = false;
   std::size_t drawn_points_ = 0;
   std::vector<double> xs_, ys_;  // scratch
+  QCPGraph* gaps_ = nullptr;  // created by the first setGapMarks()
+  std::size_t gap_count_ = 0;
 };
 
 }  // namespace odomice::ui

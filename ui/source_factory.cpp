@@ -6,6 +6,7 @@
 #include "odomice/device_discovery.hpp"
 #include "odomice/live_source.hpp"
 #include "odomice/recording.hpp"
+#include "remote_source.hpp"
 
 namespace odomice::ui {
 
@@ -14,6 +15,7 @@ const char* to_string(SourceKind kind) noexcept {
     case SourceKind::simulator: return "simulator";
     case SourceKind::recording: return "recording";
     case SourceKind::live: return "live mice";
+    case SourceKind::remote: return "robot";
   }
   return "?";
 }
@@ -47,6 +49,17 @@ Result<std::unique_ptr<Source>> open_origin(const SourceSpec& spec, std::vector<
       live_counters = [reader] { return LiveCounters{reader->overflowed_frames(), reader->late_frames()}; };
       return std::unique_ptr<Source>(std::move(*live));
     }
+    case SourceKind::remote: {
+      auto remote = RemoteSource::connect(spec.remote_address);
+      if (!remote) return std::move(remote).error();
+      const RemoteSource* client = remote->get();  // owned by the returned Source
+      live_counters = [client] {
+        LiveCounters c;
+        c.overflowed_frames = client->status().dropped_frames;
+        return c;
+      };
+      return std::unique_ptr<Source>(std::move(*remote));
+    }
   }
   return Error{Errc::internal, "unknown source kind"};
 }
@@ -59,7 +72,7 @@ Result<OpenedSource> open_source(const SourceSpec& spec) {
   auto source = open_origin(spec, true_mice, opened.live_counters);
   if (!source) return std::move(source).error();
   opened.source = std::move(*source);
-  opened.real_time = spec.kind == SourceKind::live;
+  opened.real_time = spec.kind == SourceKind::live || spec.kind == SourceKind::remote;
 
   Calibration calibration;
   if (!spec.calibration_path.empty()) {

@@ -18,14 +18,15 @@
 
 namespace odomice::ui {
 
-enum class SourceKind { simulator, recording, live };
+enum class SourceKind { simulator, recording, live, remote };  // remote: a robot's `odomice serve`
 const char* to_string(SourceKind kind) noexcept;
 
 struct SourceSpec {
   SourceKind kind = SourceKind::simulator;
   std::string recording_path;     // kind == recording
-  std::string calibration_path;   // required for recording/live; simulator: empty = its true mice
+  std::string calibration_path;   // required for recording/live/remote; simulator: empty = its true mice
   std::string simulator_mice_path;  // simulator: empty = default_simulated_robot()
+  std::string remote_address = "127.0.0.1:8765";  // kind == remote: HOST:PORT of `odomice serve`
   SimulationOptions simulation = default_gui_simulation();
   EstimatorOptions estimator;
 

@@ -8,6 +8,7 @@ SourcePicker::SourcePicker(QWidget* parent) : QComboBox(parent) {
   addItem(tr("Simulator"), int(SourceKind::simulator));
   addItem(tr("Recording…"), int(SourceKind::recording));
   addItem(tr("Live mice"), int(SourceKind::live));
+  addItem(tr("Connect to robot…"), int(SourceKind::remote));
   setToolTip(tr("Where the mouse data comes from"));
   connect(this, &QComboBox::activated, this,
           [this](int index) { emit picked(SourceKind(itemData(index).toInt())); });

@@ -1,6 +1,7 @@
-// SourcePicker: the toolbar's choice of data origin — simulator, a recording
-// or the live mice. It only reports the choice; the window decides what to
-// ask next (a file, a calibration) and the session opens it.
+// SourcePicker: the toolbar's choice of data origin — simulator, a recording,
+// the live mice or a robot's stream ("Connect to robot…"). It only reports
+// the choice; the window decides what to ask next (a file, a calibration, an
+// address) and the session opens it.
 #pragma once
 
 #include <QComboBox>

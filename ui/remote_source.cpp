@@ -1,0 +1,319 @@
+#include "remote_source.hpp"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QThread>
+#include <QTimer>
+#include <QWebSocket>
+#include <QWebSocketHandshakeOptions>
+
+#include <time.h>
+
+#include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+
+namespace odomice::ui {
+namespace {
+
+constexpr int kFirstRetryMs = 250;
+constexpr int kMaxRetryMs = 4000;
+constexpr auto kReadWait = std::chrono::milliseconds(50);
+// The queue between the client and read(): a minute of 4 mice at 1 kHz; a
+// reader that stalls longer than that loses the oldest frames (counted).
+constexpr std::size_t kMaxQueuedFrames = 240000;
+
+// Frames are re-timed onto this machine's CLOCK_MONOTONIC, kMarginUs ahead:
+// the GUI's live loop advances the estimator on it while no frame comes, and
+// a frame stamped before "now" could land in a step already closed.
+constexpr std::int64_t kMarginUs = 100'000;
+
+std::int64_t monotonic_now_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return std::int64_t(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
+}
+
+std::optional<FrameKind> frame_kind(const QString& s) {
+  if (s == QLatin1String("motion")) return FrameKind::motion;
+  if (s == QLatin1String("dropped")) return FrameKind::dropped;
+  if (s == QLatin1String("added")) return FrameKind::device_added;
+  if (s == QLatin1String("removed")) return FrameKind::device_removed;
+  return std::nullopt;
+}
+
+// A device's identity across messages and reconnections: its USB port, else
+// node and name (simulated or file devices may have no port).
+std::string device_key(const DeviceInfo& d) {
+  return d.port.empty() ? d.node + "|" + d.name : "port:" + d.port;
+}
+
+}  // namespace
+
+namespace {
+std::mutex g_latest_mutex;
+RemoteSource::Impl* g_latest = nullptr;  // guarded by g_latest_mutex
+}  // namespace
+
+struct RemoteSource::Impl {
+  std::string address;
+  QUrl url;
+
+  mutable std::mutex mutex;
+  std::condition_variable cv;
+  std::deque<Frame> queue;
+  std::vector<DeviceInfo> devices;
+  bool have_devices = false;
+  RemoteStatus status;
+
+  QThread thread;
+  QObject* client = nullptr;  // lives on `thread`
+
+  ~Impl() {
+    {
+      std::lock_guard lock(g_latest_mutex);
+      if (g_latest == this) g_latest = nullptr;
+    }
+    if (client) {
+      QObject* c = client;
+      QMetaObject::invokeMethod(c, [c] { delete c; }, Qt::BlockingQueuedConnection);
+    }
+    thread.quit();
+    thread.wait();
+  }
+};
+
+namespace {
+
+// The WebSocket side, on the client thread.
+class Client : public QObject {
+ public:
+  explicit Client(RemoteSource::Impl* shared) : shared_(shared) {}
+  ~Client() override {
+    stopping_ = true;
+    if (socket_) socket_->abort();
+  }
+
+  void start() {
+    socket_ = new QWebSocket(QString(), QWebSocketProtocol::VersionLatest, this);
+    retry_ = new QTimer(this);
+    retry_->setSingleShot(true);
+    connect(retry_, &QTimer::timeout, this, [this] { open(); });
+    connect(socket_, &QWebSocket::connected, this, [this] { onConnected(); });
+    connect(socket_, &QWebSocket::disconnected, this, [this] { onLost(socket_->closeReason()); });
+    // Qt 6.4 names the signal error() (errorOccurred() came in 6.5).
+    connect(socket_, qOverload<QAbstractSocket::SocketError>(&QWebSocket::error), this,
+            [this](QAbstractSocket::SocketError) { onLost(socket_->errorString()); });
+    connect(socket_, &QWebSocket::textMessageReceived, this, [this](const QString& m) { onText(m); });
+    connect(socket_, &QWebSocket::binaryMessageReceived, this,
+            [this](const QByteArray& m) { onBinary(m); });
+    open();
+  }
+
+ private:
+  void open() {
+    QWebSocketHandshakeOptions options;
+    options.setSubprotocols({QStringLiteral("foxglove.websocket.v1")});
+    setState(false, "connecting to " + shared_->address + "…");
+    socket_->open(shared_->url, options);
+  }
+
+  void setState(bool connected, std::string state) {
+    std::lock_guard lock(shared_->mutex);
+    shared_->status.connected = connected;
+    shared_->status.state = std::move(state);
+  }
+
+  void onConnected() {
+    frames_channel_ = -1;
+    setState(true, "connected to " + shared_->address);
+  }
+
+  void onLost(const QString& why) {
+    if (stopping_ || retry_->isActive() || in_lost_) return;
+    in_lost_ = true;  // abort() below emits disconnected() at once
+    if (socket_->state() != QAbstractSocket::UnconnectedState) socket_->abort();
+    in_lost_ = false;
+    {
+      std::lock_guard lock(shared_->mutex);
+      if (streaming_) ++shared_->status.gaps;
+    }
+    streaming_ = false;
+    after_reconnect_ = true;
+    const std::string reason = why.isEmpty() ? std::string("connection lost") : why.toStdString();
+    setState(false, shared_->address + ": " + reason + "; reconnecting in " +
+                        QString::number(retry_ms_ / 1000.0, 'g', 2).toStdString() + " s");
+    retry_->start(retry_ms_);
+    retry_ms_ = std::min(retry_ms_ * 2, kMaxRetryMs);
+  }
+
+  void onText(const QString& text) {
+    const QJsonObject msg = QJsonDocument::fromJson(text.toUtf8()).object();
+    if (msg.value(QLatin1String("op")).toString() != QLatin1String("advertise")) return;
+    for (const auto& ch : msg.value(QLatin1String("channels")).toArray()) {
+      const QJsonObject c = ch.toObject();
+      if (c.value(QLatin1String("topic")).toString() != QLatin1String("/odomice/frames")) continue;
+      frames_channel_ = c.value(QLatin1String("id")).toInteger(-1);
+      const QJsonObject sub{{QStringLiteral("id"), kSubscriptionId},
+                            {QStringLiteral("channelId"), frames_channel_}};
+      const QJsonObject subscribe{{QStringLiteral("op"), QStringLiteral("subscribe")},
+                                  {QStringLiteral("subscriptions"), QJsonArray{sub}}};
+      socket_->sendTextMessage(QString::fromUtf8(QJsonDocument(subscribe).toJson(QJsonDocument::Compact)));
+    }
+  }
+
+  // Message data: opcode 0x01, u32 subscription id, u64 log time, JSON.
+  void onBinary(const QByteArray& data) {
+    if (data.size() < 13 || static_cast<unsigned char>(data[0]) != 0x01) return;
+    std::uint32_t sub = 0;
+    for (int i = 4; i >= 1; --i) sub = (sub << 8) | static_cast<unsigned char>(data[i]);
+    if (sub != kSubscriptionId) return;
+    const QJsonObject msg = QJsonDocument::fromJson(data.mid(13)).object();
+
+    // The message's device list → our device indices.
+    std::vector<int> local;
+    std::vector<DeviceInfo> listed;
+    for (const auto& d : msg.value(QLatin1String("devices")).toArray()) {
+      const QJsonObject o = d.toObject();
+      DeviceInfo info;
+      info.name = o.value(QLatin1String("name")).toString().toStdString();
+      info.port = o.value(QLatin1String("port")).toString().toStdString();
+      info.node = o.value(QLatin1String("node")).toString().toStdString();
+      info.phys = info.port;
+      listed.push_back(std::move(info));
+    }
+    std::lock_guard lock(shared_->mutex);
+    if (!shared_->have_devices) {
+      shared_->devices = listed;
+      for (std::size_t i = 0; i < listed.size(); ++i) index_of_[device_key(listed[i])] = int(i);
+      shared_->have_devices = true;
+    }
+    for (const auto& info : listed) {
+      const auto it = index_of_.find(device_key(info));
+      local.push_back(it == index_of_.end() ? -1 : it->second);
+    }
+
+    bool delivered = false;
+    for (const auto& f : msg.value(QLatin1String("frames")).toArray()) {
+      const QJsonObject o = f.toObject();
+      const auto kind = frame_kind(o.value(QLatin1String("kind")).toString());
+      const qint64 device = o.value(QLatin1String("device")).toInteger(-1);
+      if (!kind || device < 0 || device >= qint64(local.size()) || local[std::size_t(device)] < 0) {
+        ++shared_->status.dropped_frames;
+        continue;
+      }
+      const std::int64_t remote_us = o.value(QLatin1String("t_us")).toInteger();
+      std::int64_t t_us = remote_us + offset_us_;
+      // The offset stays constant (the robot's time steps are kept) unless a
+      // frame would fall behind the local clock (first frame, a network
+      // that got slower) or, after a reconnection, behind the last frame (a
+      // restarted server whose clock starts over): then it only grows.
+      const std::int64_t now_us = monotonic_now_us();
+      if (last_t_us_ < 0 || t_us < now_us || (after_reconnect_ && t_us <= last_t_us_)) {
+        offset_us_ = std::max(now_us + kMarginUs - remote_us,
+                              last_t_us_ < 0 ? INT64_MIN / 2 : last_t_us_ + 1000 - remote_us);
+        t_us = remote_us + offset_us_;
+      }
+      after_reconnect_ = false;
+      last_t_us_ = std::max(last_t_us_, t_us);
+      Frame frame{t_us, DeviceIndex(local[std::size_t(device)]), *kind,
+                  std::int32_t(o.value(QLatin1String("dx")).toInteger()),
+                  std::int32_t(o.value(QLatin1String("dy")).toInteger())};
+      if (shared_->queue.size() >= kMaxQueuedFrames) {
+        shared_->queue.pop_front();
+        ++shared_->status.dropped_frames;
+      }
+      shared_->queue.push_back(frame);
+      ++shared_->status.frames;
+      delivered = true;
+    }
+    if (delivered && !streaming_) {
+      streaming_ = true;
+      retry_ms_ = kFirstRetryMs;  // a working connection resets the backoff
+      shared_->status.state = "streaming from " + shared_->address;
+    }
+    shared_->cv.notify_all();
+  }
+
+  static constexpr int kSubscriptionId = 1;
+  RemoteSource::Impl* shared_;
+  QWebSocket* socket_ = nullptr;
+  QTimer* retry_ = nullptr;
+  int retry_ms_ = kFirstRetryMs;
+  qint64 frames_channel_ = -1;
+  bool streaming_ = false;
+  bool after_reconnect_ = false;
+  bool stopping_ = false;
+  bool in_lost_ = false;
+  std::int64_t last_t_us_ = -1, offset_us_ = 0;
+  std::map<std::string, int> index_of_;
+};
+
+}  // namespace
+
+RemoteSource::RemoteSource(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+RemoteSource::~RemoteSource() = default;
+
+Result<std::unique_ptr<RemoteSource>> RemoteSource::connect(const std::string& address,
+                                                            std::chrono::milliseconds first_frames) {
+  auto impl = std::make_unique<Impl>();
+  impl->address = address;
+  const QString text = QString::fromStdString(address);
+  impl->url = QUrl(text.startsWith(QLatin1String("ws://")) ? text : QStringLiteral("ws://") + text + QLatin1Char('/'));
+  if (!impl->url.isValid() || impl->url.host().isEmpty() || impl->url.port() <= 0)
+    return Error{Errc::invalid_argument, address + ": expected HOST:PORT, e.g. " + kDefaultRobotAddress};
+  impl->thread.setObjectName(QStringLiteral("odomice remote"));
+  impl->thread.start();
+  auto* client = new Client(impl.get());
+  client->moveToThread(&impl->thread);
+  impl->client = client;
+  QMetaObject::invokeMethod(client, [client] { client->start(); }, Qt::QueuedConnection);
+
+  std::unique_lock lock(impl->mutex);
+  if (!impl->cv.wait_for(lock, first_frames, [&] { return impl->have_devices; })) {
+    const std::string state = impl->status.state;
+    lock.unlock();
+    return Error{Errc::io_error, address + ": no odomice frames within " +
+                                     std::to_string(first_frames.count() / 1000.0).substr(0, 3) +
+                                     " s (" + state + "); is `odomice serve` running and are the mice moving?"};
+  }
+  lock.unlock();
+  {
+    std::lock_guard latest(g_latest_mutex);
+    g_latest = impl.get();
+  }
+  return std::unique_ptr<RemoteSource>(new RemoteSource(std::move(impl)));
+}
+
+std::vector<DeviceInfo> RemoteSource::devices() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->devices;
+}
+
+Result<std::size_t> RemoteSource::read(std::span<Frame> out) {
+  std::unique_lock lock(impl_->mutex);
+  impl_->cv.wait_for(lock, kReadWait, [&] { return !impl_->queue.empty(); });
+  const std::size_t n = std::min(out.size(), impl_->queue.size());
+  std::copy_n(impl_->queue.begin(), n, out.begin());
+  impl_->queue.erase(impl_->queue.begin(), impl_->queue.begin() + std::ptrdiff_t(n));
+  return n;
+}
+
+std::string RemoteSource::description() const { return "robot " + impl_->address; }
+
+std::optional<RemoteStatus> RemoteSource::latest_status() {
+  std::lock_guard latest(g_latest_mutex);
+  if (!g_latest) return std::nullopt;
+  std::lock_guard lock(g_latest->mutex);
+  return g_latest->status;
+}
+
+RemoteStatus RemoteSource::status() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->status;
+}
+
+}  // namespace odomice::ui
