@@ -52,6 +52,9 @@ constexpr auto kStatsPeriod = std::chrono::seconds(1);
 // How long an ending replay (--exit-at-end) lets readers receive their queues.
 constexpr auto kDrainAtEnd = std::chrono::milliseconds(2000);
 constexpr auto kDrainOnSignal = std::chrono::milliseconds(200);
+// Live mice still this long (wall time) before the estimator is told the
+// stream's clock moved on without them.
+constexpr std::int64_t kIdleMarginUs = 200'000;
 
 // "ADDR:PORT", "[v6]:PORT" or ":PORT" (loopback).
 Result<remote::ServerOptions> parse_listen(const std::string& text) {
@@ -235,11 +238,15 @@ int run_serve(const ServeArgs& args) {
       // without frames. Advance the estimator by the wall time since the last
       // frame so the viewer sees the robot stop (the last steps close) rather
       // than one step short. Extrapolated from the last stamp, not read from
-      // a clock, so it holds whatever clock the stamps use.
-      if (last_frame_us)
-        estimator.advance(*last_frame_us + std::chrono::duration_cast<std::chrono::microseconds>(
-                                               Clock::now() - last_frame_wall).count(),
-                          on_step);
+      // a clock, so it holds whatever clock the stamps use; kIdleMarginUs
+      // behind it, so frames a loaded system delivers late still find their
+      // step open (closing it early would split one mouse's counts from the
+      // others' and fit a false rotation).
+      if (last_frame_us) {
+        const std::int64_t idle_us =
+            std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - last_frame_wall).count();
+        if (idle_us > kIdleMarginUs) estimator.advance(*last_frame_us + idle_us - kIdleMarginUs, on_step);
+      }
       pub.flush_frames();  // the last batch must not wait for the next motion
       pub.maybe_stats();
       continue;
