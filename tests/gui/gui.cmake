@@ -7,3 +7,4 @@ odomice_add_qtest(tst_calibration_wizard SOURCES gui/tst_calibration_wizard.cpp 
 find_package(Qt6 6.4 REQUIRED COMPONENTS WebSockets)
 odomice_add_qtest(tst_remote_source SOURCES gui/tst_remote_source.cpp gui/gui_test_support.hpp LABELS gui
                   LIBS odomice_ui Qt6::WebSockets TIMEOUT 120)
+add_dependencies(tst_remote_source odomice)  # the MCAP export is compared with the CLI

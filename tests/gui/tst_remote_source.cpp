@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -22,6 +23,7 @@
 
 #include "../../core/src/interop/foxglove_json.hpp"
 #include "gui_test_support.hpp"
+#include "exporters.hpp"
 #include "main_window.hpp"
 #include "path_view.hpp"
 #include "remote_source.hpp"
@@ -290,6 +292,37 @@ class TestRemoteSource : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(window.liveLabel()->text().startsWith(QStringLiteral("streaming from")), 10000);
     QCOMPARE(window.pathView()->gapMarkCount(), std::size_t{1});
     session.close();
+  }
+
+  void export_run_as_mcap_is_the_cli_export() {
+    // File → Export run as MCAP… on a finished recording writes the same
+    // bytes as `odomice track --params CAL REC -o RUN.mcap` (same run, same
+    // writer); a remote source cannot be re-run and says so.
+    TrackingSession session;
+    MainWindow window(&session);
+    SourceSpec spec;
+    spec.kind = SourceKind::recording;
+    spec.recording_path = rec_.toStdString();
+    spec.calibration_path = cal_.toStdString();
+    session.setSpeed(0.0);  // as fast as possible
+    QVERIFY(window.openSource(spec));
+    QTRY_VERIFY_WITH_TIMEOUT(session.isFinished(), 60000);
+    const QString gui = dir_.filePath(QStringLiteral("gui.mcap")), cli = dir_.filePath(QStringLiteral("cli.mcap"));
+    QVERIFY(window.exportMcapTo(gui));
+    QProcess p;
+    p.start(QStringLiteral(ODOMICE_CLI), {QStringLiteral("track"), QStringLiteral("--params"), cal_, rec_,
+                                          QStringLiteral("-o"), cli});
+    QVERIFY(p.waitForFinished(60000));
+    QCOMPARE(p.exitCode(), 0);
+    QFile a(gui), b(cli);
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    const QByteArray ga = a.readAll(), cb = b.readAll();
+    QVERIFY(ga.size() > 1000000);
+    QVERIFY2(ga == cb, qPrintable(QStringLiteral("%1 vs %2 bytes").arg(ga.size()).arg(cb.size())));
+    spec.kind = SourceKind::remote;
+    const Status st = export_run_mcap(spec, -1.0, dir_.filePath(QStringLiteral("remote.mcap")));
+    QVERIFY(!st.ok());
+    QVERIFY2(st.error().message.find("record the robot first") != std::string::npos, st.error().message.c_str());
   }
 
   void no_server_is_a_clear_error() {
