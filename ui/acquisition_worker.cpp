@@ -91,6 +91,14 @@ void AcquisitionWorker::set_paused(bool paused) {
 
 void AcquisitionWorker::reset_pose() { reset_pose_ = true; }
 
+bool AcquisitionWorker::seek(double t_s) {
+  if (real_time_) return false;
+  if (log_.full()) return false;  // (read by the owner's thread: a stale false only re-opens)
+  seek_request_us_ = std::int64_t(std::llround(std::max(t_s, 0.0) * 1e6));
+  control_cv_.notify_all();
+  return true;
+}
+
 Status AcquisitionWorker::start_recording(const std::string& path) {
   auto writer = RecordingWriter::create(path, devices_);
   if (!writer) return std::move(writer).error();
@@ -117,7 +125,7 @@ bool AcquisitionWorker::recording() const {
 
 bool AcquisitionWorker::wait_for(std::chrono::milliseconds ms) {
   std::unique_lock lock(control_mutex_);
-  control_cv_.wait_for(lock, ms, [this] { return stop_.load(); });
+  control_cv_.wait_for(lock, ms, [this] { return stop_.load() || seek_request_us_.load() != kNoSeek; });
   return !stop_;
 }
 
@@ -126,6 +134,7 @@ void AcquisitionWorker::process(const Frame* frames, std::size_t n, StepBatch& l
   if (reset_pose_.exchange(false)) {
     estimator_.reset_pose();
     local.reset_at = long(local.steps.size());
+    ++resets_;
   }
   {
     std::lock_guard lock(recorder_mutex_);
@@ -141,7 +150,10 @@ void AcquisitionWorker::process(const Frame* frames, std::size_t n, StepBatch& l
       if (recorder_) (void)recorder_->flush();
     }
   }
-  const StepCallback on_step = [&local](const Step& step) { local.append(step); };
+  const StepCallback on_step = [&local, this](const Step& step) {
+    local.append(step);
+    ++emitted_;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const Frame& f = frames[i];
     if (first_us_ < 0) first_us_ = f.t_us;
@@ -158,10 +170,13 @@ void AcquisitionWorker::process(const Frame* frames, std::size_t n, StepBatch& l
 }
 
 void AcquisitionWorker::publish(StepBatch& local) {
-  if (local.steps.empty() && local.frames_total == 0 && !local.finished && local.errors.empty()) return;
+  if (local.steps.empty() && local.frames_total == 0 && !local.finished && local.errors.empty() &&
+      local.truncate_to < 0)
+    return;
   if (live_counters_) local.live = live_counters_();
   buffer_.produce([&local](StepBatch& pending) { pending.merge(local); });
   local.reset(mouse_count_);
+  local.first_step = emitted_;
 }
 
 void AcquisitionWorker::run() {
@@ -178,15 +193,81 @@ void AcquisitionWorker::run_paced() {
   std::int64_t anchor_stream_us = 0;  // stream time at anchor_wall
   Clock::time_point anchor_wall;
   std::int64_t done_us = -1;          // everything at or before this was read
+  std::size_t log_pos = 0;            // next frame from the log; log_.size(): from the source
+  bool ended = false;                 // finish() done and published
+  const std::int64_t checkpoint_us = std::int64_t(kCheckpointS * 1e6);
 
   auto fail = [&](const Error& e) {
     local.errors.push_back(e.message);
     publish(local);
   };
+  auto next_time = [&]() -> Result<std::optional<std::int64_t>> {
+    if (log_pos < log_.size()) return std::optional<std::int64_t>(log_.at(log_pos).t_us);
+    return reader.peek_time_us();
+  };
+  // Frames with t <= until_us: first those already in the log, then new ones
+  // from the source, which the log keeps.
+  auto read_until = [&](std::int64_t until_us) -> Status {
+    for (; log_pos < log_.size(); ++log_pos) {
+      const Frame f = log_.at(log_pos);
+      if (f.t_us > until_us) return {};
+      frames.push_back(f);
+    }
+    const std::size_t from = frames.size();
+    if (auto st = reader.read_until(until_us, frames); !st) return st;
+    for (std::size_t i = from; i < frames.size(); ++i) log_.append(frames[i]);
+    log_pos = log_.size();
+    return {};
+  };
+  auto at_end = [&] { return log_pos >= log_.size() && reader.at_end(); };
+  auto take_checkpoint = [&] {
+    if (log_.full()) return;
+    if (!checkpoints_.empty() && done_us < checkpoints_.back().done_us + checkpoint_us) return;
+    checkpoints_.push_back({done_us, log_pos, emitted_, resets_, first_us_, estimator_});
+    checkpoint_count_ = checkpoints_.size();
+  };
+  auto seek_back = [&](std::int64_t target_us) {
+    // The newest checkpoint at or before the target (the first is at the start).
+    auto it = std::upper_bound(checkpoints_.begin(), checkpoints_.end(), target_us,
+                               [](std::int64_t t, const Checkpoint& c) { return t < c.done_us; });
+    if (it != checkpoints_.begin()) --it;
+    const Checkpoint& cp = *it;
+    estimator_ = cp.estimator;
+    log_pos = cp.log_pos;
+    done_us = cp.done_us;
+    emitted_ = cp.steps;
+    resets_ = cp.resets;
+    first_us_ = cp.first_us;
+    // Later checkpoints stay valid (same frames, same estimator) unless a
+    // pose reset happened after this one: the re-run will not repeat it.
+    auto stale = std::find_if(it, checkpoints_.end(), [&](const Checkpoint& c) { return c.resets != cp.resets; });
+    checkpoints_.erase(stale, checkpoints_.end());
+    checkpoint_count_ = checkpoints_.size();
+    local.reset(mouse_count_);
+    local.first_step = emitted_;
+    local.truncate_to = long(emitted_);
+    local.truncate_resets = resets_;
+    local.stream_us = done_us;
+    local.first_us = first_us_;
+    ended = false;
+  };
+
   while (!stop_) {
-    auto next = reader.peek_time_us();
+    if (const std::int64_t target = seek_request_us_.exchange(kNoSeek); target != kNoSeek) {
+      if (done_us >= 0 && target < done_us) seek_back(target);
+      fast_forward_until_us_ = target;
+      reanchor_ = true;
+    }
+    if (ended) {  // wait at the end for a seek back (or stop)
+      if (!wait_for(std::chrono::milliseconds(50))) break;
+      continue;
+    }
+    auto next = next_time();
     if (!next) return fail(next.error());
-    if (done_us < 0) done_us = next->value_or(0) - 1;
+    if (done_us < 0) {
+      done_us = next->value_or(0) - 1;
+      take_checkpoint();  // the start: a seek back before the first 10 s restores it
+    }
     // A seek fast-forwards even while paused, so the paused view shows the target.
     if (paused_ && !(fast_forward_until_us_ >= 0 && done_us < fast_forward_until_us_)) {
       if (!wait_for(std::chrono::milliseconds(50))) break;
@@ -213,15 +294,20 @@ void AcquisitionWorker::run_paced() {
       until_us = anchor_stream_us + std::int64_t(wall_us * speed);
     }
     frames.clear();
-    if (auto st = reader.read_until(until_us, frames); !st) return fail(st.error());
+    if (auto st = read_until(until_us); !st) return fail(st.error());
     if (until_us > done_us) done_us = until_us;
     process(frames.data(), frames.size(), local);
-    if (reader.at_end()) {
-      const StepCallback on_step = [&local](const Step& step) { local.append(step); };
+    take_checkpoint();
+    if (at_end()) {
+      const StepCallback on_step = [&local, this](const Step& step) {
+        local.append(step);
+        ++emitted_;
+      };
       estimator_.finish(on_step);
       local.finished = true;
       publish(local);
-      break;
+      ended = true;
+      continue;
     }
     publish(local);
     if (!fast_forward && speed > 0 && !wait_for(kPacedSleep)) break;

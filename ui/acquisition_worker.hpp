@@ -7,9 +7,13 @@
 //
 // Pacing (sources that are not real-time): the stream is read with a
 // PacedReader up to "now" in stream time = anchor + wall time × speed;
-// speed <= 0 reads as fast as possible. Seeking is done by the owner: a new
-// worker on a re-opened source with `fast_forward_until_s`, up to which it
-// reads unpaced. Live sources are read as they come (speed/pause ignored);
+// speed <= 0 reads as fast as possible. seek(t): forward, it reads unpaced
+// up to t; backward, it restores the newest estimator checkpoint at or
+// before t (one every kCheckpointS of stream time), takes the frames from
+// its FrameLog from there (every frame read so far, in memory) and reads
+// unpaced up to t; the batch tells the owner to truncate its history to the
+// checkpoint's steps. At the end of the stream the thread waits for a seek
+// (or stop) instead of exiting. Live sources are read as they come (speed/pause ignored);
 // when no frame arrives the estimator is advanced on CLOCK_MONOTONIC, and
 // they are tracked with a reorder window of at least kLiveReorderWindowS
 // (a live reader may hand a mouse's frame over after a later one of another
@@ -31,6 +35,7 @@
 #include "odomice/error.hpp"
 #include "odomice/estimator.hpp"
 #include "odomice/recording.hpp"
+#include "frame_log.hpp"
 #include "source_factory.hpp"
 #include "step_buffer.hpp"
 
@@ -60,6 +65,13 @@ class AcquisitionWorker {
   bool paused() const { return paused_; }
   void reset_pose();
 
+  static constexpr double kCheckpointS = 10.0;
+  // Paced sources: go to stream time t_s (see above). False when a backward
+  // seek cannot be served from memory (live source, or the FrameLog is full):
+  // the owner then re-opens the source.
+  bool seek(double t_s);
+  std::size_t checkpoints() const { return checkpoint_count_.load(); }
+
   // Recording: frames read from now on are written to `path` (libinput
   // record YAML) by the acquisition thread. Errors while writing stop the
   // recording and are reported through the buffer.
@@ -74,6 +86,14 @@ class AcquisitionWorker {
   void run();
   void run_paced();
   void run_real_time();
+  struct Checkpoint {
+    std::int64_t done_us = -1;  // every frame at or before this was pushed
+    std::size_t log_pos = 0;    // frames taken from the log / the source so far
+    std::size_t steps = 0;      // steps emitted so far
+    std::size_t resets = 0;     // pose resets applied so far
+    std::int64_t first_us = -1;
+    Estimator estimator;
+  };
   void process(const Frame* frames, std::size_t n, StepBatch& local);
   void publish(StepBatch& local);
   bool wait_for(std::chrono::milliseconds ms);  // false when stopping
@@ -88,6 +108,12 @@ class AcquisitionWorker {
   std::int64_t fast_forward_until_us_;
   std::int64_t first_us_ = -1;
   std::function<LiveCounters()> live_counters_;
+  std::size_t emitted_ = 0, resets_ = 0;  // steps emitted, pose resets done
+  FrameLog log_;
+  std::vector<Checkpoint> checkpoints_;    // by done_us (acquisition thread only)
+  std::atomic<std::size_t> checkpoint_count_{0};
+  static constexpr std::int64_t kNoSeek = INT64_MIN;
+  std::atomic<std::int64_t> seek_request_us_{kNoSeek};
 
   std::thread thread_;
   std::mutex control_mutex_;

@@ -227,6 +227,10 @@ void MainWindow::buildMenus() {
   tracks->setCheckable(true);
   tracks->setChecked(true);
   connect(tracks, &QAction::toggled, path_view_, &PathView::setShowMouseTracks);
+  QAction* whole_tracks = view->addAction(tr("Whole mouse tracks (not only the last 2 min)"));
+  whole_tracks->setObjectName(QStringLiteral("action_whole_mouse_tracks"));
+  whole_tracks->setCheckable(true);
+  connect(whole_tracks, &QAction::toggled, path_view_, &PathView::setWholeMouseTracks);
 
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
   analysis->addAction(tr("A/B: re-run with another calibration or method…"), this, &MainWindow::runAb)

@@ -1,5 +1,6 @@
 #include "path_decimator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace odomice::ui {
@@ -16,8 +17,24 @@ void PathDecimator::clear() {
   for (auto& level : levels_) {
     level.x_m.clear();
     level.y_m.clear();
+    level.index.clear();
   }
   appended_ = 0;
+  ++rewrites_;
+}
+
+void PathDecimator::truncate(std::size_t n, double last_x_m, double last_y_m) {
+  if (n >= appended_) return;
+  for (auto& level : levels_) {
+    const auto keep = std::size_t(std::lower_bound(level.index.begin(), level.index.end(), n) - level.index.begin());
+    level.x_m.resize(keep);
+    level.y_m.resize(keep);
+    level.index.resize(keep);
+  }
+  appended_ = n;
+  ++rewrites_;
+  last_x_ = last_x_m;
+  last_y_ = last_y_m;
 }
 
 void PathDecimator::append(double x_m, double y_m) {
@@ -31,6 +48,7 @@ void PathDecimator::append(double x_m, double y_m) {
     }
     level.x_m.push_back(x_m);
     level.y_m.push_back(y_m);
+    level.index.push_back(std::uint32_t(appended_));
   }
   last_x_ = x_m;
   last_y_ = y_m;
@@ -49,9 +67,15 @@ const PathDecimator::Level& PathDecimator::level_for(double m_per_px, double max
 
 void PathDecimator::points(double m_per_px, std::vector<double>& x_m, std::vector<double>& y_m,
                            double max_px) const {
+  points_since(0, m_per_px, x_m, y_m, max_px);
+}
+
+void PathDecimator::points_since(std::size_t first_index, double m_per_px, std::vector<double>& x_m,
+                                 std::vector<double>& y_m, double max_px) const {
   const Level& level = level_for(m_per_px, max_px);
-  x_m.assign(level.x_m.begin(), level.x_m.end());
-  y_m.assign(level.y_m.begin(), level.y_m.end());
+  const auto from = std::lower_bound(level.index.begin(), level.index.end(), first_index) - level.index.begin();
+  x_m.assign(level.x_m.begin() + from, level.x_m.end());
+  y_m.assign(level.y_m.begin() + from, level.y_m.end());
   if (appended_ > 0 && (x_m.empty() || x_m.back() != last_x_ || y_m.back() != last_y_)) {
     x_m.push_back(last_x_);
     y_m.push_back(last_y_);

@@ -4,13 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "cached_curve.hpp"
 #include "mouse_colors.hpp"
 #include "tracking_session.hpp"
 
 namespace odomice::ui {
 namespace {
-
-QVector<double> to_qvector(const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); }
 
 struct Bounds {
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
@@ -42,11 +41,20 @@ PathView::PathView(const TrackingSession* session, QWidget* parent)
   connect(yAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), yAxis2, qOverload<const QCPRange&>(&QCPAxis::setRange));
   setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   setNoAntialiasingOnDrag(true);
+  // The legend is a block above the plot, not an inset: an inset hid the
+  // path or a mouse track in whichever corner it sat (up to 9 entries).
   legend->setVisible(true);
   legend->setFont(QFont(font().family(), 8));
-  legend->setBrush(QColor(255, 255, 255, 170));
-  // Bottom right: the start (0, 0) and the first metres of a run are left.
-  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+  legend->setBrush(Qt::NoBrush);
+  legend->setBorderPen(Qt::NoPen);
+  legend->setFillOrder(QCPLegend::foColumnsFirst);
+  legend->setWrap(4);
+  legend->setMargins(QMargins(4, 1, 4, 1));
+  legend->setRowSpacing(0);
+  plotLayout()->insertRow(0);
+  plotLayout()->addElement(0, 0, legend);
+  plotLayout()->setRowStretchFactor(0, 0.001);
+  plotLayout()->setRowSpacing(0);
 
   playfield_ = new QCPItemRect(this);
   playfield_->topLeft->setCoords(kFieldLeft_m, kFieldBottom_m + kFieldH_m);
@@ -55,21 +63,21 @@ PathView::PathView(const TrackingSession* session, QWidget* parent)
   playfield_->setBrush(QColor(60, 140, 60, 18));
   playfield_->setVisible(false);
 
-  truth_ = new QCPCurve(xAxis, yAxis);
+  truth_ = new CachedCurve(xAxis, yAxis);
   truth_->setName(tr("true path (simulator)"));
   truth_->setPen(QPen(QColor(160, 160, 160), 5));
 
-  overlay_ = new QCPCurve(xAxis, yAxis);
+  overlay_ = new CachedCurve(xAxis, yAxis);
   overlay_->setPen(QPen(QColor(150, 40, 160), 2, Qt::DashLine));
   overlay_->removeFromLegend();
 
-  estimated_ = new QCPCurve(xAxis, yAxis);
+  estimated_ = new CachedCurve(xAxis, yAxis);
   estimated_->setName(tr("estimated path"));
   estimated_->setPen(QPen(QColor(20, 70, 190), 2));
 
-  outliers_ = new QCPGraph(xAxis, yAxis);
-  outliers_->setName(tr("outlier"));
-  outliers_->setLineStyle(QCPGraph::lsNone);
+  outliers_ = new QCPCurve(xAxis, yAxis);  // a curve keeps the marks in the order added (a graph sorts by x)
+  outliers_->setName(tr("outlier (a mouse rejected)"));
+  outliers_->setLineStyle(QCPCurve::lsNone);
   outliers_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, QPen(QColor(220, 30, 30), 2), Qt::NoBrush, 9));
 
   start_ = new QCPGraph(xAxis, yAxis);
@@ -122,8 +130,9 @@ void PathView::sourceChanged() {
   tracks_.clear();
   const auto& mice = session_->history().mice();
   for (std::size_t i = 0; i < mice.size(); ++i) {
-    auto* track = new QCPCurve(xAxis, yAxis);
-    track->setName(tr("mouse %1 track").arg(i + 1));
+    auto* track = new CachedCurve(xAxis, yAxis);
+    track->setName(whole_tracks_ ? tr("mouse %1 track").arg(i + 1)
+                                 : tr("mouse %1 track, last %2 min").arg(i + 1).arg(kRecentTracksS / 60.0));
     track->setPen(QPen(mouse_color(i), 1));
     track->setVisible(show_tracks_);
     if (!show_tracks_) track->removeFromLegend();
@@ -133,37 +142,73 @@ void PathView::sourceChanged() {
   for (auto* track : tracks_) track->setLayer(QStringLiteral("main"));
   estimated_->setLayer(QStringLiteral("main"));
   clearOverlay();
+  marks_seen_ = 0;
+  mark_cells_.clear();
+  mark_of_.clear();
+  outliers_->data()->clear();
   auto_fit_ = true;
   refresh();
 }
 
+CachedCurve* PathView::estimatedCurve() const { return estimated_; }
+std::size_t PathView::drawnPathPoints() const { return estimated_->shownPoints(); }
+
 void PathView::updateCurves() {
   const double mpp = metresPerPixel();
   constexpr double tol_px = PathDecimator::kDrawTolerancePx;
-  session_->history().path().points(mpp, xs_, ys_, tol_px);
-  drawn_points_ = xs_.size();
-  estimated_->setData(to_qvector(xs_), to_qvector(ys_));
+  const auto& history = session_->history();
+  estimated_->show(history.path(), mpp, tol_px);
   // Wide pens are ~20× slower to stroke: long paths get a 1 px pen.
-  const bool long_path = drawn_points_ > PathDecimator::kLongPathPoints;
+  const bool long_path = drawnPathPoints() > PathDecimator::kLongPathPoints;
   estimated_->setPen(QPen(QColor(20, 70, 190), long_path ? PathDecimator::kLongPathPenPx : 2.0));
   estimated_->setAntialiased(!long_path);
   truth_->setAntialiased(!long_path);
   truth_->setPen(long_path ? QPen(QColor(130, 130, 130), 1.0) : QPen(QColor(160, 160, 160), 5.0));
-  session_->truthPath().points(mpp, xs_, ys_, tol_px);
-  truth_->setData(to_qvector(xs_), to_qvector(ys_));
+  truth_->show(session_->truthPath(), mpp, tol_px);
   truth_->setVisible(!session_->truth().empty());
   if (truth_->visible()) truth_->addToLegend(); else truth_->removeFromLegend();
-  for (std::size_t i = 0; i < tracks_.size() && i < session_->history().mouse_count(); ++i) {
+  // Mouse tracks are context, not the measurement: coarser on long runs,
+  // and by default only the recent ones.
+  const std::size_t first = whole_tracks_ ? 0 : history.path_index_at(session_->streamTimeS() - kRecentTracksS);
+  for (std::size_t i = 0; i < tracks_.size() && i < history.mouse_count(); ++i) {
     if (!show_tracks_) continue;
-    // Mouse tracks are context, not the measurement: coarser on long runs.
-    session_->history().mouse_track(i).points(mpp, xs_, ys_, long_path ? 4 * tol_px : tol_px);
-    tracks_[i]->setData(to_qvector(xs_), to_qvector(ys_));
+    tracks_[i]->show(history.mouse_track(i), mpp, long_path ? 4 * tol_px : tol_px, first);
     tracks_[i]->setAntialiased(!long_path);  // antialiased strokes cost ~3x (bench_gui_replot)
   }
-  if (!overlay_path_.empty()) {
-    overlay_path_.points(mpp, xs_, ys_, tol_px);
-    overlay_->setData(to_qvector(xs_), to_qvector(ys_));
+  if (!overlay_path_.empty()) overlay_->show(overlay_path_, mpp, tol_px);
+  updateOutlierMarks();
+}
+
+void PathView::updateOutlierMarks() {
+  // Every outlier step gets a mark within one cell (the status light shows
+  // each step; marking only an episode's first step hid long ones), at most
+  // one per mouse and cell so an hour of a faulty mouse stays drawable.
+  const auto& history = session_->history();
+  const auto& marks = history.outliers();
+  const double cell_m = kMarkCellPx * metresPerPixel();
+  if (cell_m != mark_cell_m_ || history.path_generation() != mark_generation_ || marks.size() < marks_seen_) {
+    mark_cell_m_ = cell_m;
+    mark_generation_ = history.path_generation();
+    marks_seen_ = 0;
+    mark_cells_.clear();
+    mark_of_.clear();
+    outliers_->data()->clear();
   }
+  QVector<QCPCurveData> added;
+  std::size_t drawn = std::size_t(outliers_->data()->size());
+  for (; marks_seen_ < marks.size(); ++marks_seen_) {
+    const OutlierMark& m = marks[marks_seen_];
+    const auto cx = std::int64_t(std::floor(m.x_m / cell_m)), cy = std::int64_t(std::floor(m.y_m / cell_m));
+    const std::uint64_t key = (std::uint64_t(m.mouse) << 56) ^ (std::uint64_t(cx & 0xFFFFFFF) << 28) ^
+                              std::uint64_t(cy & 0xFFFFFFF);
+    auto [it, fresh] = mark_cells_.try_emplace(key, drawn);
+    if (fresh) {
+      added.append(QCPCurveData(double(drawn), m.x_m, m.y_m));
+      ++drawn;
+    }
+    mark_of_.push_back(it->second);
+  }
+  outliers_->data()->add(added, /*alreadySorted=*/true);
 }
 
 void PathView::updateRobot(const Pose2& pose) {
@@ -245,12 +290,6 @@ void PathView::refresh() {
   const Pose2 pose = history.pose();
   applyRange();
   updateCurves();
-  QVector<double> ox, oy;
-  for (const auto& mark : history.outliers()) {
-    ox.append(mark.x_m);
-    oy.append(mark.y_m);
-  }
-  outliers_->setData(ox, oy, /*alreadySorted=*/false);
   updateRobot(pose);
   updateEndMark();
   in_refresh_ = false;
@@ -277,6 +316,14 @@ void PathView::setShowMouseTracks(bool show) {
   refresh();
 }
 
+void PathView::setWholeMouseTracks(bool whole) {
+  whole_tracks_ = whole;
+  for (std::size_t i = 0; i < tracks_.size(); ++i)
+    tracks_[i]->setName(whole ? tr("mouse %1 track").arg(i + 1)
+                              : tr("mouse %1 track, last %2 min").arg(i + 1).arg(kRecentTracksS / 60.0));
+  refresh();
+}
+
 void PathView::fitAll() {
   auto_fit_ = true;
   follow_ = false;
@@ -296,7 +343,7 @@ void PathView::setOverlay(const std::vector<TimedPose>& path, const QString& lab
 void PathView::clearOverlay() {
   overlay_path_.clear();
   overlay_final_.reset();
-  overlay_->data()->clear();
+  overlay_->clearPath();
   overlay_->setVisible(false);
   overlay_->removeFromLegend();
 }

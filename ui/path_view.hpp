@@ -1,7 +1,10 @@
 // PathView: the robot's path in the world frame, metres, equal axis scaling.
-// Draws the estimated path (decimated: PathDecimator level ≈ 1 px), each
-// mouse's sensor track in its colour, outlier moments, the simulator's true
-// path, the robot's outline and heading, the start marker, an optional
+// Draws the estimated path (decimated: PathDecimator level ≈ 1 px, from a
+// cached image of its finished part: CachedCurve), each mouse's sensor track
+// in its colour (the last kRecentTracksS by default: on long runs the whole
+// tracks are a tangle over the path, and they cost most of the drawing), a
+// mark per outlier step (thinned to one per kMarkCellPx cell and mouse),
+// the simulator's true path, the robot's outline and heading, the start marker, an optional
 // 3 × 2 m playfield, an A/B overlay path and a measured end position with
 // the error. Pan (drag) / zoom (wheel); auto-fit until the user pans or
 // zooms; follow mode keeps the robot centred at the current scale.
@@ -9,13 +12,16 @@
 
 #include <QString>
 
+#include <cstdint>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include <qcustomplot.h>
 
 #include "odomice/mouse_model.hpp"
 #include "odomice/pose.hpp"
+#include "cached_curve.hpp"
 #include "path_decimator.hpp"
 
 namespace odomice::ui {
@@ -29,6 +35,11 @@ class PathView : public QCustomPlot {
   // from its left edge, half-way up: the start areas sit on the short sides.
   static constexpr double kFieldW_m = 3.0, kFieldH_m = 2.0;
   static constexpr double kFieldLeft_m = -0.3, kFieldBottom_m = -1.0;
+  // Mouse tracks show the last two minutes unless asked for the whole run.
+  static constexpr double kRecentTracksS = 120.0;
+  // Outlier marks: at most one per mouse in each cell of this many pixels
+  // (world-anchored, so panning keeps them; a cross is 9 px wide).
+  static constexpr double kMarkCellPx = 10.0;
 
   explicit PathView(const TrackingSession* session, QWidget* parent = nullptr);
 
@@ -39,6 +50,8 @@ class PathView : public QCustomPlot {
   bool follow() const { return follow_; }
   void setShowPlayfield(bool show);
   void setShowMouseTracks(bool show);
+  void setWholeMouseTracks(bool whole);  // false: the last kRecentTracksS only
+  bool wholeMouseTracks() const { return whole_tracks_; }
   void fitAll();  // back to auto-fit
 
   void setOverlay(const std::vector<TimedPose>& path, const QString& label);
@@ -53,8 +66,13 @@ class PathView : public QCustomPlot {
   void setGapMarks(const std::vector<Vec2>& marks_m);
   std::size_t gapMarkCount() const { return gap_count_; }
 
-  QCPCurve* estimatedCurve() const { return estimated_; }
-  std::size_t drawnPathPoints() const { return drawn_points_; }
+  CachedCurve* estimatedCurve() const;
+  std::size_t drawnPathPoints() const;
+  std::size_t drawnOutlierMarks() const { return std::size_t(outliers_->data()->size()); }
+  QCPCurve* outlierMarks() const { return outliers_; }
+  // One of the drawn marks per outlier step, for tests: mark index of each
+  // history outlier (same mouse, within one cell of it).
+  const std::vector<std::size_t>& outlierMarkOf() const { return mark_of_; }
 
  signals:
   void endErrorChanged(const QString& text);
@@ -65,16 +83,17 @@ class PathView : public QCustomPlot {
  private:
   double metresPerPixel() const;
   void updateCurves();
+  void updateOutlierMarks();
   void updateRobot(const Pose2& pose);
   void updateEndMark();
   void applyRange();
 
   const TrackingSession* session_;
-  QCPCurve* truth_ = nullptr;
-  QCPCurve* estimated_ = nullptr;
-  QCPCurve* overlay_ = nullptr;
-  std::vector<QCPCurve*> tracks_;
-  QCPGraph* outliers_ = nullptr;
+  CachedCurve* truth_ = nullptr;
+  CachedCurve* estimated_ = nullptr;
+  CachedCurve* overlay_ = nullptr;
+  std::vector<CachedCurve*> tracks_;
+  QCPCurve* outliers_ = nullptr;
   QCPGraph* start_ = nullptr;
   QCPGraph* end_mark_ = nullptr;
   QCPCurve* robot_ = nullptr;
@@ -88,9 +107,14 @@ class PathView : public QCustomPlot {
   bool auto_fit_ = true;
   bool follow_ = false;
   bool show_tracks_ = true;
+  bool whole_tracks_ = false;
   bool in_refresh_ = false;
-  std::size_t drawn_points_ = 0;
-  std::vector<double> xs_, ys_;  // scratch
+  // Outlier marks drawn so far: history marks [0, marks_seen_) at cell size
+  // mark_cell_m_ of history generation mark_generation_.
+  std::size_t marks_seen_ = 0, mark_generation_ = 0;
+  double mark_cell_m_ = 0.0;
+  std::unordered_map<std::uint64_t, std::size_t> mark_cells_;  // (mouse, cell) -> mark index
+  std::vector<std::size_t> mark_of_;
   QCPGraph* gaps_ = nullptr;  // created by the first setGapMarks()
   std::size_t gap_count_ = 0;
 };

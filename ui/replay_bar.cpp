@@ -32,7 +32,7 @@ ReplayBar::ReplayBar(const TrackingSession* session, QWidget* parent) : QWidget(
   speed_->setCurrentIndex(2);
   speed_->setToolTip(tr("Replay speed"));
   slider_ = new QSlider(Qt::Horizontal, this);
-  slider_->setToolTip(tr("Seek (re-runs the estimator up to there)"));
+  slider_->setToolTip(tr("Seek: back resumes from the nearest 10 s checkpoint, forward reads on to there"));
   slider_->setMinimumWidth(200);
   time_ = new QLabel(this);
   time_->setMinimumWidth(150);

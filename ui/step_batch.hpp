@@ -4,6 +4,7 @@
 // Plain data, no Qt: filled under StepBuffer's mutex, swapped out whole.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -38,6 +39,12 @@ struct StepBatch {
   std::int64_t first_us = -1;           // time of the first frame of the stream
   bool finished = false;                // the source ended and the estimator flushed
   long reset_at = -1;                   // steps from this index on follow a pose reset
+  // The run's step index of steps[0]. A backward seek that resumed from a
+  // checkpoint sets truncate_to: the run keeps its first truncate_to steps
+  // and truncate_resets pose resets, then these steps follow.
+  std::size_t first_step = 0;
+  long truncate_to = -1;
+  std::size_t truncate_resets = 0;
   std::vector<std::string> errors;      // one line each, for the status bar
   std::optional<LiveCounters> live;     // live sources: the reader's counters (totals so far)
 
@@ -54,12 +61,30 @@ struct StepBatch {
     frames_total = 0;
     finished = false;
     reset_at = -1;
+    truncate_to = -1;
+    truncate_resets = 0;
     errors.clear();
     live.reset();
   }
 
   // Appends `more` (produced later) to this batch.
   void merge(const StepBatch& more) {
+    if (steps.empty() && truncate_to < 0) first_step = more.first_step;
+    if (more.truncate_to >= 0) {
+      // Undo this batch's steps from run index more.truncate_to on.
+      const long kept = std::clamp(more.truncate_to - long(first_step), 0L, long(steps.size()));
+      steps.resize(std::size_t(kept));
+      residual_m.resize(std::size_t(kept) * mouse_count);
+      health.resize(std::size_t(kept) * mouse_count);
+      outlier.resize(std::size_t(kept) * mouse_count);
+      if (reset_at >= kept) reset_at = -1;
+      // Steps before this batch are undone too (or resets at its start): pass it on.
+      if (more.truncate_to <= long(first_step)) {
+        truncate_to = more.truncate_to;
+        truncate_resets = more.truncate_resets;
+        first_step = std::size_t(more.truncate_to);
+      }
+    }
     if (more.reset_at >= 0) reset_at = long(steps.size()) + more.reset_at;
     steps.insert(steps.end(), more.steps.begin(), more.steps.end());
     residual_m.insert(residual_m.end(), more.residual_m.begin(), more.residual_m.end());

@@ -30,6 +30,7 @@ class StepBuffer {
     std::swap(out, pending_);
     pending_.stream_us = out.stream_us;
     pending_.first_us = out.first_us;
+    pending_.first_step = out.first_step + out.steps.size();
   }
 
  private:

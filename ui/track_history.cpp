@@ -1,5 +1,6 @@
 #include "track_history.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "odomice/pose_csv.hpp"
@@ -24,18 +25,38 @@ void TrackHistory::reset(std::vector<MouseModel> mice) {
     v->clear();
   residual_m_.assign(k, {});
   outlier_.assign(k, {});
-  health_.assign(k, MouseHealth::ok);
+  health_.assign(k, {});
   tracks_.assign(k, PathDecimator(1e-3, 8));
   outliers_.clear();
-  path_.clear();
+  path_starts_.clear();
   pose_ = {};
+  restart_path(/*at_origin=*/true);
+}
+
+// A new path from step size(): from the origin (a new run: the robot starts
+// at (0, 0) before its first step), or from that step's pose (a pose reset).
+void TrackHistory::restart_path(bool at_origin) {
+  path_.clear();
+  for (auto& t : tracks_) t.clear();
+  path_starts_.push_back({t_s_.size(), at_origin});
+  ++generation_;
+  if (!at_origin) return;
   path_.append(0.0, 0.0);
-  for (std::size_t i = 0; i < k; ++i) {
+  for (std::size_t i = 0; i < mice_.size(); ++i) {
     double x, y;
-    sensor_in_world(pose_, mice_[i].position_m, x, y);
+    sensor_in_world(Pose2{}, mice_[i].position_m, x, y);
     tracks_[i].append(x, y);
   }
-  ++generation_;
+}
+
+void TrackHistory::append_path_point(std::size_t step) {
+  const Pose2 pose{x_m_[step], y_m_[step], phi_rad_[step]};
+  path_.append(pose.x_m, pose.y_m);
+  for (std::size_t i = 0; i < mice_.size(); ++i) {
+    double x, y;
+    sensor_in_world(pose, mice_[i].position_m, x, y);
+    tracks_[i].append(x, y);
+  }
 }
 
 void TrackHistory::append(const StepBatch& batch) {
@@ -43,12 +64,11 @@ void TrackHistory::append(const StepBatch& batch) {
   if (batch.mouse_count != k) return;
   for (std::size_t s = 0; s < batch.steps.size(); ++s) {
     if (long(s) == batch.reset_at) {
-      path_.clear();
-      for (auto& t : tracks_) t.clear();
-      outliers_.clear();
-      ++generation_;
+      outliers_.clear();  // marks belong to the path they were seen on
+      restart_path(/*at_origin=*/false);
     }
     const StepRow& row = batch.steps[s];
+    const std::size_t step = t_s_.size();
     t_s_.push_back(row.t_s);
     x_m_.push_back(row.pose.x_m);
     y_m_.push_back(row.pose.y_m);
@@ -62,20 +82,74 @@ void TrackHistory::append(const StepBatch& batch) {
     turn_rate_rad_s_.push_back(row.twist.omega_rad / dt);
     threshold_m_.push_back(row.threshold_m);
     pose_ = row.pose;
-    path_.append(row.pose.x_m, row.pose.y_m);
+    append_path_point(step);
     for (std::size_t i = 0; i < k; ++i) {
       const std::size_t at = s * k + i;
       residual_m_[i].push_back(batch.residual_m[at]);
       outlier_[i].push_back(batch.outlier[at]);
-      health_[i] = batch.health[at];
-      double x, y;
-      sensor_in_world(row.pose, mice_[i].position_m, x, y);
-      tracks_[i].append(x, y);
-      // One mark per outlier episode (its first step), not one per step.
-      const bool was = outlier_[i].size() > 1 && outlier_[i][outlier_[i].size() - 2];
-      if (batch.outlier[at] && !was) outliers_.push_back({row.t_s, x, y, i});
+      health_[i].push_back(batch.health[at]);
+      // Every outlier step: the status light shows each one, so does the path.
+      if (batch.outlier[at]) {
+        const PathDecimator& track = tracks_[i];
+        outliers_.push_back({row.t_s, track.last_x_m(), track.last_y_m(), i, step});
+      }
     }
   }
+}
+
+void TrackHistory::truncate(std::size_t n, std::size_t resets) {
+  if (path_starts_.empty()) return;  // before reset()
+  n = std::min(n, t_s_.size());
+  if (n == t_s_.size() && resets >= pose_resets()) return;
+  for (auto* v : {&t_s_, &x_m_, &y_m_, &phi_rad_, &vx_m_, &vy_m_, &omega_rad_, &duration_s_,
+                  &speed_m_s_, &turn_rate_rad_s_, &threshold_m_})
+    v->resize(n);
+  for (auto& r : residual_m_) r.resize(n);
+  for (auto& o : outlier_) o.resize(n);
+  for (auto& h : health_) h.resize(n);
+  // Pose resets after the checkpoint never happened (the estimator resumes
+  // from a state before them).
+  bool drop_resets = false;
+  while (path_starts_.size() > 1 && (path_starts_.size() - 1 > resets || path_starts_.back().step > n)) {
+    path_starts_.pop_back();
+    drop_resets = true;
+  }
+  const PathStart start = path_starts_.back();
+  if (drop_resets) {
+    // The path was cleared after n: rebuild it and its marks from its start (O(steps)).
+    path_starts_.pop_back();
+    restart_path(start.at_origin);
+    path_starts_.back().step = start.step;
+    outliers_.clear();
+    for (std::size_t s = start.step; s < n; ++s) {
+      append_path_point(s);
+      for (std::size_t i = 0; i < mice_.size(); ++i)
+        if (outlier_[i][s]) outliers_.push_back({t_s_[s], tracks_[i].last_x_m(), tracks_[i].last_y_m(), i, s});
+    }
+  } else {
+    // Drop the points of steps >= n: exactly the path of the first n steps.
+    const std::size_t points = n - start.step + (start.at_origin ? 1 : 0);
+    const Pose2 last = n > start.step ? Pose2{x_m_[n - 1], y_m_[n - 1], phi_rad_[n - 1]} : Pose2{};
+    path_.truncate(points, last.x_m, last.y_m);
+    for (std::size_t i = 0; i < mice_.size(); ++i) {
+      double x, y;
+      sensor_in_world(last, mice_[i].position_m, x, y);
+      tracks_[i].truncate(points, x, y);
+    }
+    ++generation_;
+    outliers_.erase(std::remove_if(outliers_.begin(), outliers_.end(),
+                                   [n](const OutlierMark& m) { return m.step >= n; }),
+                    outliers_.end());
+  }
+  pose_ = n > 0 ? Pose2{x_m_[n - 1], y_m_[n - 1], phi_rad_[n - 1]} : Pose2{};
+}
+
+std::size_t TrackHistory::path_index_at(double t_s) const {
+  if (path_starts_.empty()) return 0;  // before reset()
+  const PathStart& start = path_starts_.back();
+  const auto first = t_s_.begin() + long(start.step);
+  const std::size_t step = std::size_t(std::lower_bound(first, t_s_.end(), t_s) - t_s_.begin());
+  return step - start.step + (start.at_origin ? 1 : 0);
 }
 
 double TrackHistory::last_residual_m(std::size_t mouse) const {

@@ -102,8 +102,14 @@ void TrackingSession::take(const StepBatch& batch) {
   for (const auto& message : batch.errors) emit failed(QString::fromStdString(message));
   if (batch.errors.size() && worker_ && !worker_->recording()) emit recordingChanged(false);
   if (batch.live) live_counters_ = batch.live;
-  const bool news = !batch.steps.empty() || batch.frames_total > 0 || batch.finished;
+  const bool news = !batch.steps.empty() || batch.frames_total > 0 || batch.finished || batch.truncate_to >= 0;
   if (!news) return;
+  if (batch.truncate_to >= 0) {
+    // A seek back resumed from a checkpoint: keep what the run had there.
+    history_.truncate(std::size_t(batch.truncate_to), batch.truncate_resets);
+    activity_.reset(history_.mouse_count());  // its report rates are over stream time, which went back
+    stream_time_s_ = history_.t_s().empty() ? 0.0 : history_.t_s().back();
+  }
   history_.append(batch);
   activity_.add(batch);
   frames_read_ += batch.frames_total;
@@ -111,6 +117,18 @@ void TrackingSession::take(const StepBatch& batch) {
   if (batch.stream_us >= 0) stream_time_s_ = double(batch.stream_us) * 1e-6;
   if (!history_.t_s().empty()) stream_time_s_ = std::max(stream_time_s_, history_.t_s().back());
   furthest_s_ = std::max(furthest_s_, stream_time_s_);
+  if (truth_drawn_ > 0 && truth_[truth_drawn_ - 1].t_s > stream_time_s_) {
+    // Back in time: the true path up to the new stream time (exact, O(log n)).
+    const auto keep = std::size_t(std::upper_bound(truth_.begin(), truth_.begin() + long(truth_drawn_), stream_time_s_,
+                                                   [](double t, const TimedPose& p) { return t < p.t_s; }) -
+                                  truth_.begin());
+    if (keep == 0) {
+      truth_path_.clear();
+    } else {
+      truth_path_.truncate(keep, truth_[keep - 1].pose.x_m, truth_[keep - 1].pose.y_m);
+    }
+    truth_drawn_ = keep;
+  }
   while (truth_drawn_ < truth_.size() && truth_[truth_drawn_].t_s <= stream_time_s_) {
     truth_path_.append(truth_[truth_drawn_].pose.x_m, truth_[truth_drawn_].pose.y_m);
     ++truth_drawn_;
@@ -140,8 +158,20 @@ void TrackingSession::setPaused(bool paused) {
 
 void TrackingSession::seek(double t_s) {
   if (real_time_ || !worker_) return;
-  if (auto st = start(spec_, std::max(t_s, 0.0)); !st) return;
+  t_s = std::max(t_s, 0.0);
+  const bool back = t_s < stream_time_s_;
+  if (back && worker_->recording()) (void)stopRecording();
+  if (!seek_from_checkpoints_ || !worker_->seek(t_s)) {
+    (void)start(spec_, t_s);  // re-open and fast-forward from the start
+    return;
+  }
+  if (back && finished_) {
+    finished_ = false;
+    timer_.start();
+  }
 }
+
+std::size_t TrackingSession::checkpointCount() const { return worker_ ? worker_->checkpoints() : 0; }
 
 void TrackingSession::resetPose() {
   if (worker_) worker_->reset_pose();

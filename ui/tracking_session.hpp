@@ -6,8 +6,13 @@
 // calls the reader. It knows nothing of widgets: views read its history
 // when it emits updated() (PulseView's session must not call the window).
 //
-// Seek re-opens the source and fast-forwards to the target time (sources
-// stream; the estimator's state cannot be rewound). Switching sources stops
+// Seek goes forward by reading on (unpaced) to the target; back, the worker
+// restores its newest estimator checkpoint before the target (every 10 s of
+// stream time), re-reads the frames from memory and the history is cut back
+// to that checkpoint — no re-opening, no re-run from the start (which took
+// seconds on a 30-min recording). Only when the worker cannot (its frame log
+// is full) is the source re-opened and fast-forwarded. A seek back stops a
+// recording (its frames would be written twice). Switching sources stops
 // and joins the previous worker first.
 #pragma once
 
@@ -76,6 +81,11 @@ class TrackingSession : public QObject {
   void setPaused(bool paused);
   void seek(double t_s);
   void resetPose();
+  // Estimator checkpoints the worker holds (0 without a worker).
+  std::size_t checkpointCount() const;
+  // false: every seek re-opens the source and re-runs from its start (what
+  // seeking did before checkpoints; kept to measure against).
+  void setSeekFromCheckpoints(bool on) { seek_from_checkpoints_ = on; }
 
   Status startRecording(const QString& path);
   Status stopRecording();
@@ -116,6 +126,7 @@ class TrackingSession : public QObject {
   std::optional<LiveCounters> live_counters_;
   double speed_ = 1.0;
   bool paused_ = false;
+  bool seek_from_checkpoints_ = true;
 };
 
 }  // namespace odomice::ui

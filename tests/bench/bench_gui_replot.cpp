@@ -11,11 +11,18 @@
 //
 // Then the whole path view as the window shows it (PathView fed through
 // TrackingSession::showSteps): the estimated path, the true path (100 Hz,
-// as the simulator gives it), 4 mouse tracks, outlier marks, start, robot
-// and heading — drawn from PathDecimator levels as the view does, vs the
-// same view with every point of every curve.
+// as the simulator gives it), 4 mouse tracks (the last 2 min: the default),
+// outlier marks, start, robot and heading — drawn from PathDecimator levels
+// and cached images (CachedCurve) as the view does. Measured: a replot as on
+// a tick (view range unchanged: blits + new points), a pan (range moved by
+// a pixel: every curve stroked again) and a zoom, each also with the whole
+// mouse tracks, without the image cache, and with every point of every
+// curve. Besides replotTime (wall), the GUI thread's CPU time per replot
+// (this machine is shared: wall time includes waiting for a core).
 #include <QApplication>
 #include <QElapsedTimer>
+
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -26,11 +33,13 @@
 #include <qcustomplot.h>
 
 #include "odomice/simulator.hpp"
+#include "cached_curve.hpp"
 #include "path_decimator.hpp"
 #include "path_view.hpp"
 #include "step_batch.hpp"
 #include "tracking_session.hpp"
 
+using odomice::ui::CachedCurve;
 using odomice::ui::PathDecimator;
 
 namespace {
@@ -43,14 +52,40 @@ double batch_phi(const std::vector<double>& xs, const std::vector<double>& ys, s
 constexpr std::size_t kPoints = 3'600'000;  // 1 h at 1 kHz
 constexpr double kDtS = 1e-3;
 
-double median_replot_ms(QCustomPlot& plot, int n = 15) {
-  std::vector<double> times;
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+struct ReplotTimes {
+  double wall_ms = 0, cpu_ms = 0;
+};
+
+// Median replotTime and median thread CPU time of n replots; `before` runs
+// before each replot (a pan, a zoom), untimed.
+template <class Before>
+ReplotTimes median_replot(QCustomPlot& plot, int n, Before before) {
+  std::vector<double> wall, cpu;
   for (int i = 0; i < n; ++i) {
+    before(i);
+    const double c0 = thread_cpu_ms();
     plot.replot(QCustomPlot::rpImmediateRefresh);
-    times.push_back(plot.replotTime(false));
+    cpu.push_back(thread_cpu_ms() - c0);
+    wall.push_back(plot.replotTime(false));
   }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
+}
+
+double median_replot_ms(QCustomPlot& plot, int n = 15) {
+  return median_replot(plot, n, [](int) {}).wall_ms;
+}
+
+void print_row(const char* what, ReplotTimes t) {
+  std::printf("  %-44s replotTime %6.1f ms  (CPU %6.1f ms)%s\n", what, t.wall_ms, t.cpu_ms,
+              t.wall_ms <= 16.0 ? "" : "  > 16 ms");
 }
 
 QCustomPlot* make_plot(double half_w, double half_h) {
@@ -101,14 +136,47 @@ bool bench_whole_view(const std::vector<double>& xs, const std::vector<double>& 
   view.refresh();
   QCoreApplication::processEvents();
   std::size_t marks = session.history().outliers().size();
-  std::printf("\nwhole path view: path + truth (%zu poses) + %zu mouse tracks + %zu outlier marks + start/robot/heading\n",
-              truth.size(), k, marks);
+  std::printf("\nwhole path view: path + truth (%zu poses) + %zu mouse tracks + %zu outlier steps (%zu marks drawn) + start/robot/heading\n",
+              truth.size(), k, marks, view.drawnOutlierMarks());
   std::printf("drawn path points (decimated): %zu of %zu\n", view.drawnPathPoints(), kPoints);
-  const double decimated_ms = median_replot_ms(view);
   QElapsedTimer refresh_timer;
   refresh_timer.start();
-  for (int i = 0; i < 5; ++i) view.refresh();  // choosing levels + setData, per tick
+  for (int i = 0; i < 5; ++i) view.refresh();  // choosing levels + feeding the curves, per tick
   const double refresh_ms = refresh_timer.nsecsElapsed() * 1e-6 / 5;
+  std::printf("PathView refresh (levels + new points), per tick: %.2f ms\n", refresh_ms);
+
+  auto curves = [&view] {
+    std::vector<CachedCurve*> all;
+    for (int p = 0; p < view.plottableCount(); ++p)
+      if (auto* c = dynamic_cast<CachedCurve*>(view.plottable(p))) all.push_back(c);
+    return all;
+  };
+  auto pan = [&view](int i) { view.xAxis->moveRange((i % 2 ? 1 : -1) * view.xAxis->range().size() / 900); };
+  auto zoom = [&view](int i) { view.xAxis->scaleRange(i % 2 ? 1.0 / 1.02 : 1.02); };
+  view.replot(QCustomPlot::rpImmediateRefresh);  // fill the caches
+  const ReplotTimes tick = median_replot(view, 15, [](int) {});
+  const ReplotTimes pan_t = median_replot(view, 9, pan);
+  const ReplotTimes zoom_t = median_replot(view, 9, zoom);
+  view.setWholeMouseTracks(true);
+  view.replot(QCustomPlot::rpImmediateRefresh);
+  const ReplotTimes whole_tick = median_replot(view, 9, [](int) {});
+  const ReplotTimes whole_pan = median_replot(view, 5, pan);
+  for (auto* c : curves()) c->setCaching(false);
+  const ReplotTimes whole_uncached = median_replot(view, 5, [](int) {});
+  view.setWholeMouseTracks(false);
+  const ReplotTimes recent_uncached = median_replot(view, 5, [](int) {});
+  std::printf("PathView, as shown (mouse tracks: last 2 min, cached images):\n");
+  print_row("tick (range unchanged)", tick);
+  print_row("pan by 1 px (every curve stroked again)", pan_t);
+  print_row("zoom by 2 %", zoom_t);
+  std::printf("PathView, whole mouse tracks (View menu):\n");
+  print_row("tick (range unchanged)", whole_tick);
+  print_row("pan by 1 px", whole_pan);
+  std::printf("without the image cache (every replot strokes everything):\n");
+  print_row("whole mouse tracks (session 1's view)", whole_uncached);
+  print_row("mouse tracks of the last 2 min", recent_uncached);
+  const double decimated_ms = tick.wall_ms;
+  view.setWholeMouseTracks(true);
 
   // Every point of every curve: the same view, its curves refilled in full.
   std::size_t full_points = 0;
@@ -139,16 +207,17 @@ bool bench_whole_view(const std::vector<double>& xs, const std::vector<double>& 
     } else {
       continue;  // the robot's outline
     }
+    if (auto* cached = dynamic_cast<CachedCurve*>(curve)) cached->setCaching(false);
     curve->setData(cx, cy);
     full_points += std::size_t(cx.size());
   }
-  std::printf("all points: %zu in the view's curves\n", full_points);
-  const double full_ms = median_replot_ms(view, 3);
-  std::printf("PathView refresh (levels + setData), per tick: %.2f ms\n", refresh_ms);
-  std::printf("PathView replotTime, decimated:  %.1f ms (target <= 16 ms: %s)\n", decimated_ms,
-              decimated_ms <= 16.0 ? "met" : "MISSED");
-  std::printf("PathView replotTime, all points: %.1f ms\n", full_ms);
-  std::printf("ratio all/decimated: %.1fx\n", full_ms / decimated_ms);
+  std::printf("all points: %zu in the view's curves (whole mouse tracks, no cache)\n", full_points);
+  const ReplotTimes full = median_replot(view, 3, [](int) {});
+  print_row("all points", full);
+  std::printf("PathView replotTime as shown, tick: %.1f ms (target <= 16 ms: %s); pan %.1f ms, zoom %.1f ms (%s)\n",
+              decimated_ms, decimated_ms <= 16.0 ? "met" : "MISSED", pan_t.wall_ms, zoom_t.wall_ms,
+              std::max(pan_t.wall_ms, zoom_t.wall_ms) <= 16.0 ? "met" : "MISSED");
+  std::printf("ratio all points / as shown: tick %.0fx, pan %.1fx\n", full.wall_ms / decimated_ms, full.wall_ms / pan_t.wall_ms);
   return decimated_ms <= 16.0;
 }
 

@@ -1,12 +1,16 @@
-// PathDecimator (what the path view draws) and MouseActivity (which row
-// lights up): numbers against constructed paths and activity.
+// PathDecimator (what the path view draws), TrackHistory's truncation and
+// outlier marks, FrameLog (what a seek back re-reads) and MouseActivity
+// (which row lights up): numbers against constructed paths and activity.
 #include <QTest>
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
+#include "frame_log.hpp"
 #include "mouse_activity.hpp"
 #include "path_decimator.hpp"
+#include "track_history.hpp"
 
 using namespace odomice::ui;
 
@@ -22,6 +26,76 @@ double distance_to_polyline(double px, double py, const std::vector<double>& x, 
     best = std::min(best, std::hypot(px - x[i] - t * dx, py - y[i] - t * dy));
   }
   return best;
+}
+
+// A random walk of n points, 1–3 mm steps with turns (what a path looks like
+// to the decimator, at several levels).
+void random_walk(std::size_t n, std::vector<double>& x, std::vector<double>& y, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> turn(-0.3, 0.3), step(1e-3, 3e-3);
+  double px = 0, py = 0, heading = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    heading += turn(rng);
+    px += step(rng) * std::cos(heading);
+    py += step(rng) * std::sin(heading);
+    x.push_back(px);
+    y.push_back(py);
+  }
+}
+
+bool same_levels(const PathDecimator& a, const PathDecimator& b) {
+  if (a.appended() != b.appended() || a.last_x_m() != b.last_x_m() || a.last_y_m() != b.last_y_m()) return false;
+  for (std::size_t k = 0; k < a.level_count(); ++k)
+    if (a.level(k).x_m != b.level(k).x_m || a.level(k).y_m != b.level(k).y_m || a.level(k).index != b.level(k).index)
+      return false;
+  return true;
+}
+
+// `steps` steps of a robot driving a circle, 4 mice; mouse 2 is an outlier
+// in every step s with s % 7 < 3, mouse 0 in step 100; a pose reset before
+// step `reset_at` (-1: none).
+odomice::ui::StepBatch circle_steps(std::size_t from, std::size_t to, long reset_at = -1) {
+  odomice::ui::StepBatch b(4);
+  for (std::size_t s = from; s < to; ++s) {
+    odomice::ui::StepRow row;
+    row.t_s = 0.01 * double(s + 1);
+    const double a = 0.002 * double(s);
+    row.pose = {std::sin(a), 1.0 - std::cos(a), a};
+    row.duration_s = 0.01;
+    b.steps.push_back(row);
+    for (std::size_t m = 0; m < 4; ++m) {
+      b.residual_m.push_back(1e-4 * double(m));
+      const bool out = (m == 2 && s % 7 < 3) || (m == 0 && s == 100);
+      b.outlier.push_back(out ? 1 : 0);
+      b.health.push_back(out ? odomice::MouseHealth::outlier : odomice::MouseHealth::ok);
+    }
+  }
+  if (reset_at >= 0) b.reset_at = reset_at - long(from);
+  return b;
+}
+
+std::vector<odomice::MouseModel> four_mice() {
+  std::vector<odomice::MouseModel> mice(4);
+  const double pos[4][2] = {{0.1, 0.1}, {-0.1, 0.1}, {-0.1, -0.1}, {0.1, -0.1}};
+  for (std::size_t i = 0; i < 4; ++i) mice[i].position_m = {pos[i][0], pos[i][1]};
+  return mice;
+}
+
+bool same_history(const TrackHistory& a, const TrackHistory& b, QString& why) {
+  why.clear();
+  if (a.size() != b.size()) why = QStringLiteral("size %1 vs %2").arg(a.size()).arg(b.size());
+  else if (a.t_s() != b.t_s()) why = QStringLiteral("times differ");
+  else if (!same_levels(a.path(), b.path())) why = QStringLiteral("paths differ");
+  else if (a.pose_resets() != b.pose_resets()) why = QStringLiteral("resets %1 vs %2").arg(a.pose_resets()).arg(b.pose_resets());
+  else if (a.outliers().size() != b.outliers().size())
+    why = QStringLiteral("marks %1 vs %2").arg(a.outliers().size()).arg(b.outliers().size());
+  for (std::size_t i = 0; why.isEmpty() && i < a.mouse_count(); ++i)
+    if (!same_levels(a.mouse_track(i), b.mouse_track(i))) why = QStringLiteral("track %1 differs").arg(i);
+  for (std::size_t i = 0; why.isEmpty() && i < a.outliers().size(); ++i) {
+    const auto &p = a.outliers()[i], &q = b.outliers()[i];
+    if (p.step != q.step || p.mouse != q.mouse || p.x_m != q.x_m || p.y_m != q.y_m) why = QStringLiteral("mark %1 differs").arg(i);
+  }
+  return why.isEmpty();
 }
 
 }  // namespace
@@ -67,6 +141,115 @@ class TestPathDecimator : public QObject {
     QCOMPARE(d.level(3).x_m.size(), std::size_t(129));
     QCOMPARE(&d.level_for(1e-4), &d.level(0));  // finer than any level: the finest
     QCOMPARE(&d.level_for(1.0), &d.level(3));
+  }
+
+  void truncate_equals_appending_fewer() {
+    // A seek back cuts the path at a checkpoint: the levels must be exactly
+    // those of a decimator that only ever saw the first n points, and stay
+    // so when the same points follow again.
+    std::vector<double> x, y;
+    random_walk(50000, x, y, 7);
+    PathDecimator all(0.25e-3, 10), first(0.25e-3, 10);
+    for (std::size_t i = 0; i < x.size(); ++i) all.append(x[i], y[i]);
+    const std::size_t n = 31234;
+    for (std::size_t i = 0; i < n; ++i) first.append(x[i], y[i]);
+    const auto rewrites = all.rewrites();
+    all.truncate(n, x[n - 1], y[n - 1]);
+    QVERIFY(all.rewrites() > rewrites);  // views copying only new points must start over
+    QVERIFY(same_levels(all, first));
+    QVERIFY(all.level(6).x_m.size() > 10);  // coarse levels were cut too, not only level 0
+    for (std::size_t i = n; i < x.size(); ++i) {
+      all.append(x[i], y[i]);
+      first.append(x[i], y[i]);
+    }
+    QVERIFY(same_levels(all, first));
+  }
+
+  void points_since_starts_at_the_index() {
+    // A recent-window mouse track: the drawn points are the level's points
+    // whose append index is >= first, then the newest point.
+    std::vector<double> x, y;
+    random_walk(20000, x, y, 3);
+    PathDecimator d(1e-3, 8);
+    for (std::size_t i = 0; i < x.size(); ++i) d.append(x[i], y[i]);
+    const double m_per_px = 2e-3;
+    const auto& level = d.level_for(m_per_px, 2.0);
+    std::vector<double> px, py;
+    d.points_since(15000, m_per_px, px, py, 2.0);
+    const auto first = std::lower_bound(level.index.begin(), level.index.end(), 15000u) - level.index.begin();
+    QVERIFY(level.index[std::size_t(first)] >= 15000u && level.index[std::size_t(first) - 1] < 15000u);
+    QCOMPARE(px.front(), level.x_m[std::size_t(first)]);
+    QCOMPARE(px.size(), level.x_m.size() - std::size_t(first) + (level.index.back() == 19999u ? 0 : 1));
+    QCOMPARE(px.back(), x.back());
+  }
+
+  void history_truncate_equals_a_shorter_run() {
+    // TrackHistory cut back to n steps (and r resets) equals a history that
+    // only ever got those steps — path, tracks, outlier marks — with or
+    // without pose resets on either side of the cut.
+    for (const long reset_at : {-1L, 300L, 900L}) {
+      for (const std::size_t n : {std::size_t(250), std::size_t(600), std::size_t(1000)}) {
+        TrackHistory full, part;
+        full.reset(four_mice());
+        part.reset(four_mice());
+        full.append(circle_steps(0, 1200, reset_at));
+        const bool reset_kept = reset_at >= 0 && std::size_t(reset_at) < n;
+        part.append(circle_steps(0, n, reset_kept ? reset_at : -1));
+        full.truncate(n, reset_kept ? 1 : 0);
+        QString why;
+        QVERIFY2(same_history(full, part, why),
+                 qPrintable(QStringLiteral("reset %1, n %2: %3").arg(reset_at).arg(n).arg(why)));
+        // And the same steps again give the same history as the whole run.
+        TrackHistory again;
+        again.reset(four_mice());
+        again.append(circle_steps(0, 1200, reset_at >= 0 && !reset_kept ? -1 : reset_at));
+        full.append(circle_steps(n, 1200, reset_at >= 0 && !reset_kept ? -1 : reset_at));
+        QVERIFY2(same_history(full, again, why), qPrintable(QStringLiteral("resumed, n %1: %2").arg(n).arg(why)));
+      }
+    }
+  }
+
+  void every_outlier_step_is_marked() {
+    // The marks are one per outlier step and mouse (the status light shows
+    // each step; one mark per episode hid most of them).
+    TrackHistory h;
+    h.reset(four_mice());
+    h.append(circle_steps(0, 700));
+    std::size_t expected = 1;  // mouse 0 at step 100
+    for (std::size_t s = 0; s < 700; ++s) expected += s % 7 < 3;
+    QCOMPARE(h.outliers().size(), expected);
+    for (const auto& m : h.outliers()) {
+      QVERIFY(m.mouse == 2 || (m.mouse == 0 && m.step == 100));
+      QCOMPARE(m.t_s, h.t_s()[m.step]);
+    }
+  }
+
+  void frame_log_gives_back_every_frame() {
+    // Packed frames, escapes (counts beyond 16 bits, device 300, a 2-hour
+    // gap) and more than one 65 536-frame chunk: at(i) is the frame appended.
+    std::vector<odomice::Frame> frames;
+    std::mt19937 rng(11);
+    std::int64_t t = 1'000'000;
+    for (int i = 0; i < 200000; ++i) {
+      odomice::Frame f;
+      t += 1 + std::int64_t(rng() % 1000);
+      if (i == 70000) t += std::int64_t(2) * 3600 * 1'000'000;
+      f.t_us = t;
+      f.device = odomice::DeviceIndex(i == 5 ? 300 : rng() % 4);
+      f.kind = i % 1000 == 0 ? odomice::FrameKind::dropped : odomice::FrameKind::motion;
+      f.dx = int(rng() % 200) - 100;
+      f.dy = i == 9 ? 32767 * 3 : (i == 10 ? -40000 : int(rng() % 50) - 25);
+      frames.push_back(f);
+    }
+    FrameLog log;
+    for (const auto& f : frames) log.append(f);
+    QCOMPARE(log.size(), frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i)
+      if (!(log.at(i) == frames[i])) QFAIL(qPrintable(QStringLiteral("frame %1 differs").arg(i)));
+    // 12 B per frame in whole chunks of 65 536 (4 here: 3.1 MB). The 2-hour
+    // gap escapes the rest of its chunk (offsets are 32-bit µs from the
+    // chunk's first frame): < 65 536 whole frames of 24 B (1.6 MB) more.
+    QVERIFY2(log.bytes() <= 4 * 65536 * 12 + 65536 * 24 + 4096, qPrintable(QString::number(log.bytes())));
   }
 
   void mouse_moving_alone_is_flagged() {

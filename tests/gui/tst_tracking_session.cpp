@@ -17,6 +17,7 @@
 #include <qcustomplot.h>
 
 #include "acquisition_worker.hpp"
+#include "cached_curve.hpp"
 #include "gui_test_support.hpp"
 #include "main_window.hpp"
 #include "mice_table_model.hpp"
@@ -41,6 +42,27 @@ namespace {
 // identical floating-point results, so the bound is far below anything
 // physical; 1e-9 m leaves room only for nothing (the result must be equal).
 constexpr double kSamePoseM = 1e-9;
+
+// A plain run of what the session opens for `spec`: every step's time and pose.
+std::vector<TimedPose> plain_run(const SourceSpec& spec) {
+  auto opened = open_source(spec);
+  if (!opened) return {};
+  Estimator estimator(opened->mice, opened->device_to_mouse, spec.estimator);
+  std::vector<TimedPose> steps;
+  const StepCallback on_step = [&steps](const Step& s) { steps.push_back({s.t_s, s.pose}); };
+  if (!for_each_frame(*opened->source, [&](const Frame& f) { estimator.push(f, on_step); })) return {};
+  estimator.finish(on_step);
+  return steps;
+}
+
+// The history's first n steps are the plain run's, bit for bit.
+QString first_steps_differ(const TrackHistory& h, const std::vector<TimedPose>& ref, std::size_t n) {
+  if (h.size() < n || ref.size() < n) return QStringLiteral("only %1 / %2 steps").arg(h.size()).arg(ref.size());
+  for (std::size_t s = 0; s < n; ++s) {
+    if (h.t_s()[s] != ref[s].t_s) return QStringLiteral("step %1: t %2 vs %3").arg(s).arg(h.t_s()[s]).arg(ref[s].t_s);
+  }
+  return {};
+}
 
 int tasks_in_process() { return int(QDir(QStringLiteral("/proc/self/task")).entryList(QDir::Dirs | QDir::NoDotAndDotDot).size()); }
 
@@ -150,6 +172,48 @@ class TestTrackingSession : public QObject {
              qPrintable(pose_text(gui) + QStringLiteral(" vs CLI ") + pose_text(cli)));
   }
 
+  void seek_back_resumes_from_a_checkpoint_exactly() {
+    // 40 s of the simulator: checkpoints every 10 s. Seek back (paused) to
+    // 25 s and to 3 s, then play to the end: every step of the history and
+    // the final pose must equal a plain run's exactly (same frames in the
+    // same order into a copy of the same estimator state: bit-identical).
+    SourceSpec spec;
+    spec.simulation.duration_s = 40.0;
+    const std::vector<TimedPose> ref = plain_run(spec);
+    QVERIFY(ref.size() > 3000);  // 10 ms steps over 40 s
+    TrackingSession session;
+    session.setSpeed(0.0);
+    QSignalSpy finished(&session, &TrackingSession::finished);
+    QVERIFY(session.open(spec).ok());
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(session.history().size(), ref.size());
+    QVERIFY2(session.checkpointCount() >= 4, qPrintable(QString::number(session.checkpointCount())));
+
+    session.setPaused(true);
+    for (const double target : {25.0, 3.0}) {
+      session.seek(target);
+      // Stopped at the target: streamTimeS() is the last frame read (<= target).
+      QTRY_VERIFY_WITH_TIMEOUT(session.streamTimeS() >= target - 0.02 && session.streamTimeS() <= target, 20000);
+      QTRY_VERIFY_WITH_TIMEOUT(!session.history().t_s().empty() && session.history().t_s().back() > target - 0.05, 20000);
+      const std::size_t n = session.history().size();
+      QVERIFY2(n < ref.size() && ref[n - 1].t_s <= target + 0.01, qPrintable(QString::number(n)));
+      QVERIFY2(first_steps_differ(session.history(), ref, n).isEmpty(), qPrintable(first_steps_differ(session.history(), ref, n)));
+      const Pose2 p = session.history().pose();
+      QVERIFY2(p.x_m == ref[n - 1].pose.x_m && p.y_m == ref[n - 1].pose.y_m && p.phi_rad == ref[n - 1].pose.phi_rad,
+               qPrintable(pose_text(p) + QStringLiteral(" vs plain ") + pose_text(ref[n - 1].pose)));
+    }
+    finished.clear();
+    session.setPaused(false);
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(session.history().size(), ref.size());
+    QVERIFY2(first_steps_differ(session.history(), ref, ref.size()).isEmpty(),
+             qPrintable(first_steps_differ(session.history(), ref, ref.size())));
+    const Pose2 end = session.history().pose();
+    QVERIFY2(end.x_m == ref.back().pose.x_m && end.y_m == ref.back().pose.y_m && end.phi_rad == ref.back().pose.phi_rad,
+             qPrintable(pose_text(end) + QStringLiteral(" vs plain ") + pose_text(ref.back().pose)));
+    QVERIFY(std::hypot(end.x_m, end.y_m) > 0.1);  // it drove: not a trivial 0 = 0
+  }
+
   void faulty_mouse_turns_outlier() {
     // resources/mice/four-one-faulty.json: mouse index 2 counts 1.2× too
     // much. Its status light must show "outlier"; the healthy mice must not
@@ -180,6 +244,90 @@ class TestTrackingSession : public QObject {
     for (const auto& m : session.history().outliers()) ++marks[m.mouse];
     QVERIFY2(marks[2] > marks[0] + marks[1] + marks[3],
              qPrintable(QStringLiteral("outlier marks %1 %2 %3 %4").arg(marks[0]).arg(marks[1]).arg(marks[2]).arg(marks[3])));
+
+    // One mark per outlier step: as many as the estimator's outlier flags in
+    // a plain run of the same simulation (exact count, per mouse).
+    std::size_t flagged[4] = {0, 0, 0, 0};
+    {
+      auto opened = open_source(spec);
+      QVERIFY(opened.ok());
+      Estimator estimator(opened->mice, opened->device_to_mouse, spec.estimator);
+      const StepCallback on_step = [&](const Step& s) {
+        for (std::size_t i = 0; i < 4 && i < s.outlier.size(); ++i) flagged[i] += s.outlier[i];
+      };
+      QVERIFY(for_each_frame(*opened->source, [&](const Frame& f) { estimator.push(f, on_step); }).ok());
+      estimator.finish(on_step);
+    }
+    for (int i = 0; i < 4; ++i) QCOMPARE(marks[i], flagged[i]);
+    QVERIFY2(flagged[2] > 50, qPrintable(QString::number(flagged[2])));  // the fault shows in many steps
+
+    // Drawn: thinned to one per 10 px cell and mouse, and every outlier step
+    // lies within one cell diagonal of the drawn mark it maps to.
+    auto* view = window.pathView();
+    view->refresh();
+    const auto& of = view->outlierMarkOf();
+    QCOMPARE(of.size(), session.history().outliers().size());
+    const double cell_m = PathView::kMarkCellPx * view->xAxis->range().size() / view->axisRect()->width();
+    const auto drawn = view->drawnOutlierMarks();
+    QVERIFY2(drawn > 0 && drawn <= of.size(), qPrintable(QString::number(drawn)));
+    for (std::size_t i = 0; i < of.size(); ++i) {
+      const auto& mark = session.history().outliers()[i];
+      const auto it = view->outlierMarks()->data()->at(int(of[i]));
+      QVERIFY2(std::hypot(it->key - mark.x_m, it->value - mark.y_m) <= cell_m * std::sqrt(2.0),
+               qPrintable(QStringLiteral("mark %1 is %2 m from its drawn mark").arg(i).arg(std::hypot(it->key - mark.x_m, it->value - mark.y_m))));
+    }
+  }
+
+  void cached_path_draws_what_a_plain_curve_draws() {
+    // The path view draws long paths from a cached image, stroking only the
+    // points added since the last replot. The widget's pixels must equal a
+    // plain QCPCurve's drawing of the same data, and a tick that only adds
+    // points must not render the image again.
+    auto make = [](bool caching) {
+      auto* plot = new QCustomPlot;
+      plot->resize(640, 480);
+      plot->xAxis->setRange(-1.2, 1.2);
+      plot->yAxis->setRange(-1.2, 1.2);
+      auto* curve = new CachedCurve(plot->xAxis, plot->yAxis);
+      curve->setCaching(caching);
+      curve->setPen(QPen(QColor(20, 70, 190), 1.0));
+      curve->setAntialiased(false);
+      plot->show();
+      return std::pair{plot, curve};
+    };
+    auto [cached_plot, cached] = make(true);
+    auto [plain_plot, plain] = make(false);
+    PathDecimator path(0.25e-3, 10);
+    // A level of <= 0.25 px (~1 mm): ~4000 points per tick, so the cache
+    // is in use from the second tick on.
+    const double m_per_px = 2.4 / 600, max_px = 0.25;
+    std::uint64_t renders_after_first = 0;
+    for (int tick = 0; tick < 8; ++tick) {
+      for (int i = 0; i < 4000; ++i) {  // a rosette: the curve crosses itself
+        const double a = (tick * 4000 + i) * 1e-3;
+        path.append(std::cos(a) * std::cos(2.7 * a), std::sin(a) * std::cos(2.7 * a));
+      }
+      cached->show(path, m_per_px, max_px);
+      cached_plot->replot(QCustomPlot::rpImmediateRefresh);
+      if (tick == 2) renders_after_first = cached->cacheRenders();
+    }
+    QVERIFY(cached->shownPoints() > std::size_t(CachedCurve::kCacheFromPoints));  // the cache was in use
+    QVERIFY(renders_after_first >= 1);
+    QCOMPARE(cached->cacheRenders(), renders_after_first);  // ticks 3..7 only appended
+    plain->show(path, m_per_px, max_px);
+    plain_plot->replot(QCustomPlot::rpImmediateRefresh);
+    const QImage a = cached_plot->grab().toImage(), b = plain_plot->grab().toImage();
+    QCOMPARE(a.size(), b.size());
+    int differ = 0;
+    for (int y = 0; y < a.height(); ++y)
+      for (int x = 0; x < a.width(); ++x) differ += a.pixel(x, y) != b.pixel(x, y);
+    QVERIFY2(differ == 0, qPrintable(QStringLiteral("%1 pixels differ").arg(differ)));
+    // Zooming renders the image again, once.
+    cached_plot->xAxis->setRange(-0.6, 0.6);
+    cached_plot->replot(QCustomPlot::rpImmediateRefresh);
+    QCOMPARE(cached->cacheRenders(), renders_after_first + 1);
+    delete cached_plot;
+    delete plain_plot;
   }
 
   void record_then_replay_round_trip() {
@@ -249,7 +397,12 @@ class TestTrackingSession : public QObject {
     }
     // Live mice with none plugged in: the error is in the window, and the
     // previous run's thread is gone, not leaked.
-    QTest::keyClick(window.sourcePicker(), Qt::Key_End);
+    // (Down onto "Live mice" from the item above it: Key_End now reaches
+    // "Connect to robot…", whose dialog would wait for an address.)
+    auto* picker = window.sourcePicker();
+    picker->setCurrentIndex(picker->findData(int(SourceKind::live)) - 1);  // not a user pick: no signal
+    QTest::keyClick(picker, Qt::Key_Down);
+    QCOMPARE(picker->currentData().toInt(), int(SourceKind::live));
     QVERIFY(AcquisitionWorker::threads_alive() <= 1);
     if (!session.isOpen()) {
       QVERIFY(!window.statusBar()->currentMessage().isEmpty());

@@ -147,6 +147,10 @@ class Estimator {
             EstimatorOptions options = {});
   ~Estimator();
   Estimator(Estimator&&) noexcept;
+  // A copy continues exactly as the original would (a checkpoint to resume
+  // from: the GUI's backward seek restores one instead of re-running).
+  Estimator(const Estimator& other);
+  Estimator& operator=(const Estimator& other);
   Estimator& operator=(Estimator&&) noexcept;
 
   // Frames must come in non-decreasing time order. Completed steps are

@@ -456,6 +456,11 @@ Estimator::Estimator(std::vector<MouseModel> mice, std::vector<int> device_to_mo
     : impl_(std::make_unique<Impl>(std::move(mice), std::move(device_to_mouse), options)) {}
 Estimator::~Estimator() = default;
 Estimator::Estimator(Estimator&&) noexcept = default;
+Estimator::Estimator(const Estimator& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+Estimator& Estimator::operator=(const Estimator& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
 Estimator& Estimator::operator=(Estimator&&) noexcept = default;
 
 void Estimator::push(const Frame& frame, const StepCallback& on_step) { impl_->push(frame, on_step); }
