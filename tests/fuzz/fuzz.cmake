@@ -36,7 +36,7 @@ set_tests_properties(fuzz_corpus_dirs PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz
 
 # The remote stream's client-message parser (odomice_remote, H3): its own
 # block because it links odomice_remote, not the shared harness; its corpus
-# folder is corpus/remote_message, its reproducers regressions/fuzz_remote_message
+# folder is corpus/fuzz_remote_message, its reproducers regressions/fuzz_remote_message
 # (replayed by tst_remote_messages).
 target_compile_options(odomice_remote PRIVATE -fsanitize=fuzzer-no-link)
 add_executable(fuzz_remote_message ${ODOMICE_FUZZ_DIR}/fuzz_remote_message.cpp)
@@ -49,7 +49,7 @@ add_test(NAME fuzz_remote_message
           $<TARGET_FILE:fuzz_remote_message> -max_total_time=${ODOMICE_FUZZ_SECONDS} -timeout=10
           -rss_limit_mb=2048 -max_len=70000 -print_final_stats=1
           ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_remote_message
-          ${ODOMICE_FUZZ_DIR}/corpus/remote_message ${ODOMICE_FUZZ_DIR}/regressions/fuzz_remote_message)
+          ${ODOMICE_FUZZ_DIR}/corpus/fuzz_remote_message ${ODOMICE_FUZZ_DIR}/regressions/fuzz_remote_message)
 set_tests_properties(fuzz_remote_message PROPERTIES LABELS fuzz TIMEOUT 600
   FIXTURES_REQUIRED fuzz_remote_corpus_dir)
 add_test(NAME fuzz_remote_corpus_dir COMMAND ${CMAKE_COMMAND} -E make_directory

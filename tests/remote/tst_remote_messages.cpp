@@ -211,7 +211,7 @@ class TestRemoteMessages : public QObject {
   // the parser's contract (as text and as binary).
   void fuzz_corpus_and_regressions() {
     int files = 0;
-    for (const char* sub : {"corpus/remote_message", "regressions/fuzz_remote_message"}) {
+    for (const char* sub : {"corpus/fuzz_remote_message", "regressions/fuzz_remote_message"}) {
       QDir dir(QStringLiteral(ODOMICE_FUZZ_DIR "/") + QString::fromLatin1(sub));
       for (const QFileInfo& fi : dir.entryInfoList(QDir::Files)) {
         QFile f(fi.filePath());
