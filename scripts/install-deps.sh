@@ -28,22 +28,9 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# The remote-stream tests (tests/remote) drive `odomice serve` with an
-# independent Foxglove client under Node.js (tests/remote/node). Debian's
-# nodejs/npm unless a node is already installed; `npm ci` only when the
-# installed modules do not match the committed lock file.
-if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
-  export DEBIAN_FRONTEND=noninteractive
-  $sudo apt-get update -qq
-  $sudo apt-get install -y -qq --no-install-recommends nodejs npm
-fi
-remote_node_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/remote/node"
-if ! cmp -s "$remote_node_dir/package-lock.json" "$remote_node_dir/node_modules/.odomice-lock"; then
-  (cd "$remote_node_dir" && npm ci --no-audit --no-fund --loglevel=error &&
-     cp package-lock.json node_modules/.odomice-lock)
-fi
-
-# Node.js runs the interop tests' independent MCAP reader; installed only when
+# Node.js for the tests' independent clients: tests/remote/node
+# (@foxglove/ws-protocol, drives `odomice serve`) and tests/interop/node
+# (@mcap/core, reads the MCAP export back). Debian's nodejs/npm only when
 # missing (a NodeSource nodejs already brings npm, and Debian's npm would
 # conflict with it). apt-get update first: this may be the first install.
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
@@ -52,10 +39,16 @@ if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
   $sudo apt-get install -y -qq --no-install-recommends nodejs npm
 fi
 
-# MCAP read-back test (tests/interop/node): @mcap/core pinned by its
-# package-lock.json; `npm ci` again only when the lock file changed.
-interop_node="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/interop/node"
-if [ ! -f "$interop_node/node_modules/.package-lock.json" ] ||
-   [ "$interop_node/package-lock.json" -nt "$interop_node/node_modules/.package-lock.json" ]; then
-  (cd "$interop_node" && npm ci --no-audit --no-fund --loglevel=error)
-fi
+# `npm ci` in DIR (modules pinned by its committed package-lock.json) only
+# when the installed modules do not match that lock file: the stamp is a
+# copy of the lock file in node_modules, written after a successful install.
+npm_ci_if_changed() {
+  local dir="$1"
+  if ! cmp -s "$dir/package-lock.json" "$dir/node_modules/.odomice-lock"; then
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error &&
+       cp package-lock.json node_modules/.odomice-lock)
+  fi
+}
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+npm_ci_if_changed "$root/tests/remote/node"
+npm_ci_if_changed "$root/tests/interop/node"
