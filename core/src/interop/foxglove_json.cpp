@@ -57,6 +57,17 @@ void append_yaw_quaternion(std::string& out, double phi_rad) {
   out += '}';
 }
 
+// The start of a mouse's or a device's entry: {"index":i,"name":…,"port":…
+void append_entry_head(std::string& out, std::size_t index, std::string_view name,
+                       std::string_view port) {
+  out += R"({"index":)";
+  append_int(out, static_cast<std::int64_t>(index));
+  out += R"(,"name":)";
+  append_json_string(out, name);
+  out += R"(,"port":)";
+  append_json_string(out, port);
+}
+
 const char* frame_kind_name(FrameKind kind) {
   switch (kind) {
     case FrameKind::motion: return "motion";
@@ -187,12 +198,7 @@ void append_mouse_health(std::string& out, std::uint64_t t_ns, const Step& step,
   out += R"(,"mice":[)";
   for (std::size_t i = 0; i < mice.size(); ++i) {
     if (i) out += ',';
-    out += R"({"index":)";
-    append_int(out, static_cast<std::int64_t>(i));
-    out += R"(,"name":)";
-    append_json_string(out, mice[i].name);
-    out += R"(,"port":)";
-    append_json_string(out, mice[i].port);
+    append_entry_head(out, i, mice[i].name, mice[i].port);
     out += R"(,"status":")";
     out += i < step.health.size() ? to_string(step.health[i]) : "ok";
     out += R"(","residual_m":)";
@@ -213,12 +219,7 @@ void append_raw_frames(std::string& out, std::uint64_t t_ns, std::span<const Dev
   out += R"(,"devices":[)";
   for (std::size_t i = 0; i < devices.size(); ++i) {
     if (i) out += ',';
-    out += R"({"index":)";
-    append_int(out, static_cast<std::int64_t>(i));
-    out += R"(,"name":)";
-    append_json_string(out, devices[i].name);
-    out += R"(,"port":)";
-    append_json_string(out, devices[i].port);
+    append_entry_head(out, i, devices[i].name, devices[i].port);
     out += R"(,"node":)";
     append_json_string(out, devices[i].node);
     out += '}';

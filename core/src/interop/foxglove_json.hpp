@@ -1,9 +1,10 @@
 // foxglove_json: the JSON messages and JSON Schemas of odomice's channels
-// (docs/remote-protocol.md) for the MCAP export, so a file and the live
-// stream look the same. odomice_remote (remote/src/channels.cpp) encodes the
-// same messages with nlohmann::json for `odomice serve`; the core cannot link
-// that library, so the export has these fast hand-written builders: same
-// fields, same order, the same schema texts.
+// (docs/remote-protocol.md), the one encoder of both the MCAP export and
+// `odomice serve` (odomice_remote's channels.cpp), so a file and the live
+// stream carry the same bytes. Hand-written builders: nlohmann's ordered
+// objects cost more (commit 5baeb69: --speed 0 replay with a client on every
+// channel 0.48 s with them, 0.30 s by hand). Internal to the project, not
+// installed: in-tree users link odomice_foxglove_json (interop/sources.cmake).
 //
 // Channels: /odomice/pose (foxglove.PoseInFrame), /tf (foxglove.FrameTransform),
 // /odomice/mice/<i>/pose (foxglove.PoseInFrame: mouse i's sensor in the world,
@@ -11,8 +12,8 @@
 // /odomice/frames (odomice.RawFrames).
 //
 // Builders append to `out` (no allocation once it has grown) and write
-// numbers in their shortest round-trip form; a non-finite number is 0 (as the
-// server: JSON has no NaN), invalid UTF-8 in names becomes U+FFFD.
+// numbers in their shortest round-trip form; a non-finite number is 0 (JSON
+// has no NaN), invalid UTF-8 in names becomes U+FFFD.
 // Times are nanoseconds on the stream's clock, as {"sec","nsec"}.
 #pragma once
 
@@ -48,8 +49,8 @@ std::string_view frame_transform_schema();
 std::string_view mouse_health_schema();
 std::string_view raw_frames_schema();
 
-// Stream time to nanoseconds, rounded to the µs first as the server does
-// (frames are µs-stamped; steps' t_s are sums of µs), negative times: 0.
+// Stream time to nanoseconds, rounded to the µs first (frames are
+// µs-stamped; steps' t_s are sums of µs); negative (and NaN) times: 0.
 std::uint64_t to_ns(double t_s) noexcept;
 std::uint64_t us_to_ns(std::int64_t t_us) noexcept;
 

@@ -3,3 +3,10 @@ target_sources(odomice_core PRIVATE
   src/interop/mcap_writer.cpp
   src/interop/foxglove_json.cpp
   src/interop/run_mcap.cpp)
+
+# The Foxglove JSON builders (src/interop/foxglove_json.hpp) for in-tree users
+# other than the core (odomice_remote, tests): a build-tree include path only,
+# never installed, so the robot's installed odomice::core API stays as it is.
+add_library(odomice_foxglove_json INTERFACE)
+target_include_directories(odomice_foxglove_json INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/interop)
+target_link_libraries(odomice_foxglove_json INTERFACE odomice::core)

@@ -6,7 +6,9 @@
 // times are the stream's clock (CLOCK_MONOTONIC of the frames) in ns.
 //
 // The encoders are pure functions (no server, no network) so tests can check
-// them and the replay loop can skip them when nobody subscribed.
+// them and the replay loop can skip them when nobody subscribed. Pose, tf,
+// health and frames are the core's builders (foxglove_json.hpp, also the
+// MCAP export's): one encoding, the same bytes in a file and on the wire.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +20,7 @@
 #include "odomice/frame.hpp"
 #include "odomice/mouse_model.hpp"
 #include "odomice/remote/foxglove_server.hpp"
+#include "foxglove_json.hpp"  // core-internal (odomice_foxglove_json)
 
 namespace odomice::remote {
 
@@ -27,21 +30,17 @@ inline constexpr std::size_t kChannelCount = 5;
 // All channels, in id order (ServerChannel::id = the Channel value).
 const std::vector<ServerChannel>& channel_specs();
 
-// Stream time in µs → the Foxglove log time in ns (negative times clamp to 0).
-std::uint64_t log_time_ns(std::int64_t t_us) noexcept;
-inline std::uint64_t log_time_ns_from_s(double t_s) noexcept {
-  return log_time_ns(static_cast<std::int64_t>(t_s * 1e6 + (t_s >= 0 ? 0.5 : -0.5)));
-}
+// Stream time in µs (or s, rounded to the µs) → the Foxglove log time in ns
+// (negative times clamp to 0), as the MCAP export stamps its messages.
+inline std::uint64_t log_time_ns(std::int64_t t_us) noexcept { return foxglove::us_to_ns(t_us); }
+inline std::uint64_t log_time_ns_from_s(double t_s) noexcept { return foxglove::to_ns(t_s); }
 
 // /odomice/pose (foxglove.PoseInFrame) and /tf (foxglove.FrameTransform) of one step.
 std::string encode_pose(const Step& step);
 std::string encode_transform(const Step& step);
 
 // One calibrated mouse as the health channel names it.
-struct MouseLabel {
-  std::string name;
-  std::string port;
-};
+using MouseLabel = foxglove::MouseLabel;
 // /odomice/health (odomice.MouseHealth). `dropped_count[i]`: dropped markers
 // (SYN_DROPPED / discarded reports) seen for mouse i so far.
 std::string encode_health(const Step& step, const std::vector<MouseLabel>& mice,
