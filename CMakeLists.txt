@@ -8,6 +8,9 @@ include(FeatureSummary)
 option(ODOMICE_BUILD_GUI "Build odomice-gui and the ui library (needs Qt 6 Widgets + QCustomPlot)" ON)
 option(ODOMICE_BUILD_TESTS "Build the Qt Test suites" ON)
 option(ODOMICE_BUILD_BENCHMARKS "Build the benchmarks (label bench, not run in CI)" ON)
+# Precompiled Qt / QCustomPlot / CLI11 headers: parsing them was most of a
+# cold build (and CI always starts cold): a ui file 13.8 -> 5.4 s of CPU.
+option(ODOMICE_PCH "Precompile the heavy third-party headers" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)

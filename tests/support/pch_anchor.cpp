@@ -1,0 +1,1 @@
+// Anchor translation unit of the shared test precompiled headers (tests/CMakeLists.txt).
