@@ -31,6 +31,7 @@ include(unit/simulator.cmake)
 include(unit/recording.cmake)
 include(unit/calibration.cmake)
 include(unit/runtime.cmake)
+include(unit/live.cmake)  # StreamClock
 include(cli/cli.cmake)
 include(remote/remote.cmake)
 include(packaging/packaging.cmake)  # CMake package + example, .desktop, metainfo, udev-rule

@@ -1,7 +1,5 @@
 #include "acquisition_worker.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include "odomice/paced_reader.hpp"
+#include "odomice/stream_clock.hpp"
 
 namespace odomice::ui {
 
@@ -23,12 +22,6 @@ using Clock = std::chrono::steady_clock;
 constexpr std::int64_t kUnpacedChunkUs = 50'000;
 // Wall time between paced rounds: well below a 30 Hz repaint.
 constexpr std::chrono::milliseconds kPacedSleep{4};
-
-std::int64_t monotonic_now_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return std::int64_t(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
-}
 
 EstimatorOptions for_source(EstimatorOptions options, bool real_time) {
   if (real_time) options.reorder_window_s = std::max(options.reorder_window_s, kLiveReorderWindowS);
@@ -318,6 +311,7 @@ void AcquisitionWorker::run_real_time() {
   StepBatch local(mouse_count_);
   std::vector<Frame> frames(4096);
   const StepCallback on_step = [&local](const Step& step) { local.append(step); };
+  StreamClock clock;
   while (!stop_) {
     auto n = source_->read(frames);
     if (!n) {
@@ -326,6 +320,8 @@ void AcquisitionWorker::run_real_time() {
       return;
     }
     process(frames.data(), *n, local);
+    for (std::size_t i = 0; i < *n; ++i)
+      if (frames[i].kind == FrameKind::motion) clock.saw(frames[i].t_us);
     if (*n == 0) {
       if (source_->at_end()) {
         estimator_.finish(on_step);
@@ -334,7 +330,15 @@ void AcquisitionWorker::run_real_time() {
         return;
       }
       // Still mice: the clock goes on, so do the steps (they show zero motion).
-      if (first_us_ >= 0) estimator_.advance(monotonic_now_us(), on_step);
+      // "Now" is the earlier of the frames' own clock (StreamClock, as live
+      // `odomice track`: whatever clock the kernel stamps with) and
+      // CLOCK_MONOTONIC, onto which RemoteSource re-times frames 100 ms
+      // ahead and relies on (remote_source.hpp): no step closes before both
+      // say it is due.
+      if (first_us_ >= 0) {
+        const std::int64_t mono_us = monotonic_now_us();
+        estimator_.advance(clock.known() ? std::min(clock.now_us(), mono_us) : mono_us, on_step);
+      }
     }
     publish(local);
   }

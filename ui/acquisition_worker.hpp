@@ -14,7 +14,8 @@
 // unpaced up to t; the batch tells the owner to truncate its history to the
 // checkpoint's steps. At the end of the stream the thread waits for a seek
 // (or stop) instead of exiting. Live sources are read as they come (speed/pause ignored);
-// when no frame arrives the estimator is advanced on CLOCK_MONOTONIC, and
+// when no frame arrives the estimator is advanced on the frames' StreamClock
+// (never beyond CLOCK_MONOTONIC), and
 // they are tracked with a reorder window of at least kLiveReorderWindowS
 // (a live reader may hand a mouse's frame over after a later one of another
 // mouse), as `odomice track` does live. Their loss counters

@@ -9,6 +9,7 @@
 #include "cli_support.hpp"
 #include "odomice/live_source.hpp"
 #include "odomice/pose_csv.hpp"
+#include "odomice/stream_clock.hpp"
 
 namespace odomice::cli {
 namespace {
@@ -29,17 +30,6 @@ void install_stop_signals() {
 }
 
 bool stop_requested() { return g_stop != 0; }
-
-void StreamClock::saw(std::int64_t stamp_us) {
-  if (stamp_us < stamp_us_) return;
-  stamp_us_ = stamp_us;
-  read_at_ = std::chrono::steady_clock::now();
-}
-
-std::int64_t StreamClock::now_us() const {
-  const auto since = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - read_at_);
-  return stamp_us_ + since.count();
-}
 
 int run_track_live(const Calibration& calibration, const std::string& params_path,
                    const EstimatorOptions& options, const std::string& output) {
@@ -70,13 +60,8 @@ int run_track_live(const Calibration& calibration, const std::string& params_pat
     std::fflush(out.get());
   };
 
-  // Steps close on wall-clock time too: a mouse that does not move sends
-  // nothing, and a robot's runtime must still see rows saying it stands
-  // still. The stream's clock is the kernel stamps (CLOCK_MONOTONIC, or the
-  // clock of a device that refused EVIOCSCLOCKID, or a replayed file's), so
-  // "now" on it is the newest motion frame's stamp plus the wall-clock time
-  // since that frame was read: a lower bound (it was stamped before it was
-  // read), so no step closes before its frames can be in.
+  // Steps close on wall-clock time too: a robot's runtime must still see
+  // rows saying it stands still (odomice/stream_clock.hpp).
   StreamClock clock;
   std::vector<Frame> frames(4096);
   while (!stop_requested()) {

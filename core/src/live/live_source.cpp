@@ -3,7 +3,6 @@
 
 #include <poll.h>
 #include <sys/eventfd.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,6 +19,7 @@
 #include "frame_queue.hpp"
 #include "odomice/device_discovery.hpp"
 #include "odomice/log.hpp"
+#include "odomice/stream_clock.hpp"
 #include "udev_mice.hpp"
 
 namespace odomice {
@@ -27,12 +27,6 @@ namespace odomice {
 using live::EvdevMouse;
 
 namespace {
-
-std::int64_t monotonic_now_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
-}
 
 // How long a hotplugged node that cannot be opened yet is retried (udev may
 // announce it before its permissions or, under umockdev, its ioctls are set).

@@ -3,7 +3,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,6 +10,7 @@
 #include <cstring>
 
 #include "odomice/device_discovery.hpp"
+#include "odomice/stream_clock.hpp"
 
 namespace odomice {
 namespace {
@@ -21,12 +21,6 @@ constexpr std::uint8_t kYSign = 0x20;
 constexpr std::uint8_t kXOverflow = 0x40;
 constexpr std::uint8_t kYOverflow = 0x80;
 constexpr int kReadTimeoutMs = 50;
-
-std::int64_t monotonic_now_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
-}
 
 }  // namespace
 

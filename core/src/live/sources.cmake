@@ -3,4 +3,5 @@ target_sources(odomice_core PRIVATE
   src/live/udev_discovery.cpp
   src/live/evdev_mouse.cpp
   src/live/live_source.cpp
-  src/live/ps2_mouse.cpp)
+  src/live/ps2_mouse.cpp
+  src/live/stream_clock.cpp)
