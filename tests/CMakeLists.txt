@@ -16,6 +16,13 @@ function(odomice_add_qtest name)
     ODOMICE_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
     ODOMICE_CLI="$<TARGET_FILE:odomice>")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  if(ODOMICE_PCH)
+    if(odomice_ui IN_LIST T_LIBS)
+      target_precompile_headers(${name} REUSE_FROM odomice_gui_test_pch)
+    else()
+      target_precompile_headers(${name} REUSE_FROM odomice_test_pch)
+    endif()
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
@@ -23,6 +30,31 @@ function(odomice_add_qtest name)
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
+
+# Precompiled headers shared by every Qt Test executable (REUSE_FROM: one
+# .gch per kind, built once). <QTest> alone is ~3.3 s of a test's ~10 s
+# compile, qcustomplot.h + QtWidgets ~8.7 s; with ~50 test executables that
+# was a third of a cold CI build. Two kinds, because Widgets tests see
+# QT_WIDGETS_LIB (it changes what <QTest> declares) and no QT_NO_FOREACH.
+if(ODOMICE_PCH)
+  function(odomice_test_pch name)
+    cmake_parse_arguments(P "" "" "LIBS;HEADERS;DEFS" ${ARGN})
+    add_library(${name} OBJECT support/pch_anchor.cpp)
+    target_link_libraries(${name} PRIVATE odomice::core odomice_warnings Qt6::Core Qt6::Test ${P_LIBS})
+    target_compile_definitions(${name} PRIVATE ${P_DEFS}
+      QT_NO_CAST_FROM_ASCII
+      ODOMICE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+      ODOMICE_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
+      ODOMICE_CLI="$<TARGET_FILE:odomice>")
+    target_precompile_headers(${name} PRIVATE ${P_HEADERS})
+  endfunction()
+  odomice_test_pch(odomice_test_pch DEFS QT_NO_FOREACH
+    HEADERS <QTest> <QtCore> <vector> <string> <cmath> <algorithm>)
+  if(ODOMICE_BUILD_GUI)
+    odomice_test_pch(odomice_gui_test_pch LIBS odomice_ui
+      HEADERS <QTest> <QtCore> <QtWidgets> <qcustomplot.h> <vector> <string> <cmath> <algorithm>)
+  endif()
+endif()
 
 # One file per area, so parallel work does not collide here.
 include(unit/base.cmake)
