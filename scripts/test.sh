@@ -1,34 +1,42 @@
 #!/usr/bin/env bash
-# Command 2 of the README: installs what is missing, builds, runs every test
-# tier except the benchmarks (label bench), then the parsers' and the fault
-# tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Command 2 of the README: installs what is missing, builds, runs the whole
+# test suite except the benchmarks (label bench, README "Performance").
 #
-# The sanitizer pass is a subset (ODOMICE_CI_ASAN_TESTS, a ctest -R regex;
-# ODOMICE_CI_ASAN=0 skips it): everything that reads files a user or a
-# hostile party hands us (recordings, calibrations, pose CSV, the fuzz
-# reproducers) and the fault tests. The whole unit + device tiers under
-# ASan (scripts/test-asan.sh) do not fit CI's 10 minutes on a fresh 2-core
-# machine next to the normal build; the times are in README "Continuous
-# integration".
-#
-# Budget guard: from a cold ccache the sanitizer build alone takes minutes
-# (it compiles the whole core again); it runs only when the normal part
-# finished within ODOMICE_CI_ASAN_AFTER_S (300 s), so that the total stays
-# under 10 minutes. A skip is said on stderr, never silent.
+# Two builds, each tier in one of them:
+#  - build-asan/ (CMakePresets.json `asan`: AddressSanitizer + UBSan, -O1):
+#    the unit and device tiers, so every parser, the estimator, calibration,
+#    the live reader and the fault tests run under the sanitizers;
+#  - build/ (scripts/build.sh, RelWithDebInfo): the programs and the other
+#    tiers (cli, gui, packaging: the CLI end to end, the GUI, the installed
+#    package), which need the optimised build or Qt Widgets.
+# Each build compiles only what its tiers run (a cold CI machine has 2 cores;
+# times in README "Continuous integration"). ODOMICE_CI_ASAN=0 runs the unit
+# and device tiers in build/ instead (no sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
 bash scripts/install-deps.sh
-bash scripts/build.sh
-(cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j2 -LE bench)
 
-elapsed=$((SECONDS - start))
 if [ "${ODOMICE_CI_ASAN:-1}" = 0 ]; then
-  echo "test.sh: ASan + UBSan pass skipped (ODOMICE_CI_ASAN=0)" >&2
-elif [ "$elapsed" -gt "${ODOMICE_CI_ASAN_AFTER_S:-300}" ]; then
-  echo "test.sh: ASan + UBSan pass skipped: the normal tiers took ${elapsed} s (> ${ODOMICE_CI_ASAN_AFTER_S:-300} s," \
-       "a cold build?); run scripts/test-asan.sh" >&2
+  normal=(-LE bench)
 else
-  asan_tests=${ODOMICE_CI_ASAN_TESTS:-'^tst_(recording_(read|write|bad_input|streaming)|calibration_file|pose|fuzz_regressions|faults|faults_security)$'}
-  bash scripts/test-asan.sh -R "$asan_tests"
+  normal=(-LE 'bench|unit|device')
+fi
+# Configure (and build the programs), then the tests the normal tiers run.
+ODOMICE_BUILD_TARGETS="odomice odomice-gui" bash scripts/build.sh -DODOMICE_BUILD_BENCHMARKS=OFF
+mapfile -t tests < <(cd build && ctest -N "${normal[@]}" | sed -n 's/^ *Test *#[0-9]*: *//p')
+mapfile -t known < <(ninja -C build -t targets all | sed -n 's/^\([A-Za-z0-9_.-]*\): .*/\1/p')
+targets=()
+for t in "${tests[@]}"; do
+  for k in "${known[@]}"; do
+    if [ "$t" = "$k" ]; then targets+=("$t"); break; fi
+  done
+done
+cmake --build build -j2 --target "${targets[@]}"
+(cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j2 "${normal[@]}")
+echo "test.sh: install, build and the ${normal[*]} tiers took $((SECONDS - start)) s" >&2
+
+if [ "${ODOMICE_CI_ASAN:-1}" != 0 ]; then
+  bash scripts/test-asan.sh  # unit + device tiers (the preset's filter)
+  echo "test.sh: total with the ASan + UBSan unit and device tiers $((SECONDS - start)) s" >&2
 fi
