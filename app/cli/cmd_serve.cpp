@@ -25,6 +25,7 @@
 #include "odomice/recording.hpp"
 #include "odomice/remote/channels.hpp"
 #include "odomice/remote/foxglove_server.hpp"
+#include "odomice/stream_clock.hpp"
 
 namespace odomice::cli {
 namespace {
@@ -222,7 +223,9 @@ int run_serve(const ServeArgs& args) {
   const auto wall_start = Clock::now();
   std::optional<std::int64_t> t0_us;
   std::optional<std::int64_t> last_frame_us;  // newest stamp seen (live: for advance())
-  Clock::time_point last_frame_wall = wall_start;
+  // Stamped with the newest stamp after every batch read (so its wall time
+  // is that of the last batch), kIdleMarginUs behind.
+  StreamClock idle_clock(kIdleMarginUs);
   double max_lag_s = 0.0;
   std::vector<Frame> frames(4096);
   int exit_code = kExitOk;
@@ -242,10 +245,9 @@ int run_serve(const ServeArgs& args) {
       // behind it, so frames a loaded system delivers late still find their
       // step open (closing it early would split one mouse's counts from the
       // others' and fit a false rotation).
-      if (last_frame_us) {
-        const std::int64_t idle_us =
-            std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - last_frame_wall).count();
-        if (idle_us > kIdleMarginUs) estimator.advance(*last_frame_us + idle_us - kIdleMarginUs, on_step);
+      if (idle_clock.known()) {
+        const std::int64_t now_us = idle_clock.now_us();
+        if (now_us > *last_frame_us) estimator.advance(now_us, on_step);
       }
       pub.flush_frames();  // the last batch must not wait for the next motion
       pub.maybe_stats();
@@ -264,7 +266,7 @@ int run_serve(const ServeArgs& args) {
       if (f.device < device_to_mouse->size()) estimator.push(f, on_step);
       if (!last_frame_us || f.t_us > *last_frame_us) last_frame_us = f.t_us;
     }
-    last_frame_wall = Clock::now();
+    if (last_frame_us) idle_clock.saw(*last_frame_us, Clock::now());
     pub.maybe_stats();
   }
   estimator.finish(on_step);
