@@ -16,7 +16,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTest>
 
 #include <fstream>
@@ -191,14 +190,10 @@ class TestFaultsRecord : public QObject {
     }
 
     // `odomice info` opens it the same way: exit 0, the ports and frames.
-    QProcess info;
-    info.start(QStringLiteral(ODOMICE_CLI), {QStringLiteral("info"), QStringLiteral("--json"), rec});
-    QVERIFY(info.waitForFinished(20000));
-    const QByteArray info_err = info.readAllStandardError();
-    QVERIFY2(info.exitCode() == 0, info_err.constData());
-    QVERIFY2(info_err.contains("interrupted recording"), info_err.constData());
-    const QJsonArray devices =
-        QJsonDocument::fromJson(info.readAllStandardOutput()).object().value(QStringLiteral("devices")).toArray();
+    const Run info = run_odomice({QStringLiteral("info"), QStringLiteral("--json"), rec});
+    QVERIFY2(info.exit_code == 0, info.err.constData());
+    QVERIFY2(info.err.contains("interrupted recording"), info.err.constData());
+    const QJsonArray devices = QJsonDocument::fromJson(info.out).object().value(QStringLiteral("devices")).toArray();
     QCOMPARE(devices.size(), 3);
     for (int i = 0; i < 3; ++i) {
       const QJsonObject d = devices[i].toObject();

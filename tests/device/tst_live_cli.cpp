@@ -4,8 +4,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
-#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
@@ -14,17 +12,6 @@
 #include "umockdev_bed.hpp"
 
 using namespace odomice::test;
-
-namespace {
-
-Run run_odomice(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(ODOMICE_CLI), args);
-  p.waitForFinished(20000);
-  return Run{p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
-
-}  // namespace
 
 class TestLiveCli : public QObject {
   Q_OBJECT
@@ -113,34 +100,18 @@ class TestLiveCli : public QObject {
   }
 
   void live_track_streams_rows_to_the_expected_end() {
-    // Three mice, nose forward (θ = 0), 10000 counts/m: each report is
-    // REL_Y −20 = 2 mm forward, 150 reports 8 ms apart (125 Hz, 0.25 m/s) →
-    // a 0.3 m straight push. Checks the wiring of live tracking: rows come
+    // umockdev_bed.hpp's push: three mice, nose forward, each report REL_Y
+    // −20 = 2 mm forward, 150 reports 8 ms apart (125 Hz, 0.25 m/s) → a
+    // 0.3 m straight push. Checks the wiring of live tracking: rows come
     // out flushed, one per step, and end where the push ended. Frame-exact
     // delivery is tst_live_source's job; here umockdev replays each mouse's
     // file on its own thread, and under load their relative timing is off by
     // a few ms, which no kernel does: at 0.25 m/s that is ~1 mm of apparent
     // disagreement between mice, so 3 mm / 0.02 rad are the bounds (a lost
     // frame is 2 mm per mouse, a mirrored axis 0.6 m, a lost mouse fails
-    // the match). Each file starts with a bare SYN_REPORT 1 s before the
-    // motion, so the timelines do not depend on when each node was opened.
-    std::vector<Injected> motion(3);
-    for (auto& m : motion) {
-      m.events = "E: 4.100000 0000 0000 0\n";
-      for (int k = 0; k < 150; ++k) {
-        m.events += evemu_motion(5'100'000 + k * 8000, 0, -20);
-        m.sum_y -= 20;
-        ++m.frames;
-      }
-    }
-    const Bed bed({fake(10, "Mouse A", "usb-0000:00:14.0-1/input0"), fake(11, "Mouse B", "usb-0000:00:14.0-2/input0"),
-                   fake(12, "Mouse C", "usb-0000:00:14.0-3/input0")},
-                  motion);
-    const QString cal = bed.path(QStringLiteral("cal.json"));
-    Bed::write_file(cal, R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[
-      {"device":{"port":"usb-0000:00:14.0-1"},"theta_rad":0,"position_m":[0.1,0.1],"counts_per_m":[10000,10000]},
-      {"device":{"port":"usb-0000:00:14.0-2"},"theta_rad":0,"position_m":[0.1,-0.1],"counts_per_m":[10000,10000]},
-      {"device":{"port":"usb-0000:00:14.0-3"},"theta_rad":0,"position_m":[-0.1,0.0],"counts_per_m":[10000,10000]}]})");
+    // the match). The lead-in SYN_REPORT is 1 s before the motion.
+    const Bed bed(push_mice(), push_motion(4'100'000));
+    const QString cal = bed.push_calibration();
     const QString script = QStringLiteral("'%1' track --params '%2' & pid=$!; sleep 3; kill -TERM $pid; wait $pid")
                                .arg(QStringLiteral(ODOMICE_CLI), cal);
     const Run r = bed.run_shell(script);

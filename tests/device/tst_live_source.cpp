@@ -29,15 +29,6 @@ using namespace odomice::test;
 
 namespace {
 
-FakeDevice mouse_on_port(int event_number, int port) {
-  FakeDevice d;
-  d.event_number = event_number;
-  d.input_number = event_number + 100;
-  d.name = "Fake Mouse on port " + std::to_string(port);
-  d.phys = "usb-0000:00:14.0-" + std::to_string(port) + "/input0";
-  return d;
-}
-
 // Collects log messages (the handler may be called from the reader thread).
 struct LogCapture {
   std::mutex mutex;

@@ -16,29 +16,13 @@ class TestLiveTrackIdle : public QObject {
   Q_OBJECT
  private slots:
   void rows_continue_while_the_mice_are_still() {
-    // As tst_live_cli's live track test: nose forward, 10000 counts/m, 150
-    // reports of REL_Y −20 (2 mm) 8 ms apart on each mouse: the motion ends
-    // at stamp 6.292 s. Each file starts with a bare SYN_REPORT at 4.1 s, so
-    // the replay of the motion ends ~2.2 s after the nodes are opened; the
+    // umockdev_bed.hpp's push, as tst_live_cli's live track test: the
+    // motion ends at stamp 6.292 s. The lead-in SYN_REPORT at 4.1 s makes
+    // the replay of the motion end ~2.2 s after the nodes are opened; the
     // command runs 4 s, so ~1.5 s of stillness follow (less under load).
-    std::vector<Injected> motion(3);
-    for (auto& m : motion) {
-      m.events = "E: 4.100000 0000 0000 0\n";
-      for (int k = 0; k < 150; ++k) {
-        m.events += evemu_motion(5'100'000 + k * 8000, 0, -20);
-        m.sum_y -= 20;
-        ++m.frames;
-      }
-    }
-    const double motion_end_s = 5.1 + 149 * 0.008;
-    const Bed bed({fake(10, "Mouse A", "usb-0000:00:14.0-1/input0"), fake(11, "Mouse B", "usb-0000:00:14.0-2/input0"),
-                   fake(12, "Mouse C", "usb-0000:00:14.0-3/input0")},
-                  motion);
-    const QString cal = bed.path(QStringLiteral("cal.json"));
-    Bed::write_file(cal, R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[
-      {"device":{"port":"usb-0000:00:14.0-1"},"theta_rad":0,"position_m":[0.1,0.1],"counts_per_m":[10000,10000]},
-      {"device":{"port":"usb-0000:00:14.0-2"},"theta_rad":0,"position_m":[0.1,-0.1],"counts_per_m":[10000,10000]},
-      {"device":{"port":"usb-0000:00:14.0-3"},"theta_rad":0,"position_m":[-0.1,0.0],"counts_per_m":[10000,10000]}]})");
+    const double motion_end_s = kPushEndS;
+    const Bed bed(push_mice(), push_motion(4'100'000));
+    const QString cal = bed.push_calibration();
     const QString script = QStringLiteral("'%1' track --params '%2' & pid=$!; sleep 4; kill -TERM $pid; wait $pid")
                                .arg(QStringLiteral(ODOMICE_CLI), cal);
     const Run r = bed.run_shell(script);

@@ -23,41 +23,34 @@ class TestRemoteLive : public QObject {
       QSKIP("node / tests/remote/node/node_modules missing: run scripts/install-deps.sh");
   }
 
-  // Three mice, nose forward, 10000 counts/m, each reporting REL_Y −20
-  // (2 mm forward) 150 times 8 ms apart: a 0.3 m push that starts 2.5 s
-  // after the mice are opened, so the client has subscribed by then. Frame
-  // counts and sums are integers passed through: exact. The pose bounds are
-  // tst_live_cli's live-track ones (3 mm, 0.02 rad: umockdev's per-mouse
-  // replay threads drift a few ms apart under load, ~1 mm at 0.25 m/s).
+  // umockdev_bed.hpp's push: three mice, nose forward, 10000 counts/m, each
+  // reporting REL_Y −20 (2 mm forward) 150 times 8 ms apart: a 0.3 m push
+  // that starts 2.5 s after the mice are opened (lead-in at 2.6 s), so the
+  // client has subscribed by then. Frame counts and sums are integers
+  // passed through: exact. The pose bounds are tst_live_cli's live-track
+  // ones (3 mm, 0.02 rad: umockdev's per-mouse replay threads drift a few
+  // ms apart under load, ~1 mm at 0.25 m/s).
   void live_mice_are_served() {
-    std::vector<Injected> motion(3);
-    for (auto& m : motion) {
-      m.events = "E: 2.600000 0000 0000 0\n";
-      for (int k = 0; k < 150; ++k) {
-        m.events += evemu_motion(5'100'000 + k * 8000, 0, -20);
-        m.sum_y -= 20;
-        ++m.frames;
-      }
-    }
-    const Bed bed({fake(10, "Mouse A", "usb-0000:00:14.0-1/input0"), fake(11, "Mouse B", "usb-0000:00:14.0-2/input0"),
-                   fake(12, "Mouse C", "usb-0000:00:14.0-3/input0")},
-                  motion);
-    const QString cal = bed.path(QStringLiteral("cal.json"));
-    Bed::write_file(cal, R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[
-      {"device":{"port":"usb-0000:00:14.0-1"},"theta_rad":0,"position_m":[0.1,0.1],"counts_per_m":[10000,10000]},
-      {"device":{"port":"usb-0000:00:14.0-2"},"theta_rad":0,"position_m":[0.1,-0.1],"counts_per_m":[10000,10000]},
-      {"device":{"port":"usb-0000:00:14.0-3"},"theta_rad":0,"position_m":[-0.1,0.0],"counts_per_m":[10000,10000]}]})");
+    const Bed bed(push_mice(), push_motion(2'600'000));
+    const QString cal = bed.push_calibration();
     const QString out = bed.path(QStringLiteral("serve.out"));
     const QString summary = bed.path(QStringLiteral("client.json"));
-    // serve in the background; the client once the port is printed; it
-    // collects for 5 s (past the push's end at ~3.7 s), then SIGTERM.
+    // serve in the background; the client once the port is printed. Once
+    // the client has all 450 motion frames (the push is over; on a cold
+    // machine that took more than the 5 s a fixed wait gave it: the last
+    // steps were still open, x short by 3.5 mm), serve gets SIGTERM: it
+    // closes its last steps, sends them and closes the connection, which
+    // ends the client. The 20 s client timeout only bounds a broken run.
+    const QString done = bed.path(QStringLiteral("client.done"));
     const QString script =
         QStringLiteral("'%1' serve --params '%2' --listen 127.0.0.1:0 > '%3' & pid=$!; "
                        "n=0; until grep -q 'ws://' '%3' || [ $n -gt 200 ]; do sleep 0.05; n=$((n+1)); done; "
                        "port=$(sed -n 's/.*ws:\\/\\/127.0.0.1:\\([0-9]*\\) .*/\\1/p' '%3'); "
                        "node '%4/client.js' ws://127.0.0.1:$port --subscribe /odomice/pose,/odomice/frames,/odomice/health "
-                       "--timeout-s 5 --out '%5'; kill -TERM $pid; wait $pid")
-            .arg(QStringLiteral(ODOMICE_CLI), cal, out, QStringLiteral(ODOMICE_REMOTE_NODE_DIR), summary);
+                       "--timeout-s 20 --done-after-motion 450 --done-file '%6' --out '%5' & client=$!; "
+                       "n=0; until [ -f '%6' ] || [ $n -gt 400 ]; do sleep 0.05; n=$((n+1)); done; "
+                       "kill -TERM $pid; wait $pid; rc=$?; wait $client; exit $rc")
+            .arg(QStringLiteral(ODOMICE_CLI), cal, out, QStringLiteral(ODOMICE_REMOTE_NODE_DIR), summary, done);
     const Run r = bed.run_shell(script, 30000);
     QVERIFY2(r.exit_code == 0, r.err.constData());
     QFile f(summary);

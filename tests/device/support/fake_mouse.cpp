@@ -186,6 +186,15 @@ std::string ioctl_dump(const FakeDevice& d) {
   return s;
 }
 
+FakeDevice mouse_on_port(int event_number, int port) {
+  FakeDevice d;
+  d.event_number = event_number;
+  d.input_number = event_number + 100;
+  d.name = "Fake Mouse on port " + std::to_string(port);
+  d.phys = "usb-0000:00:14.0-" + std::to_string(port) + "/input0";
+  return d;
+}
+
 std::string evemu_line(std::int64_t t_us, int type, int code, int value) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "E: %lld.%06lld %04x %04x %d\n",

@@ -30,6 +30,10 @@ struct FakeDevice {
   std::string usb_port() const;  // phys without /inputN
 };
 
+// A mouse on USB port usb-0000:00:14.0-PORT (/dev/input/eventN, parent
+// input(N+100)), named after its port.
+FakeDevice mouse_on_port(int event_number, int port);
+
 // umockdev-record text: the eventN node and its inputM parent.
 std::string umockdev_description(const FakeDevice& device);
 

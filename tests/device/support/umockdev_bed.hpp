@@ -3,14 +3,16 @@
 // A Bed writes the umockdev files for its devices (udev description, evdev
 // ioctl dumps from fake_mouse.hpp, evemu events to replay) into a temporary
 // folder and runs the CLI, or a shell script around it, under umockdev-run.
-// Used by the device tier's CLI tests (tst_live_cli, tst_faults_record);
-// the including target defines ODOMICE_CLI and UMOCKDEV_RUN.
+// Used by the device tier's CLI tests (tst_live_cli, tst_live_track_idle,
+// tst_faults_record, tests/remote/tst_remote_live); the including target
+// defines ODOMICE_CLI and UMOCKDEV_RUN.
 #pragma once
 
 #include <QProcess>
 #include <QStringList>
 #include <QTemporaryDir>
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -23,6 +25,28 @@ struct Run {
   int exit_code = -1;  // -1: crashed or timed out
   QByteArray out, err;
 };
+
+// PROGRAM ARGS, waited for up to `timeout_ms` (then killed: exit_code -1).
+inline Run run_process(const QString& program, const QStringList& args, int timeout_ms = 20000) {
+  QProcess p;
+  p.start(program, args);
+  Run r;
+  if (!p.waitForFinished(timeout_ms)) {
+    p.kill();
+    p.waitForFinished();
+    r.err = "timed out";
+    return r;
+  }
+  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  r.out = p.readAllStandardOutput();
+  r.err = p.readAllStandardError();
+  return r;
+}
+
+// odomice ARGS outside the bed (reading back what a test recorded).
+inline Run run_odomice(const QStringList& args, int timeout_ms = 20000) {
+  return run_process(QStringLiteral(ODOMICE_CLI), args, timeout_ms);
+}
 
 // Motion of one fake mouse: `n` <= 400 reports 2 ms apart, with known sums.
 // The stamps stay within 5.100000..5.898000 s: umockdev 0.17 parses the
@@ -59,6 +83,33 @@ inline FakeDevice fake(int n, const std::string& name, const std::string& phys) 
   return d;
 }
 
+// The live-tracking push of the CLI tests: three mice (Mouse A..C on ports
+// usb-0000:00:14.0-1..3, /dev/input/event10..12), each reporting REL_Y −20
+// 150 times 8 ms apart from stamp 5.1 s: with push_calibration() (noses
+// forward, 10000 counts/m) a 0.3 m straight push at 0.25 m/s whose last
+// report is stamped kPushEndS. Each file starts with a bare SYN_REPORT at
+// `lead_in_us`, so the motion starts (5.1 s − lead_in) after the nodes are
+// opened, and the timelines do not depend on when each node was opened.
+inline constexpr double kPushEndS = 5.1 + 149 * 0.008;
+
+inline std::vector<FakeDevice> push_mice() {
+  return {fake(10, "Mouse A", "usb-0000:00:14.0-1/input0"), fake(11, "Mouse B", "usb-0000:00:14.0-2/input0"),
+          fake(12, "Mouse C", "usb-0000:00:14.0-3/input0")};
+}
+
+inline std::vector<Injected> push_motion(std::int64_t lead_in_us) {
+  std::vector<Injected> motion(3);
+  for (auto& m : motion) {
+    m.events = evemu_line(lead_in_us, 0, 0, 0);  // EV_SYN SYN_REPORT
+    for (int k = 0; k < 150; ++k) {
+      m.events += evemu_motion(5'100'000 + k * 8000, 0, -20);
+      m.sum_y -= 20;
+      ++m.frames;
+    }
+  }
+  return motion;
+}
+
 class Bed {
  public:
   // Device i replays motion[i] (none when motion is shorter).
@@ -89,6 +140,17 @@ class Bed {
   }
   QString path(const QString& name) const { return dir_.filePath(name); }
 
+  // Writes the calibration of push_mice() (noses forward, 10000 counts/m,
+  // a triangle around the origin) into the bed; returns its path.
+  QString push_calibration() const {
+    const QString cal = path(QStringLiteral("cal.json"));
+    write_file(cal, R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[
+      {"device":{"port":"usb-0000:00:14.0-1"},"theta_rad":0,"position_m":[0.1,0.1],"counts_per_m":[10000,10000]},
+      {"device":{"port":"usb-0000:00:14.0-2"},"theta_rad":0,"position_m":[0.1,-0.1],"counts_per_m":[10000,10000]},
+      {"device":{"port":"usb-0000:00:14.0-3"},"theta_rad":0,"position_m":[-0.1,0.0],"counts_per_m":[10000,10000]}]})");
+    return cal;
+  }
+
   static void write_file(const QString& path, const std::string& text) {
     std::ofstream f(path.toStdString(), std::ios::binary);
     f << text;
@@ -98,19 +160,7 @@ class Bed {
   Run exec(const QStringList& command, int timeout_ms) const {
     QStringList args{QStringLiteral("-d"), dir_.filePath(QStringLiteral("mice.umockdev"))};
     args << args_ << QStringLiteral("--") << command;
-    QProcess p;
-    p.start(QStringLiteral(UMOCKDEV_RUN), args);
-    Run r;
-    if (!p.waitForFinished(timeout_ms)) {
-      p.kill();
-      p.waitForFinished();
-      r.err = "timed out";
-      return r;
-    }
-    r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return run_process(QStringLiteral(UMOCKDEV_RUN), args, timeout_ms);
   }
 
   QTemporaryDir dir_;
