@@ -111,10 +111,7 @@ class TestLiveCli : public QObject {
     // frame is 2 mm per mouse, a mirrored axis 0.6 m, a lost mouse fails
     // the match). The lead-in SYN_REPORT is 1 s before the motion.
     const Bed bed(push_mice(), push_motion(4'100'000));
-    const QString cal = bed.push_calibration();
-    const QString script = QStringLiteral("'%1' track --params '%2' & pid=$!; sleep 3; kill -TERM $pid; wait $pid")
-                               .arg(QStringLiteral(ODOMICE_CLI), cal);
-    const Run r = bed.run_shell(script);
+    const Run r = bed.run_track(bed.push_calibration(), 3);
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const auto lines = r.out.trimmed().split('\n');
     QVERIFY2(lines.size() > 100, r.out.constData());  // ~120 steps of 10 ms

@@ -22,10 +22,7 @@ class TestLiveTrackIdle : public QObject {
     // command runs 4 s, so ~1.5 s of stillness follow (less under load).
     const double motion_end_s = kPushEndS;
     const Bed bed(push_mice(), push_motion(4'100'000));
-    const QString cal = bed.push_calibration();
-    const QString script = QStringLiteral("'%1' track --params '%2' & pid=$!; sleep 4; kill -TERM $pid; wait $pid")
-                               .arg(QStringLiteral(ODOMICE_CLI), cal);
-    const Run r = bed.run_shell(script);
+    const Run r = bed.run_track(bed.push_calibration(), 4);
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const auto lines = r.out.trimmed().split('\n');
     QVERIFY2(lines.size() > 100, r.out.constData());

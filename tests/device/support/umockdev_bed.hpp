@@ -138,6 +138,12 @@ class Bed {
   Run run_shell(const QString& script, int timeout_ms = 20000) const {
     return exec({QStringLiteral("sh"), QStringLiteral("-c"), script}, timeout_ms);
   }
+  // Live `odomice track --params CALIBRATION` on the bed's mice for
+  // `seconds`, then SIGTERM: its CSV rows in Run::out.
+  Run run_track(const QString& calibration, int seconds) const {
+    return run_shell(QStringLiteral("'%1' track --params '%2' & pid=$!; sleep %3; kill -TERM $pid; wait $pid")
+                         .arg(QStringLiteral(ODOMICE_CLI), calibration, QString::number(seconds)));
+  }
   QString path(const QString& name) const { return dir_.filePath(name); }
 
   // Writes the calibration of push_mice() (noses forward, 10000 counts/m,
