@@ -3,7 +3,7 @@
 // tests: @foxglove/ws-protocol's FoxgloveClient over the `ws` package.
 //
 //   node client.js URL [--subscribe TOPIC,TOPIC...] [--abuse] [--timeout-s S]
-//                      [--out FILE]
+//                      [--out FILE] [--done-after-motion N --done-file F]
 //
 // Connects, subscribes to the named topics once they are advertised, and
 // collects every message until the server closes the connection (or the
@@ -14,6 +14,9 @@
 //    "last":{topic:message}, "first":{topic:message}, "log_time_ordered":{topic:bool},
 //    "last_log_time_ns":{topic:"n"}, "closed":bool, "timed_out":bool,
 //    "frames":{port:{"motion","dropped","sum_dx","sum_dy"}}}   (from /odomice/frames)
+// --done-file F is created once N motion frames (all devices) have arrived:
+// a test script waits for it instead of guessing how long a cold machine
+// takes, then stops the server, whose last poses arrive before the close.
 "use strict";
 
 const fs = require("fs");
@@ -26,11 +29,16 @@ let topics = [];
 let abuse = false;
 let timeoutS = 60;
 let out = null;
+let doneAfterMotion = 0;
+let doneFile = null;
+let motionSeen = 0;
 for (let i = 1; i < args.length; ++i) {
   if (args[i] === "--subscribe") topics = args[++i].split(",").filter((t) => t.length > 0);
   else if (args[i] === "--abuse") abuse = true;
   else if (args[i] === "--timeout-s") timeoutS = Number(args[++i]);
   else if (args[i] === "--out") out = args[++i];
+  else if (args[i] === "--done-after-motion") doneAfterMotion = Number(args[++i]);
+  else if (args[i] === "--done-file") doneFile = args[++i];
   else {
     process.stderr.write(`client.js: unknown argument ${args[i]}\n`);
     process.exit(2);
@@ -119,6 +127,8 @@ client.on("message", ({ subscriptionId, timestamp, data }) => {
       const d = (summary.frames[port] ??= { motion: 0, dropped: 0, sum_dx: 0, sum_dy: 0 });
       if (f.kind === "motion") {
         d.motion += 1;
+        motionSeen += 1;
+        if (doneFile !== null && motionSeen === doneAfterMotion) fs.writeFileSync(doneFile, `${motionSeen}\n`);
         d.sum_dx += f.dx;
         d.sum_dy += f.dy;
       } else if (f.kind === "dropped") {
