@@ -38,13 +38,14 @@
 #include "odomice/recording.hpp"
 #include "odomice/umbmark.hpp"
 #include "tracking_session.hpp"
+#include "wizard_test_support.hpp"
 
 using namespace odomice;
 using namespace odomice::ui;
+using namespace odomice::wizard_test;
 
 namespace {
 
-using W = CalibrationWizard;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Issue 3's accuracy targets for the joint method with a 0.55 m push, a
@@ -57,75 +58,11 @@ constexpr double kThetaTolRad = 0.05 * kDeg;
 constexpr double kPositionTolM = 0.5e-3;
 constexpr double kResolutionTolRel = 0.003;
 
-CalibrationOptions simulator_options(const std::string& save_path, const std::string& previous_path = {}) {
-  CalibrationOptions o;
-  o.origin = WizardOrigin::simulator;
-  o.robot = default_simulated_robot();
-  o.simulator_speed = 0.0;  // every maneuver at once: the test waits on states, not on time
-  o.save_path = save_path;
-  if (!previous_path.empty()) {
-    auto cal = load_calibration(previous_path);
-    if (cal) o.previous = *cal;
-    o.previous_path = previous_path;
-  }
-  return o;
-}
-
-QPushButton* button(QWidget* w, const char* name) { return w->findChild<QPushButton*>(QString::fromLatin1(name)); }
-
-void click(QAbstractButton* b) {
-  QVERIFY(b);
-  QVERIFY2(b->isEnabled(), qPrintable(b->text()));
-  QTest::mouseClick(b, Qt::LeftButton);
-}
-
-// Types a value into a spin box like a user: select all, type, Tab.
-void type_into(QDoubleSpinBox* box, double value) {
-  QVERIFY(box);
-  box->setFocus();
-  box->selectAll();
-  QTest::keyClicks(box, QString::number(value, 'f', box->decimals()));
-  QTest::keyClick(box, Qt::Key_Tab);
-  QCOMPARE(box->value(), value);
-}
-
-void next(W& w, int expected_id) {
-  QAbstractButton* b = w.button(w.currentPage()->isCommitPage() ? QWizard::CommitButton : QWizard::NextButton);
-  QTRY_VERIFY2(b->isEnabled(), qPrintable(QStringLiteral("Next disabled on page %1").arg(w.currentId())));
-  QTest::mouseClick(b, Qt::LeftButton);
-  QCOMPARE(w.currentId(), expected_id);
-}
-
-// On a maneuver page: type the measured value, press the simulate button,
-// wait for the step to be done.
-void record(W& w, double value) {
-  auto* page = w.maneuverPage(w.currentId());
-  QVERIFY(page);
-  if (auto* box = page->findChild<QDoubleSpinBox*>(QStringLiteral("value"))) type_into(box, value);
-  click(button(page, "record"));
-  QTRY_COMPARE(w.context()->state(page->step()), StepState::done);
-  QVERIFY(w.context()->steps().has_recording());
-}
-
-QString page_text(QWidget* w, const char* label) {
-  auto* l = w->findChild<QLabel*>(QString::fromLatin1(label));
-  return l ? l->text() : QStringLiteral("<no %1>").arg(QString::fromLatin1(label));
-}
-
 QStringList warnings(W& w) {
   QStringList out;
   auto* list = w.page(W::kResults)->findChild<QListWidget*>(QStringLiteral("warnings"));
   for (int i = 0; list && i < list->count(); ++i) out << list->item(i)->text();
   return out;
-}
-
-// ODOMICE_WIZARD_SCREENSHOTS=DIR: each page as a user sees it, into
-// DIR/wizard-NAME.png (docs/screenshots/ holds the committed ones).
-void shot(QWidget& w, const char* name) {
-  const QString dir = qEnvironmentVariable("ODOMICE_WIZARD_SCREENSHOTS");
-  if (dir.isEmpty()) return;
-  QApplication::processEvents();
-  QVERIFY(w.grab().save(dir + QStringLiteral("/wizard-%1.png").arg(QString::fromLatin1(name))));
 }
 
 QByteArray bytes(const QString& path) {
@@ -186,9 +123,9 @@ class TestCalibrationWizard : public QObject {
     QCOMPARE(w.page(W::kMice)->findChild<QTableWidget*>(QStringLiteral("mice_table"))->rowCount(), 4);
     shot(w, "1-mice");
     next(w, W::kForward);
-    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), stateText(StepState::todo));
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), StepState::todo);
     record(w, 0.55);
-    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), stateText(StepState::done));
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), StepState::done);
     // The live panel kept the push's end: raw-count distance within 3 % of
     // 0.55 m (udev DPI seeds; the axes differ by up to 1.7 %), straight.
     const QString distance = page_text(w.currentPage(), "distance_text");
@@ -222,7 +159,7 @@ class TestCalibrationWizard : public QObject {
     QVERIFY(!QFile::exists(file));
     shot(w, "7-save");
     next(w, W::kExport);
-    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::saved), stateText(StepState::done));
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::saved), StepState::done);
 
     auto saved = load_calibration(file.toStdString());
     QVERIFY2(saved.ok(), saved.ok() ? "" : saved.error().message.c_str());
@@ -257,6 +194,8 @@ class TestCalibrationWizard : public QObject {
     for (const char* run : {"umbmark_cw", "umbmark_ccw"}) {
       click(button(w.currentPage(), run));
       QTRY_VERIFY(button(w.currentPage(), "umbmark_add")->isEnabled());
+      const QString note = page_text(w.currentPage(), "umbmark_truth_note");
+      QVERIFY2(note.contains(QStringLiteral("simulator's true end")), qPrintable(note));
       click(button(w.currentPage(), "umbmark_add"));
     }
     const QString result = page_text(w.currentPage(), "umbmark_result");
@@ -415,7 +354,7 @@ class TestCalibrationWizard : public QObject {
     QTRY_COMPARE(w.context()->state(CalibrationStep::forward), StepState::needs_redo);
     const QString warning = page_text(w.currentPage(), "silent_warning");
     QVERIFY2(warning.contains(QStringLiteral("Mouse 3 sends nothing")), qPrintable(warning + QStringLiteral(" / ") + w.context()->note(CalibrationStep::forward)));
-    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), stateText(StepState::needs_redo));
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), StepState::needs_redo);
     click(w.button(QWizard::CancelButton));
   }
 

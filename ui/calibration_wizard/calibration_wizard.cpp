@@ -61,6 +61,8 @@ ManeuverPage* CalibrationWizard::maneuverPage(int id) const { return qobject_cas
 void CalibrationWizard::onPageChanged(int id) {
   if (id < 0) return;
   panel_->setCurrent(std::min<int>(id, kSave));
+  // Once saved, leaving loses nothing: "Cancel" would make a user fear it does.
+  setButtonText(QWizard::CancelButton, id >= kExport ? tr("Close") : tr("Cancel"));
   // Back onto an accepted step: the machine goes back too (its recording is
   // kept; a redo there replaces only that maneuver).
   if (id < last_id_ && context_->hasSteps() && id <= kDrive) {
@@ -68,6 +70,7 @@ void CalibrationWizard::onPageChanged(int id) {
     if (s.step() != step_of(id)) (void)s.back_to(step_of(id));
   }
   last_id_ = id;
+  if (auto* m = maneuverPage(id)) m->refresh();  // the machine may have moved (back_to) since it was shown
   if (auto* p = page(id)) emit p->completeChanged();
 }
 

@@ -9,7 +9,8 @@ ManeuverSpec spec() {
   s.title = QObject::tr("Lateral push (optional)");
   s.instructions = QObject::tr(
       "A holonomic robot drives sideways; any other robot is <b>slid sideways by hand</b> along a straightedge "
-      "held against its side, without turning. Measure the distance; positive is to the robot's <b>left</b>. "
+      "held against its side, without turning. Measure the distance and type it below (before or after Stop); "
+      "positive is to the robot's <b>left</b>. "
       "This is the only maneuver that tells each mouse's two axis resolutions apart.");
   s.value_label = QObject::tr("Measured distance (+ left):");
   s.value_default = 0.55;

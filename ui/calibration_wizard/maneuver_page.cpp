@@ -40,14 +40,14 @@ ManeuverPage::ManeuverPage(CalibrationContext* context, ManeuverSpec spec, QWidg
     value_->setSuffix(spec_.value_suffix);
     value_->setSingleStep(spec_.decimals >= 3 ? 0.01 : 1.0);
     form->addRow(spec_.value_label, value_);
-    connect(value_, &QDoubleSpinBox::valueChanged, this, [this] { valueChanged(); refresh(); });
+    connect(value_, &QDoubleSpinBox::valueChanged, this, [this] { applyMeasured(); valueChanged(); refresh(); });
   }
   if (spec_.has_direction) {
     direction_ = new QComboBox(this);
     direction_->setObjectName(QStringLiteral("direction"));
     direction_->addItems({tr("counter-clockwise (seen from above)"), tr("clockwise (seen from above)")});
     form->addRow(tr("Direction:"), direction_);
-    connect(direction_, &QComboBox::currentIndexChanged, this, [this] { valueChanged(); });
+    connect(direction_, &QComboBox::currentIndexChanged, this, [this] { applyMeasured(); valueChanged(); });
   }
   if (context_->origin() == WizardOrigin::simulator && spec_.simulated_duration_s > 0) {
     duration_ = new QDoubleSpinBox(this);
@@ -98,23 +98,37 @@ ManeuverPage::ManeuverPage(CalibrationContext* context, ManeuverSpec spec, QWidg
   auto* bar = new QHBoxLayout;
   bar->addWidget(distance_, 1);
   bar->addWidget(distance_text_);
-  live->addRow(tr("Distance (raw counts):"), bar);
+  live->addRow(spec_.step == CalibrationStep::drive ? tr("Distance driven:") : tr("Distance so far:"), bar);
+  distance_text_->setToolTip(tr("The mice's mean path from their raw counts at their nominal resolution (udev "
+                                "MOUSE_DPI, else 1000 dpi): a few per cent off until they are calibrated"));
   straightness_ = new QLabel(this);
   straightness_->setObjectName(QStringLiteral("straightness"));
   live->addRow(tr("Straightness:"), straightness_);
   angle_ = new QLabel(this);
   angle_->setObjectName(QStringLiteral("angle"));
+  angle_->setWordWrap(true);
   live->addRow(tr("Angle turned:"), angle_);
+  paths_ = new QLabel(this);
+  paths_->setObjectName(QStringLiteral("mouse_paths"));
+  paths_->setWordWrap(true);
+  paths_->setToolTip(distance_text_->toolTip());
+  live->addRow(tr("Each mouse slid:"), paths_);
   const bool push = spec_.step == CalibrationStep::forward || spec_.step == CalibrationStep::lateral;
   live->setRowVisible(0, spec_.step != CalibrationStep::spin);
   live->setRowVisible(1, push);
   live->setRowVisible(2, spec_.step == CalibrationStep::spin);
+  live->setRowVisible(3, spec_.step == CalibrationStep::spin);
   layout->addLayout(live);
   silent_ = new QLabel(this);
   silent_->setObjectName(QStringLiteral("silent_warning"));
   silent_->setStyleSheet(QStringLiteral("color: #c00; font-weight: bold"));
   silent_->setWordWrap(true);
   layout->addWidget(silent_);
+  turns_check_ = new QLabel(this);
+  turns_check_->setObjectName(QStringLiteral("turns_check"));
+  turns_check_->setWordWrap(true);
+  turns_check_->setTextFormat(Qt::RichText);
+  layout->addWidget(turns_check_);
   message_ = new QLabel(this);
   message_->setObjectName(QStringLiteral("message"));
   message_->setWordWrap(true);
@@ -127,6 +141,11 @@ ManeuverPage::ManeuverPage(CalibrationContext* context, ManeuverSpec spec, QWidg
   }
   layout->addStretch(1);
 
+  // States change outside a recording too (a failed solve marks this step,
+  // Back returns here without initializePage); recordings refresh on the timer.
+  connect(context_, &CalibrationContext::changed, this, [this] {
+    if (!context_->busy()) refresh();
+  });
   refresh_timer_.setInterval(kRefreshMs);
   connect(&refresh_timer_, &QTimer::timeout, this, &ManeuverPage::refresh);
   connect(context_, &CalibrationContext::maneuverEnded, this, [this](bool ok, const QString& message) {
@@ -150,6 +169,22 @@ QString ManeuverPage::message() const { return message_->text(); }
 void ManeuverPage::showMessage(const QString& text, bool problem) {
   message_->setText(text);
   message_->setStyleSheet(problem ? QStringLiteral("color: #c00") : QString());
+}
+
+// The value typed after the recording stopped is the measured one (a tape
+// measure reads after the push): the recorded maneuver takes it.
+void ManeuverPage::applyMeasured() {
+  if (!context_->hasSteps() || context_->busy()) return;
+  CalibrationSteps& s = context_->steps();
+  if (s.step() != spec_.step || !s.has_recording()) return;
+  if (Status st = s.set_measured(value()); !st) return;
+  // A failed solve blamed this step (same note as Results): the corrected
+  // value may be all it needed — Results solves again and says. Problems
+  // the recording itself showed (silent mouse, crooked push) stay.
+  const QString note = context_->note(spec_.step);
+  if (context_->state(spec_.step) == StepState::needs_redo && !note.isEmpty() &&
+      context_->state(CalibrationStep::review) == StepState::needs_redo && note == context_->note(CalibrationStep::review))
+    context_->setState(spec_.step, StepState::done, tr("measured value corrected: Results will solve again"));
 }
 
 void ManeuverPage::initializePage() {
@@ -212,12 +247,15 @@ void ManeuverPage::refresh() {
   redo_->setEnabled(here && !busy && steps.has_recording());
 
   LiveManeuver l = steps.live();
+  const bool finished = !l.recording;
   if (!l.recording) {
     auto last = context_->lastLive(spec_.step);
     if (!last || busy) {
       distance_text_->clear();
       straightness_->clear();
-      angle_->clear();
+      angle_->setText(spec_.step == CalibrationStep::spin && !angleKnown() ? noAngleText() : QString());
+      paths_->clear();
+      turns_check_->clear();
       silent_->clear();
       return;
     }
@@ -228,21 +266,65 @@ void ManeuverPage::refresh() {
     distance_->setVisible(spec_.step != CalibrationStep::spin);
     distance_->setRange(0, int(std::lround(target * 1000)));  // mm: full at the measured distance
     distance_->setValue(std::min(distance_->maximum(), int(std::lround(l.distance_m * 1000))));
-    distance_text_->setText(tr("%1 m of %2 m").arg(l.distance_m, 0, 'f', 3).arg(target, 0, 'f', 3));
+    distance_text_->setText(tr("≈ %1 m of %2 m").arg(l.distance_m, 0, 'f', 3).arg(target, 0, 'f', 3));
   } else {
     distance_->hide();
-    distance_text_->setText(tr("%1 m").arg(l.distance_m, 0, 'f', 3));
+    distance_text_->setText(tr("≈ %1 m (mean of the mice)").arg(l.distance_m, 0, 'f', 3));
   }
   straightness_->setText(tr("%1 (1 = straight; below 0.98 the robot turned)").arg(l.straightness, 0, 'f', 3));
   if (std::isnan(l.angle_rad))
-    angle_->setText(tr("— (shown with a previous calibration of these mice)"));
+    angle_->setText(noAngleText());
   else
-    angle_->setText(tr("%1° (%2 turns)").arg(l.angle_rad * 180 / M_PI, 0, 'f', 1).arg(l.angle_rad / (2 * M_PI), 0, 'f', 3));
+    angle_->setText(tr("%1° (%2 turns; from the previous calibration of these mice)")
+                        .arg(l.angle_rad * 180 / M_PI, 0, 'f', 1)
+                        .arg(l.angle_rad / (2 * M_PI), 0, 'f', 3));
+  QStringList slid;
+  for (std::size_t i = 0; i < l.mouse_path_m.size(); ++i)
+    slid << tr("%1: %2 cm").arg(i + 1).arg(l.mouse_path_m[i] * 100, 0, 'f', 1);
+  paths_->setText(slid.join(QStringLiteral(",  ")));
+  turns_check_->setText(spec_.step == CalibrationStep::spin && finished ? turnsCheckText(l) : QString());
   QStringList silent;
   for (std::size_t m : l.silent_mice) silent << QString::number(m + 1);
   silent_->setText(silent.isEmpty() ? QString()
                                     : tr("Mouse %1 sends nothing while the others move: lifted? unplugged? "
                                          "Check it, then redo this step.").arg(silent.join(QStringLiteral(", "))));
+}
+
+bool ManeuverPage::angleKnown() const {
+  // As CalibrationSteps::live(): a previous calibration holding one of the chosen mice (by port).
+  if (!context_->hasSteps() || !context_->previous()) return false;
+  const auto& s = context_->steps();
+  for (std::size_t d : s.chosen())
+    for (const MouseModel& m : context_->previous()->mice)
+      if (!m.device.port.empty() && m.device.port == s.devices()[d].port) return true;
+  return false;
+}
+
+QString ManeuverPage::noAngleText() const {
+  return tr("not measurable yet. A mouse only counts how far it slides, not how far the robot turned: one "
+            "turn slides a mouse 10 cm from the centre 63 cm, one at 5 cm only 31 cm. How far each mouse sits "
+            "from the centre is what this spin measures, so the mice cannot tell the angle before it is done. "
+            "<b>Rely on the laser spot</b>: stop when it is back on the wall mark after N turns.");
+}
+
+// After the spin, without a previous calibration: the turn count is the one
+// number the mice cannot check (the spin's counts fit any N with positions
+// scaled by 1/N), so show what N implies — each mouse's distance from the
+// centre, path / (2πN) — for a ruler to confirm. With nominal resolutions
+// that is a few per cent off; a wrong N is off by a factor (2 turns for 1: half).
+QString ManeuverPage::turnsCheckText(const LiveManeuver& l) const {
+  // The N the recording was stopped with (the box may have changed since).
+  const auto& spin = context_->steps().maneuver(CalibrationStep::spin);
+  const double turns = std::abs(spin ? spin->turns : value());
+  if (angleKnown() || turns <= 0 || l.mouse_path_m.empty()) return {};
+  QStringList r;
+  for (std::size_t i = 0; i < l.mouse_path_m.size(); ++i)
+    r << tr("%1: %2 cm").arg(i + 1).arg(l.mouse_path_m[i] / (2 * M_PI * turns) * 100, 0, 'f', 1);
+  return tr("<b>Check the turns with a ruler:</b> with N = %1 the mice sit this far from the centre of rotation: "
+            "%2 (from nominal resolutions, a few per cent off). Measure one, sensor to centre: if it is off by a "
+            "factor (twice, half…), N was wrong — set N and record the spin again.")
+      .arg(turns, 0, 'g', 4)
+      .arg(r.join(QStringLiteral(", ")));
 }
 
 bool ManeuverPage::isComplete() const {

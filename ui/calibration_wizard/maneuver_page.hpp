@@ -2,8 +2,9 @@
 // pages share — the measured value, the controls that record the maneuver
 // from the wizard's origin (a "Simulate" button, a recording chooser, or
 // Start/Stop for live mice), Redo, the step's state, and the live panel
-// (distance bar from raw counts, straightness, spin angle, silent-mouse
-// warning) read from CalibrationSteps::live(). Subclasses only describe
+// (distance bar from raw counts, straightness, spin angle — or why it
+// cannot be known yet, each mouse's path and the radii the turns imply —,
+// silent-mouse warning) read from CalibrationSteps::live(). Subclasses only describe
 // their step (ManeuverSpec) and may add a picture.
 #pragma once
 
@@ -52,6 +53,7 @@ class ManeuverPage : public QWizardPage {
   CalibrationStep step() const { return spec_.step; }
   double value() const;  // signed turns for the spin
   QString message() const;
+  void refresh();  // buttons, state and live panel from the context (the wizard calls it on Back)
 
  protected:
   QVBoxLayout* extraArea() const { return extra_; }
@@ -59,8 +61,11 @@ class ManeuverPage : public QWizardPage {
 
  private:
   void record();
-  void refresh();
   void showMessage(const QString& text, bool problem);
+  void applyMeasured();  // a value typed after the recording corrects it
+  bool angleKnown() const;  // a previous calibration places some of these mice: the spin angle is shown
+  QString noAngleText() const;
+  QString turnsCheckText(const LiveManeuver& l) const;
 
   CalibrationContext* context_;
   ManeuverSpec spec_;
@@ -77,6 +82,8 @@ class ManeuverPage : public QWizardPage {
   QLabel* straightness_ = nullptr;
   QLabel* angle_ = nullptr;
   QLabel* silent_ = nullptr;
+  QLabel* paths_ = nullptr;        // spin: each mouse's path so far (cm)
+  QLabel* turns_check_ = nullptr;  // spin, no previous calibration: the radii N implies, for a ruler
   QTimer refresh_timer_;
 };
 

@@ -5,11 +5,15 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
+#include <QWizard>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
+#include "calibration_wizard.hpp"
 #include "robot_picture.hpp"
 #include "wizard_context.hpp"
 
@@ -17,6 +21,28 @@ namespace odomice::ui {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / M_PI;
+// Residuals that show as 0.00 mm: an exactly determined fit (push + spin: 4
+// equations, 4 unknowns per mouse), not agreement — a redundant maneuver
+// leaves 0.07–0.35 mm with the simulator's count noise (results screenshot).
+constexpr double kExactFitM = 5e-6;
+
+// The wizard page of a maneuver and the name the side panel gives it.
+int page_of(CalibrationStep step) {
+  switch (step) {
+    case CalibrationStep::spin: return CalibrationWizard::kSpin;
+    case CalibrationStep::lateral: return CalibrationWizard::kLateral;
+    case CalibrationStep::drive: return CalibrationWizard::kDrive;
+    default: return CalibrationWizard::kForward;
+  }
+}
+QString page_title(CalibrationStep step) {
+  switch (step) {
+    case CalibrationStep::spin: return QObject::tr("spin");
+    case CalibrationStep::lateral: return QObject::tr("lateral push");
+    case CalibrationStep::drive: return QObject::tr("free drive");
+    default: return QObject::tr("forward push");
+  }
+}
 
 // "value ± sigma" with the unit's scale; σ unknown (NaN) shows as "± ?".
 QString with_sigma(double value, double sigma, double scale, int decimals) {
@@ -44,9 +70,19 @@ ResultsPage::ResultsPage(CalibrationContext* context, QWidget* parent) : QWizard
   auto* layout = new QVBoxLayout(this);
   error_ = new QLabel(this);
   error_->setObjectName(QStringLiteral("solve_error"));
-  error_->setStyleSheet(QStringLiteral("color: #c00; font-weight: bold"));
+  error_->setStyleSheet(QStringLiteral("color: #c00"));
   error_->setWordWrap(true);
+  error_->setTextFormat(Qt::RichText);
   layout->addWidget(error_);
+  redo_ = new QPushButton(this);
+  redo_->setObjectName(QStringLiteral("go_redo"));
+  redo_->hide();
+  layout->addWidget(redo_, 0, Qt::AlignLeft);
+  connect(redo_, &QPushButton::clicked, this, [this] {
+    if (!redo_step_ || !wizard()) return;
+    const int target = page_of(*redo_step_);
+    while (wizard()->currentId() > target) wizard()->back();
+  });
 
   table_ = make_table(this, QStringLiteral("results_table"),
                       {tr("Mouse"), tr("θ (°)"), tr("x (cm)"), tr("y (cm)"), tr("c_x (counts/cm)"), tr("c_y (counts/cm)")});
@@ -93,12 +129,37 @@ ResultsPage::ResultsPage(CalibrationContext* context, QWidget* parent) : QWizard
 void ResultsPage::initializePage() {
   CalibrationSteps& s = context_->steps();
   error_->clear();
+  redo_->hide();
+  redo_step_.reset();
   if (s.step() == CalibrationStep::solve) {
-    if (Status st = s.solve(CalibrationMethod::joint); !st) error_->setText(QString::fromStdString(st.error().message));
-    context_->markFromResult();
+    if (Status st = s.solve(CalibrationMethod::joint); !st)
+      showSolveError(QString::fromStdString(st.error().message));
+    else
+      context_->markFromResult();
   }
   showResult();
   emit completeChanged();
+}
+
+void ResultsPage::showSolveError(const QString& message) {
+  redo_step_ = context_->markSolveError(message);
+  QString what;
+  if (redo_step_) {
+    const QString name = page_title(*redo_step_);
+    // A wrong typed value needs no new recording: correct it on the page.
+    const bool value_only = message.contains(QStringLiteral("must be finite and non-zero"));
+    what = value_only ? tr("<b>Correct the %1's measured value</b>: go back to its page (the button below, or "
+                           "Back), type what you measured — no need to record it again — then come back here "
+                           "with Next.").arg(name)
+                      : tr("<b>Redo the %1</b>: go back to its page (the button below, or Back), press <i>Redo</i>, "
+                           "record it again, then come back here with Next.").arg(name);
+    redo_->setText(tr("Go back to the %1").arg(name));
+    redo_->show();
+  } else {
+    what = tr("Go Back and check the maneuvers marked “needs redo”.");
+  }
+  error_->setText(tr("<b>No calibration: the solver cannot use these recordings.</b><br>%1<br>%2")
+                      .arg(message.toHtmlEscaped(), what));
 }
 
 bool ResultsPage::isComplete() const {
@@ -149,6 +210,12 @@ void ResultsPage::showResult() {
                             .arg(r.rms_m * 1e3, 0, 'f', 2)
                             .arg(per.join(QStringLiteral(", "))));
   }
+  const bool exact = std::all_of(result->residuals.begin(), result->residuals.end(),
+                                 [](const ManeuverResidual& r) { return r.rms_m < kExactFitM; });
+  if (exact)
+    residuals_->addItem(tr("0 mm is no check here: a forward push and a spin give 4 numbers per mouse for its 4 "
+                           "unknowns, so they fit exactly whatever happened. A free drive or a lateral push "
+                           "adds the redundancy that makes this residual meaningful."));
   for (const std::string& w : result->warnings) warnings_->addItem(QString::fromStdString(w));
   if (result->warnings.empty()) warnings_->addItem(tr("none"));
 

@@ -2,13 +2,21 @@
 // and shows the result: per mouse θ (°), position (cm) and resolution
 // (counts/cm per axis) each ± 1σ, the residual of every maneuver, the
 // solver's warnings, the robot with the mice at their calibrated poses, and
-// the per-parameter difference to the previous calibration.
+// the per-parameter difference to the previous calibration. When the solve
+// fails it says so, names the maneuver to redo (with a button that goes
+// back to it) and the side panel marks Results and that maneuver "needs
+// redo" with the solver's error.
 #pragma once
 
 #include <QWizardPage>
 
+#include <optional>
+
+#include "odomice/calibration_steps.hpp"
+
 class QLabel;
 class QListWidget;
+class QPushButton;
 class QTableWidget;
 
 namespace odomice::ui {
@@ -25,9 +33,12 @@ class ResultsPage : public QWizardPage {
 
  private:
   void showResult();
+  void showSolveError(const QString& message);  // and what to redo
 
   CalibrationContext* context_;
   QLabel* error_;
+  QPushButton* redo_;  // "Go back to the forward push": the maneuver a failed solve names
+  std::optional<CalibrationStep> redo_step_;
   QLabel* axes_note_;
   QTableWidget* table_;
   QListWidget* residuals_;

@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kMouseLengthM = 0.10, kMouseWidthM = 0.06;  // a typical optical mouse
 constexpr double kMinHalfExtentM = 0.15;                     // the picture shows at least a 30 cm robot
+constexpr double kScaleBarM = 0.10;
 
 // A mouse outline in its own frame (nose along +x), metres, sensor at 0.
 QPainterPath mouse_outline() {
@@ -80,13 +81,31 @@ void RobotPicture::paintEvent(QPaintEvent*) {
     p.setPen(pen);
     p.setBrush(pen);
     p.drawEllipse(to_screen(m.position_m.x, m.position_m.y), 3, 3);
-    if (!label.isEmpty()) p.drawText(to_screen(m.position_m.x, m.position_m.y) + QPointF(8, -8), label);
+    if (!label.isEmpty()) {
+      QFont f = p.font();
+      f.setBold(true);
+      p.save();
+      p.setFont(f);
+      p.drawText(to_screen(m.position_m.x, m.position_m.y) + QPointF(8, -8), label);
+      p.restore();
+    }
   };
   for (const MouseModel& m : previous_) draw_mouse(m, QColor(0, 0, 0, 0), QColor(150, 150, 150), {});
   for (std::size_t i = 0; i < mice_.size(); ++i) {
     QColor fill = mouse_color(i);
     fill.setAlpha(highlight_ == i ? 230 : 110);
     draw_mouse(mice_[i], fill, mouse_color(i).darker(150), QString::number(i + 1));
+  }
+  // Scale bar: 10 cm, so the drawing reads as a plan, not a sketch.
+  const QPointF bar0(12, 16), bar1(12 + kScaleBarM * px_per_m, 16);
+  p.setPen(QPen(Qt::black, 2));
+  p.drawLine(bar0, bar1);
+  p.drawLine(bar0 + QPointF(0, -4), bar0 + QPointF(0, 4));
+  p.drawLine(bar1 + QPointF(0, -4), bar1 + QPointF(0, 4));
+  p.drawText(bar1 + QPointF(6, 5), tr("10 cm"));
+  if (!mice_.empty()) {
+    p.setPen(QColor(80, 80, 80));
+    p.drawText(QRectF(width() - 200, 4, 194, 18), Qt::AlignRight, tr("seen from above; dot = sensor"));
   }
   if (mice_.empty() && previous_.empty()) {
     p.setPen(QColor(100, 100, 100));

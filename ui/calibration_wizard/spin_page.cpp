@@ -12,9 +12,11 @@ ManeuverSpec spec() {
   s.step = CalibrationStep::spin;
   s.title = QObject::tr("Spin");
   s.instructions = QObject::tr(
-      "Turn the robot in place, about its centre of rotation (a differential drive: the wheel-axle midpoint), "
-      "exactly N full turns. Start recording before picture 1's beam is on the mark, turn, and stop once the "
-      "spot is back on the mark. This gives each mouse's position.");
+      "Turn the robot in place about its centre of rotation (a differential drive: the wheel-axle midpoint) "
+      "exactly N full turns, timed with a laser pointer as in the pictures: fix the pointer on the robot (1) and "
+      "mark its spot on a far wall (2) — the farther the wall, the more precise: 0.1° is 5 mm at 3 m. "
+      "Start recording, turn just under N turns (3), finish slowly by hand until the spot is back on the mark "
+      "(4), then stop recording. This gives each mouse's position.");
   s.value_label = QObject::tr("Full turns N:");
   s.value_default = 1.0;
   s.value_min = 0.25;

@@ -48,32 +48,34 @@ void StepPanel::setCurrent(int index) {
   refresh();
 }
 
-QString StepPanel::stateOf(CalibrationStep step) const {
-  if (!context_->hasSteps()) return stateText(StepState::todo);
+StepState StepPanel::stateOf(CalibrationStep step) const {
+  if (!context_->hasSteps()) return StepState::todo;
   const CalibrationStep now = context_->steps().step();
-  if (step == CalibrationStep::choose_mice)
-    return stateText(now == CalibrationStep::choose_mice ? StepState::todo : StepState::done);
+  if (step == CalibrationStep::choose_mice) return now == CalibrationStep::choose_mice ? StepState::todo : StepState::done;
   if (step == CalibrationStep::review) {
-    if (now == CalibrationStep::review || now == CalibrationStep::saved) return stateText(StepState::done);
-    return stateText(StepState::todo);
+    if (now == CalibrationStep::review || now == CalibrationStep::saved) return StepState::done;
+    // A failed solve stays "needs redo" (its error as the note) until a
+    // solve succeeds; otherwise the results are still to come.
+    return context_->state(step) == StepState::needs_redo ? StepState::needs_redo : StepState::todo;
   }
-  if (step == CalibrationStep::saved) return stateText(now == CalibrationStep::saved ? StepState::done : StepState::todo);
-  return stateText(context_->state(step));
+  if (step == CalibrationStep::saved) return now == CalibrationStep::saved ? StepState::done : StepState::todo;
+  return context_->state(step);
+}
+
+QString StepPanel::noteOf(CalibrationStep step) const {
+  return context_->hasSteps() && stateOf(step) != StepState::todo ? context_->note(step) : QString();
 }
 
 void StepPanel::refresh() {
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     const Row& r = rows_[i];
-    StepState s = StepState::todo;
-    const QString text = stateOf(r.step);
-    for (StepState c : {StepState::todo, StepState::in_progress, StepState::done, StepState::needs_redo, StepState::skipped})
-      if (stateText(c) == text) s = c;
+    const StepState s = stateOf(r.step);
     const bool current = int(i) == current_;
     r.label->setText(QStringLiteral("<span style='color:%1; font-size:14pt'>●</span> %2%3%4<br>"
                                     "<span style='color:%1'>&nbsp;&nbsp;&nbsp;&nbsp;%5</span>")
                          .arg(colour(s), current ? QStringLiteral("<b>") : QString(), r.title,
-                              current ? QStringLiteral("</b>") : QString(), text));
-    r.label->setToolTip(context_->hasSteps() ? context_->note(r.step) : QString());
+                              current ? QStringLiteral("</b>") : QString(), stateText(s)));
+    r.label->setToolTip(noteOf(r.step));
   }
 }
 

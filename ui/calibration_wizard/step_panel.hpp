@@ -9,19 +9,19 @@
 #include <vector>
 
 #include "odomice/calibration_steps.hpp"
+#include "wizard_context.hpp"
 
 class QLabel;
 
 namespace odomice::ui {
-
-class CalibrationContext;
 
 class StepPanel : public QWidget {
  public:
   StepPanel(CalibrationContext* context, QWidget* parent = nullptr);
   void setCurrent(int index);  // index into the rows (the wizard's page order)
   void refresh();
-  QString stateOf(CalibrationStep step) const;  // the text shown, for tests
+  StepState stateOf(CalibrationStep step) const;  // the state shown
+  QString noteOf(CalibrationStep step) const;      // its tooltip: why it needs a redo, what it holds
 
  private:
   struct Row {

@@ -81,7 +81,7 @@ UmbmarkPage::UmbmarkPage(CalibrationContext* context, SavePage* save, QWidget* p
   end_->setWordWrap(true);
   layout->addWidget(end_);
   auto* measured = new QHBoxLayout;
-  measured->addWidget(new QLabel(tr("Measured end: x"), this));
+  measured->addWidget(new QLabel(tr("Measured end (tape measure, start frame): x"), this));
   measured_x_ = mm_box(this, QStringLiteral("measured_x"));
   measured->addWidget(measured_x_);
   measured->addWidget(new QLabel(tr("y"), this));
@@ -93,13 +93,20 @@ UmbmarkPage::UmbmarkPage(CalibrationContext* context, SavePage* save, QWidget* p
   measured->addWidget(add_);
   measured->addStretch(1);
   layout->addLayout(measured);
+  truth_note_ = new QLabel(this);
+  truth_note_->setObjectName(QStringLiteral("umbmark_truth_note"));
+  truth_note_->setWordWrap(true);
+  truth_note_->setTextFormat(Qt::RichText);
+  truth_note_->setStyleSheet(QStringLiteral("color: #555"));
+  layout->addWidget(truth_note_);
   connect(add_, &QPushButton::clicked, this, &UmbmarkPage::addRun);
 
   runs_table_ = new QTableWidget(this);
   runs_table_->setObjectName(QStringLiteral("umbmark_runs"));
   runs_table_->setColumnCount(5);
-  runs_table_->setHorizontalHeaderLabels({tr("Run"), tr("Direction"), tr("Odometry end (mm)"), tr("Measured end (mm)"),
-                                          tr("Error = odometry − measured (mm)")});
+  runs_table_->setHorizontalHeaderLabels({tr("Run"), tr("Direction"), tr("Odometry end x, y (mm)"),
+                                          tr("Measured end x, y (mm)"), tr("Error x, y (mm)")});
+  runs_table_->horizontalHeaderItem(4)->setToolTip(tr("Error = odometry end − measured end"));
   runs_table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   runs_table_->verticalHeader()->setVisible(false);
   runs_table_->horizontalHeader()->setStretchLastSection(true);
@@ -173,7 +180,10 @@ void UmbmarkPage::ended(bool ok, const QString& message, const UmbmarkRunEnd& ru
   if (run.true_end_m) {  // the simulator knows where it really ended: what a tape measure would give
     measured_x_->setValue(run.true_end_m->x * 1e3);
     measured_y_->setValue(run.true_end_m->y * 1e3);
-    text += tr(" (Simulator: the measured end is filled in from its truth.)");
+    truth_note_->setText(tr("Filled in with the <b>simulator's true end</b> of this run (on live mice you measure "
+                            "it with a tape and type it here). You can overwrite it before adding the run."));
+  } else {
+    truth_note_->clear();
   }
   end_->setText(text);
   add_->setEnabled(true);
@@ -185,6 +195,7 @@ void UmbmarkPage::addRun() {
                              Vec2{measured_x_->value() / 1e3, measured_y_->value() / 1e3}});
   pending_.reset();
   add_->setEnabled(false);
+  truth_note_->clear();
   auto r = evaluate_umbmark(runs_, side_->value());
   if (r) {
     r->checked = iso8601_utc_now();

@@ -4,7 +4,8 @@
 // / Stop), takes each run's measured end offset, and shows the per-run
 // errors, the centres of gravity and E_max,syst (core: umbmark.hpp). Every
 // added run re-evaluates and keeps the check in the saved file under
-// "umbmark".
+// "umbmark". On the simulator the measured end is pre-filled with its true
+// end, the page says so, and the user may overwrite it.
 #pragma once
 
 #include <QWizardPage>
@@ -49,6 +50,7 @@ class UmbmarkPage : public QWizardPage {
   QDoubleSpinBox* measured_x_;
   QDoubleSpinBox* measured_y_;
   QPushButton* add_;
+  QLabel* truth_note_;  // simulator: the measured end is its true end, overwritable
   QTableWidget* runs_table_;
   QLabel* result_label_;
   std::optional<UmbmarkRunEnd> pending_;

@@ -254,6 +254,7 @@ void CalibrationContext::setState(CalibrationStep step, StepState state, const Q
 
 void CalibrationContext::markFromResult() {
   if (!steps_ || !steps_->result()) return;
+  states_[CalibrationStep::review] = {StepState::done, {}};
   for (CalibrationStep s : {CalibrationStep::forward, CalibrationStep::spin, CalibrationStep::lateral,
                             CalibrationStep::drive}) {
     const std::string prefix = std::string(odomice::to_string(s)) + ":";
@@ -262,6 +263,23 @@ void CalibrationContext::markFromResult() {
         states_[s] = {StepState::needs_redo, QString::fromStdString(w)};
   }
   emit changed();
+}
+
+std::optional<CalibrationStep> CalibrationContext::markSolveError(const QString& message) {
+  std::optional<CalibrationStep> named;
+  const std::string text = message.toStdString();
+  for (CalibrationStep s : {CalibrationStep::forward, CalibrationStep::spin, CalibrationStep::lateral,
+                            CalibrationStep::drive}) {
+    const std::string name = odomice::to_string(s);
+    // The solver prefixes the maneuver's origin: "forward push: …" or "forward push (forward): …".
+    if (text.rfind(name + ":", 0) == 0 || text.rfind(name + " (", 0) == 0) named = s;
+  }
+  // A maneuver already marked by its recording (silent mouse, crooked push)
+  // keeps that note: it says what the recording showed.
+  if (named && state(*named) != StepState::needs_redo) states_[*named] = {StepState::needs_redo, message};
+  states_[CalibrationStep::review] = {StepState::needs_redo, message};
+  emit changed();
+  return named;
 }
 
 bool CalibrationContext::movedRecently(std::size_t device) const {

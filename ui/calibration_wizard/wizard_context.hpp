@@ -88,6 +88,11 @@ class CalibrationContext : public QObject {
   void setState(CalibrationStep step, StepState state, const QString& note = {});
   // After a solve: maneuvers named in the solver's warnings need a redo.
   void markFromResult();
+  // A solve that failed: Results needs a redo with the solver's error as
+  // its note, and so does the maneuver the error names (its message starts
+  // with the step's name, e.g. "forward push: mouse 3 ..."). Returns that
+  // maneuver, or nothing when the error names none.
+  std::optional<CalibrationStep> markSolveError(const QString& message);
 
   // Live mice: true when the device moved within the last half second
   // (wiggle a mouse on the Mice page to find it).

@@ -59,6 +59,9 @@ class CalibrationSteps {
   void push(const Frame& frame);  // ignored unless recording
   Status stop(double value = 0);  // distance_m (pushes), turns (spin); drive: unused
   bool has_recording() const noexcept;  // the current step holds a finished maneuver
+  // Corrects the current step's recorded distance_m / turns: a tape measure
+  // reads after the push, so the value typed after stop() is the one kept.
+  Status set_measured(double value);
   Status redo();                  // discard the current step's maneuver
   Status next();                  // accept the current step (solve: needs solve())
   Status skip();                  // lateral / drive only

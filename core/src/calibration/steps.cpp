@@ -114,6 +114,14 @@ bool CalibrationSteps::has_recording() const noexcept {
   }
 }
 
+Status CalibrationSteps::set_measured(double value) {
+  if (!has_recording() || step_ == CalibrationStep::drive) return wrong_step("set the measured value");
+  Maneuver& m = *slot(step_);
+  if (m.kind == ManeuverKind::spin) m.turns = value;
+  else m.distance_m = value;
+  return {};
+}
+
 Status CalibrationSteps::redo() {
   if (!is_maneuver(step_)) return wrong_step("redo");
   recorder_.reset();

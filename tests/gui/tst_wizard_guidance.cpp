@@ -1,0 +1,206 @@
+// What the calibration wizard tells a first-time user when it cannot give a
+// number, driven as a user drives it (offscreen, the simulator at full speed):
+//  - a solve that fails marks Results (and the maneuver it names) "needs
+//    redo" with the solver's error, says which maneuver to redo and goes
+//    back to it; redoing it there gives a calibration;
+//  - the spin page without any calibration of these mice says why it shows
+//    no angle and to rely on the laser mark, and afterwards the distances
+//    from the centre that N implies, for a ruler check;
+//  - the UMBmark page says its pre-filled end is the simulator's truth, and
+//    a value typed over it is what is kept.
+// Truth: the solver's own error text, the simulator's true mice and run ends.
+#include <QLineEdit>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+#include "calibration_wizard/step_panel.hpp"
+#include "calibration_wizard/umbmark_page.hpp"
+#include "odomice/umbmark.hpp"
+#include "wizard_test_support.hpp"
+
+using namespace odomice;
+using namespace odomice::ui;
+using namespace odomice::wizard_test;
+
+class TestWizardGuidance : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  std::string path(const char* name) const { return dir_.filePath(QString::fromLatin1(name)).toStdString(); }
+
+ private slots:
+  void failed_solve_needs_redo_data() {
+    QTest::addColumn<bool>("silent_mouse");
+    QTest::addColumn<double>("distance_m");
+    QTest::addColumn<QString>("error");  // what the solver's message says
+    QTest::addColumn<QString>("instruction");  // what the page tells the user to do
+    // A lifted mouse (0.1 % of its reports arrive) the user went past; a
+    // 0.55 m push whose measured distance was then typed as 0 m (the
+    // simulator performs the distance in the box, so it is typed after).
+    // Both are the forward push's fault.
+    QTest::newRow("silent mouse") << true << 0.55 << QStringLiteral("mouse 3 (sim-3) sent (almost) no counts")
+                                  << QStringLiteral("Redo the forward push");
+    QTest::newRow("zero distance") << false << 0.0 << QStringLiteral("measured distance must be finite and non-zero")
+                                   << QStringLiteral("Correct the forward push's measured value");
+  }
+  void failed_solve_needs_redo() {
+    QFETCH(bool, silent_mouse);
+    QFETCH(double, distance_m);
+    QFETCH(QString, error);
+    QFETCH(QString, instruction);
+    CalibrationOptions o = simulator_options(path("failed.json"));
+    if (silent_mouse) o.robot.mice[2].dropout_probability = 0.999;
+    W w(std::move(o));
+    w.show();
+    next(w, W::kForward);
+    record(w, 0.55, silent_mouse ? StepState::needs_redo : StepState::done);
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), distance_m);
+    QCOMPARE(w.context()->steps().maneuver(CalibrationStep::forward)->distance_m, distance_m);
+    next(w, W::kSpin);
+    record(w, 1.0, silent_mouse ? StepState::needs_redo : StepState::done);  // mouse 3 silent here too
+    next(w, W::kLateral);
+    next(w, W::kDrive);
+    next(w, W::kResults);
+
+    StepPanel* panel = w.stepPanel();
+    QVERIFY(!w.context()->steps().result());
+    QCOMPARE(panel->stateOf(CalibrationStep::review), StepState::needs_redo);
+    QVERIFY2(panel->noteOf(CalibrationStep::review).contains(error), qPrintable(panel->noteOf(CalibrationStep::review)));
+    // The push needs a redo: for the silent mouse its recording said so
+    // already (and keeps saying what it showed), else the solver's error.
+    QCOMPARE(panel->stateOf(CalibrationStep::forward), StepState::needs_redo);
+    const QString push_note = panel->noteOf(CalibrationStep::forward);
+    QVERIFY2(push_note.contains(silent_mouse ? QStringLiteral("mouse 3 was silent") : error), qPrintable(push_note));
+    const QString message = page_text(w.currentPage(), "solve_error");
+    QVERIFY2(message.contains(error) && message.contains(instruction), qPrintable(message));
+    QVERIFY(!w.button(QWizard::NextButton)->isEnabled());
+    if (silent_mouse) shot(w, "6c-results-solve-failed");
+
+    // The button goes back to the push; there it says what is wrong.
+    QPushButton* go = button(w.currentPage(), "go_redo");
+    QVERIFY(go && go->isVisible());
+    QCOMPARE(go->text(), QStringLiteral("Go back to the forward push"));
+    click(go);
+    QCOMPARE(w.currentId(), int(W::kForward));
+    QCOMPARE(w.context()->steps().step(), CalibrationStep::forward);
+    QVERIFY2(page_text(w.currentPage(), "state").contains(QStringLiteral("needs redo")),
+             qPrintable(page_text(w.currentPage(), "state")));
+    if (silent_mouse) {
+      click(w.button(QWizard::CancelButton));
+      return;  // a simulated mouse stays lifted; the recovery is shown with the distance
+    }
+    // Type the measured 0.55 m over the 0: the same recording takes it
+    // (a tape measure reads after the push), no new push needed.
+    const auto counts = w.context()->steps().maneuver(CalibrationStep::forward)->total;
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), 0.55);
+    QCOMPARE(w.context()->steps().maneuver(CalibrationStep::forward)->distance_m, 0.55);
+    QCOMPARE(w.context()->steps().maneuver(CalibrationStep::forward)->total[0].dx, counts[0].dx);
+    QCOMPARE(panel->stateOf(CalibrationStep::forward), StepState::done);
+    next(w, W::kSpin);
+    next(w, W::kLateral);
+    next(w, W::kDrive);
+    next(w, W::kResults);
+    QVERIFY(w.context()->steps().result().has_value());
+    QCOMPARE(panel->stateOf(CalibrationStep::review), StepState::done);
+    QVERIFY2(page_text(w.currentPage(), "solve_error").isEmpty(), qPrintable(page_text(w.currentPage(), "solve_error")));
+    QVERIFY(!button(w.currentPage(), "go_redo")->isVisible());
+    click(w.button(QWizard::CancelButton));
+  }
+
+  // No calibration of these mice: no angle, and the page says why and what
+  // to rely on — before, during (same label) and after the spin. After it,
+  // each mouse's distance from the centre as N implies it: path / (2πN)
+  // with nominal (udev DPI) resolutions. The simulator's DPIs are within
+  // 3 % of its true resolutions (the push's raw distance: within 3 % of
+  // 0.55 m, tst_calibration_wizard), so 5 %; a wrong N would be a factor.
+  void spin_without_calibration_explains_the_angle() {
+    W w(simulator_options(path("spin.json")));
+    w.show();
+    next(w, W::kForward);
+    record(w, 0.55);
+    next(w, W::kSpin);
+    const QString before = page_text(w.currentPage(), "angle");
+    QVERIFY2(before.contains(QStringLiteral("not measurable yet")) && before.contains(QStringLiteral("laser spot")),
+             qPrintable(before));
+    record(w, 2.0);
+    QCOMPARE(page_text(w.currentPage(), "angle"), before);
+    const QString check = page_text(w.currentPage(), "turns_check");
+    QVERIFY2(check.contains(QStringLiteral("N = 2")), qPrintable(check));
+    const Calibration truth = calibration_of(default_simulated_robot());
+    QRegularExpression radius(QStringLiteral("(\\d): (\\d+\\.\\d) cm"));
+    int seen = 0;
+    for (auto it = radius.globalMatch(check); it.hasNext(); ++seen) {
+      const auto m = it.next();
+      const std::size_t i = m.captured(1).toUInt() - 1;
+      QVERIFY(i < truth.mice.size());
+      const double r_true_cm = std::hypot(truth.mice[i].position_m.x, truth.mice[i].position_m.y) * 100;
+      const double r_cm = m.captured(2).toDouble();
+      QVERIFY2(std::abs(r_cm / r_true_cm - 1) < 0.05,
+               qPrintable(QStringLiteral("mouse %1: %2 cm, true %3 cm").arg(i + 1).arg(r_cm).arg(r_true_cm)));
+    }
+    QCOMPARE(seen, int(truth.mice.size()));
+    // Each mouse's path is shown too: two turns at radius r are 4πr.
+    QVERIFY2(page_text(w.currentPage(), "mouse_paths").contains(QStringLiteral("4: ")),
+             qPrintable(page_text(w.currentPage(), "mouse_paths")));
+    shot(w, "3b-spin-no-previous");
+    click(w.button(QWizard::CancelButton));
+  }
+
+  // UMBmark on the simulator: the measured end is pre-filled with the
+  // simulator's true end and the page says so; a user who types over it
+  // keeps what was typed (in the saved file too).
+  void umbmark_prefill_is_the_truth_and_overwritable() {
+    const std::string file = path("umb.json");
+    W w(simulator_options(file));
+    w.show();
+    next(w, W::kForward);
+    record(w, 0.55);
+    next(w, W::kSpin);
+    record(w, 1.0);
+    next(w, W::kLateral);
+    next(w, W::kDrive);
+    next(w, W::kResults);
+    next(w, W::kSave);
+    auto* surface = w.currentPage()->findChild<QLineEdit*>(QStringLiteral("surface"));
+    surface->setFocus();
+    surface->selectAll();
+    QTest::keyClicks(surface, QStringLiteral("umbmark table"));
+    next(w, W::kExport);
+    QCOMPARE(w.button(QWizard::CancelButton)->text(), QStringLiteral("Close"));  // saved: leaving loses nothing
+    next(w, W::kUmbmark);
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("umbmark_side")), 0.5);
+    click(button(w.currentPage(), "umbmark_cw"));  // a clockwise run, its truth kept as measured
+    QTRY_VERIFY(button(w.currentPage(), "umbmark_add")->isEnabled());
+    click(button(w.currentPage(), "umbmark_add"));
+    click(button(w.currentPage(), "umbmark_ccw"));
+    QTRY_VERIFY(button(w.currentPage(), "umbmark_add")->isEnabled());
+    const QString note = page_text(w.currentPage(), "umbmark_truth_note");
+    QVERIFY2(note.contains(QStringLiteral("simulator's true end")) && note.contains(QStringLiteral("overwrite")),
+             qPrintable(note));
+    auto* x = w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("measured_x"));
+    auto* y = w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("measured_y"));
+    // A closed square: the truth ends at the start (within float rounding).
+    QVERIFY2(std::abs(x->value()) < 0.1 && std::abs(y->value()) < 0.1,
+             qPrintable(QStringLiteral("(%1, %2)").arg(x->value()).arg(y->value())));
+    type_into(x, 12.5);
+    type_into(y, -3.0);
+    click(button(w.currentPage(), "umbmark_add"));
+    QVERIFY(page_text(w.currentPage(), "umbmark_truth_note").isEmpty());  // said of the pending run only
+    auto saved = load_calibration(file);
+    QVERIFY(saved.ok());
+    auto kept = umbmark_of(*saved);
+    QVERIFY(kept.ok() && kept->has_value());
+    QCOMPARE((*kept)->runs.size(), std::size_t(2));
+    QVERIFY(std::hypot((*kept)->runs[0].measured_end_m.x, (*kept)->runs[0].measured_end_m.y) < 1e-4);
+    QCOMPARE((*kept)->runs[1].measured_end_m.x, 0.0125);
+    QCOMPARE((*kept)->runs[1].measured_end_m.y, -0.003);
+    // The typed end is what the error is taken against: odometry − 12.5 mm.
+    QCOMPARE((*kept)->error_m[1].x, (*kept)->runs[1].estimated_end_m.x - 0.0125);
+    click(w.button(QWizard::FinishButton));
+  }
+};
+
+QTEST_MAIN(TestWizardGuidance)
+#include "tst_wizard_guidance.moc"
