@@ -179,6 +179,7 @@ class TestWizardGuidance : public QObject {
     const QString note = page_text(w.currentPage(), "umbmark_truth_note");
     QVERIFY2(note.contains(QStringLiteral("simulator's true end")) && note.contains(QStringLiteral("overwrite")),
              qPrintable(note));
+    shot(w, "9b-umbmark-simulator-truth");
     auto* x = w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("measured_x"));
     auto* y = w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("measured_y"));
     // A closed square: the truth ends at the start (within float rounding).

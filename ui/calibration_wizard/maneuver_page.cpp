@@ -322,7 +322,7 @@ QString ManeuverPage::turnsCheckText(const LiveManeuver& l) const {
     r << tr("%1: %2 cm").arg(i + 1).arg(l.mouse_path_m[i] / (2 * M_PI * turns) * 100, 0, 'f', 1);
   return tr("<b>Check the turns with a ruler:</b> with N = %1 the mice sit this far from the centre of rotation: "
             "%2 (from nominal resolutions, a few per cent off). Measure one, sensor to centre: if it is off by a "
-            "factor (twice, half…), N was wrong — set N and record the spin again.")
+            "factor (twice, half…), the turns were miscounted: type the N actually turned (no new spin needed).")
       .arg(turns, 0, 'g', 4)
       .arg(r.join(QStringLiteral(", ")));
 }

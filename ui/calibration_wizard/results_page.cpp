@@ -115,6 +115,7 @@ ResultsPage::ResultsPage(CalibrationContext* context, QWidget* parent) : QWizard
   layout->addLayout(middle, 4);
 
   auto* dbox = new QGroupBox(tr("Difference to the previous calibration (new − old)"), this);
+  differences_box_ = dbox;
   auto* dl = new QVBoxLayout(dbox);
   differences_note_ = new QLabel(dbox);
   differences_note_->setWordWrap(true);
@@ -173,6 +174,9 @@ void ResultsPage::showResult() {
   residuals_->clear();
   warnings_->clear();
   differences_->setRowCount(0);
+  // No result (the solve failed): no empty tables, only what to redo.
+  table_->setVisible(result.has_value());
+  differences_box_->setVisible(result.has_value());
   if (!result) {
     picture_->setMice({});
     axes_note_->clear();

@@ -45,6 +45,7 @@ class ResultsPage : public QWizardPage {
   QListWidget* warnings_;
   QTableWidget* differences_;
   QLabel* differences_note_;
+  QWidget* differences_box_;
   RobotPicture* picture_;
 };
 
