@@ -128,6 +128,13 @@ void AcquisitionWorker::process(const Frame* frames, std::size_t n, StepBatch& l
     estimator_.reset_pose();
     local.reset_at = long(local.steps.size());
     ++resets_;
+    // Checkpoints from here on were taken before a seek back, by a run that
+    // never got this reset: restoring one later would drop it from the
+    // estimator while the history keeps its reset-relative poses (a jump).
+    const auto stale = std::lower_bound(checkpoints_.begin(), checkpoints_.end(), frames[0].t_us,
+                                        [](const Checkpoint& c, std::int64_t t) { return c.done_us < t; });
+    checkpoints_.erase(stale, checkpoints_.end());
+    checkpoint_count_ = checkpoints_.size();
   }
   {
     std::lock_guard lock(recorder_mutex_);

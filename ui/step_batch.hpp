@@ -38,11 +38,19 @@ struct StepBatch {
   std::int64_t stream_us = -1;          // time of the last frame read (-1: none yet)
   std::int64_t first_us = -1;           // time of the first frame of the stream
   bool finished = false;                // the source ended and the estimator flushed
-  long reset_at = -1;                   // steps from this index on follow a pose reset
-  // The run's step index of steps[0]. A backward seek that resumed from a
-  // checkpoint sets truncate_to: the run keeps its first truncate_to steps
-  // and truncate_resets pose resets, then these steps follow.
+  // Pose resets. The producer marks its round's one reset in reset_at: steps
+  // from this index on follow it (== steps.size(): a reset no step followed
+  // yet). merge() folds every reset into resets_at (ascending, same meaning),
+  // so a drained batch carries all of them, however many rounds it holds.
+  long reset_at = -1;
+  std::vector<long> resets_at;
+  // The run's step index of steps[0], and the pose resets of the run before
+  // this batch's own (kept by the consumer's side: StepBuffer and merge()).
+  // A backward seek that resumed from a checkpoint sets truncate_to: the run
+  // keeps its first truncate_to steps and truncate_resets pose resets, then
+  // these steps follow.
   std::size_t first_step = 0;
+  std::size_t first_resets = 0;
   long truncate_to = -1;
   std::size_t truncate_resets = 0;
   std::vector<std::string> errors;      // one line each, for the status bar
@@ -61,15 +69,26 @@ struct StepBatch {
     frames_total = 0;
     finished = false;
     reset_at = -1;
+    resets_at.clear();
+    first_resets = 0;
     truncate_to = -1;
     truncate_resets = 0;
     errors.clear();
     live.reset();
   }
 
+  // Every reset of this batch, ascending (resets_at and a producer's reset_at).
+  std::vector<long> reset_positions() const {
+    std::vector<long> all = resets_at;
+    if (reset_at >= 0) all.insert(std::upper_bound(all.begin(), all.end(), reset_at), reset_at);
+    return all;
+  }
+
   // Appends `more` (produced later) to this batch.
   void merge(const StepBatch& more) {
-    if (steps.empty() && truncate_to < 0) first_step = more.first_step;
+    resets_at = reset_positions();
+    reset_at = -1;
+    if (steps.empty() && resets_at.empty() && truncate_to < 0) first_step = more.first_step;
     if (more.truncate_to >= 0) {
       // Undo this batch's steps from run index more.truncate_to on.
       const long kept = std::clamp(more.truncate_to - long(first_step), 0L, long(steps.size()));
@@ -77,15 +96,24 @@ struct StepBatch {
       residual_m.resize(std::size_t(kept) * mouse_count);
       health.resize(std::size_t(kept) * mouse_count);
       outlier.resize(std::size_t(kept) * mouse_count);
-      if (reset_at >= kept) reset_at = -1;
-      // Steps before this batch are undone too (or resets at its start): pass it on.
+      // The checkpoint holds the resets before step `kept` for sure, one
+      // exactly at it only if it was taken after that reset: its reset count
+      // says which (dropping such a reset left the path unrestarted while
+      // the estimator had been reset).
+      const long included = long(more.truncate_resets) - long(first_resets);
+      resets_at.erase(std::upper_bound(resets_at.begin(), resets_at.end(), kept), resets_at.end());
+      if (long(resets_at.size()) > included) resets_at.resize(std::size_t(std::max(included, 0L)));
+      // Steps before this batch are undone too (or resets at its start): pass
+      // it on; the consumer's truncate() restores a reset at the cut itself.
       if (more.truncate_to <= long(first_step)) {
         truncate_to = more.truncate_to;
         truncate_resets = more.truncate_resets;
         first_step = std::size_t(more.truncate_to);
+        first_resets = more.truncate_resets;
+        resets_at.clear();
       }
     }
-    if (more.reset_at >= 0) reset_at = long(steps.size()) + more.reset_at;
+    for (const long at : more.reset_positions()) resets_at.push_back(long(steps.size()) + at);
     steps.insert(steps.end(), more.steps.begin(), more.steps.end());
     residual_m.insert(residual_m.end(), more.residual_m.begin(), more.residual_m.end());
     health.insert(health.end(), more.health.begin(), more.health.end());

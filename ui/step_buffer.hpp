@@ -31,6 +31,7 @@ class StepBuffer {
     pending_.stream_us = out.stream_us;
     pending_.first_us = out.first_us;
     pending_.first_step = out.first_step + out.steps.size();
+    pending_.first_resets = out.first_resets + out.reset_positions().size();
   }
 
  private:

@@ -54,6 +54,7 @@ void TimePlot::setTimeRange(const QCPRange& range) {
 void TimePlot::sourceChanged() {
   clearGraphs();
   appended_ = 0;
+  revision_ = session_->history().revision();
   rebuildGraphs();
   follow_time_ = true;
   refresh();
@@ -66,10 +67,14 @@ void TimePlot::followTime() {
 
 void TimePlot::refresh() {
   const auto& history = session_->history();
-  if (history.size() < appended_) {
+  // Steps were taken away (a seek back, a new run): start over. (Comparing
+  // sizes missed a seek back that re-ran past the old end within one tick:
+  // the cut steps stayed in the graphs beside their re-run.)
+  if (history.size() < appended_ || history.revision() != revision_) {
     clearGraphs();
     rebuildGraphs();
     appended_ = 0;
+    revision_ = history.revision();
   }
   if (history.size() > appended_) {
     appendSteps(appended_, history.size());

@@ -40,6 +40,7 @@ class TimePlot : public QCustomPlot {
 
   QCPItemStraightLine* cursor_ = nullptr;
   std::size_t appended_ = 0;
+  std::size_t revision_ = 0;  // the history's revision() the graphs were built from
   bool follow_time_ = true;
   bool syncing_ = false;
 };

@@ -30,6 +30,7 @@ void TrackHistory::reset(std::vector<MouseModel> mice) {
   outliers_.clear();
   path_starts_.clear();
   pose_ = {};
+  ++revision_;
   restart_path(/*at_origin=*/true);
 }
 
@@ -62,11 +63,16 @@ void TrackHistory::append_path_point(std::size_t step) {
 void TrackHistory::append(const StepBatch& batch) {
   const std::size_t k = mice_.size();
   if (batch.mouse_count != k) return;
-  for (std::size_t s = 0; s < batch.steps.size(); ++s) {
-    if (long(s) == batch.reset_at) {
+  const std::vector<long> resets = batch.reset_positions();
+  std::size_t next_reset = 0;
+  auto resets_before = [&](std::size_t s) {
+    for (; next_reset < resets.size() && resets[next_reset] <= long(s); ++next_reset) {
       outliers_.clear();  // marks belong to the path they were seen on
       restart_path(/*at_origin=*/false);
     }
+  };
+  for (std::size_t s = 0; s < batch.steps.size(); ++s) {
+    resets_before(s);
     const StepRow& row = batch.steps[s];
     const std::size_t step = t_s_.size();
     t_s_.push_back(row.t_s);
@@ -95,12 +101,16 @@ void TrackHistory::append(const StepBatch& batch) {
       }
     }
   }
+  // A reset no step followed yet (the worker's round ended right after it):
+  // the next steps start the new path. Dropping it lost the restart.
+  resets_before(batch.steps.size());
 }
 
 void TrackHistory::truncate(std::size_t n, std::size_t resets) {
   if (path_starts_.empty()) return;  // before reset()
   n = std::min(n, t_s_.size());
-  if (n == t_s_.size() && resets >= pose_resets()) return;
+  if (n == t_s_.size() && resets == pose_resets()) return;
+  ++revision_;
   for (auto* v : {&t_s_, &x_m_, &y_m_, &phi_rad_, &vx_m_, &vy_m_, &omega_rad_, &duration_s_,
                   &speed_m_s_, &turn_rate_rad_s_, &threshold_m_})
     v->resize(n);
@@ -141,6 +151,12 @@ void TrackHistory::truncate(std::size_t n, std::size_t resets) {
                                    [n](const OutlierMark& m) { return m.step >= n; }),
                     outliers_.end());
   }
+  // Resets the checkpoint holds that no batch delivered: only ones exactly at
+  // step n can be missing (StepBatch::merge keeps every earlier one).
+  while (pose_resets() < resets) {
+    outliers_.clear();
+    restart_path(/*at_origin=*/false);
+  }
   pose_ = n > 0 ? Pose2{x_m_[n - 1], y_m_[n - 1], phi_rad_[n - 1]} : Pose2{};
 }
 
@@ -150,6 +166,35 @@ std::size_t TrackHistory::path_index_at(double t_s) const {
   const auto first = t_s_.begin() + long(start.step);
   const std::size_t step = std::size_t(std::lower_bound(first, t_s_.end(), t_s) - t_s_.begin());
   return step - start.step + (start.at_origin ? 1 : 0);
+}
+
+std::string TrackHistory::check() const {
+  const std::size_t n = t_s_.size(), k = mice_.size();
+  for (const auto* v : {&x_m_, &y_m_, &phi_rad_, &vx_m_, &vy_m_, &omega_rad_, &duration_s_, &speed_m_s_,
+                        &turn_rate_rad_s_, &threshold_m_})
+    if (v->size() != n) return "a per-step series has " + std::to_string(v->size()) + " of " + std::to_string(n) + " steps";
+  if (residual_m_.size() != k || outlier_.size() != k || health_.size() != k || tracks_.size() != k)
+    return "per-mouse series for " + std::to_string(residual_m_.size()) + " of " + std::to_string(k) + " mice";
+  for (std::size_t i = 0; i < k; ++i)
+    if (residual_m_[i].size() != n || outlier_[i].size() != n || health_[i].size() != n)
+      return "mouse " + std::to_string(i) + "'s series are not " + std::to_string(n) + " steps long";
+  for (std::size_t s = 1; s < n; ++s)
+    if (!(t_s_[s] >= t_s_[s - 1])) return "time goes back at step " + std::to_string(s);
+  if (path_starts_.empty()) return n == 0 ? std::string() : "steps but no path start";
+  if (path_starts_.front().step != 0 || !path_starts_.front().at_origin) return "the first path start is not the run's";
+  for (std::size_t r = 1; r < path_starts_.size(); ++r)
+    if (path_starts_[r].step < path_starts_[r - 1].step || path_starts_[r].at_origin) return "path starts out of order";
+  const PathStart& start = path_starts_.back();
+  if (start.step > n) return "the path starts at step " + std::to_string(start.step) + " of " + std::to_string(n);
+  const std::size_t points = n - start.step + (start.at_origin ? 1 : 0);
+  if (path_.appended() != points)
+    return "the path has " + std::to_string(path_.appended()) + " points for " + std::to_string(points);
+  for (std::size_t i = 0; i < k; ++i)
+    if (tracks_[i].appended() != points) return "mouse " + std::to_string(i) + "'s track has the wrong length";
+  for (const OutlierMark& m : outliers_)
+    if (m.step < start.step || m.step >= n || m.mouse >= k || !outlier_[m.mouse][m.step])
+      return "an outlier mark at step " + std::to_string(m.step) + " that is not an outlier step of this path";
+  return {};
 }
 
 double TrackHistory::last_residual_m(std::size_t mouse) const {

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "odomice/estimator.hpp"
@@ -54,7 +55,15 @@ class TrackHistory {
   // The first path / mouse-track point (PathDecimator append index) at or
   // after stream time t_s: where a recent-window track starts.
   std::size_t path_index_at(double t_s) const;
-  std::size_t path_generation() const { return generation_; }  // +1 per pose reset
+  std::size_t path_generation() const { return generation_; }  // +1 per pose reset and truncation
+  // +1 whenever steps are taken away (reset, truncate): a view that copies
+  // only the steps appended since its last look must start over.
+  std::size_t revision() const { return revision_; }
+  // Empty when every invariant the views rely on holds (per-step series of
+  // equal length, path starts within the steps, the path and tracks holding
+  // one point per step since the last start, marks on those steps, times
+  // non-decreasing), else what is broken. O(steps): for tests.
+  std::string check() const;
 
   Pose2 pose() const { return pose_; }
   MouseHealth health(std::size_t mouse) const {
@@ -86,6 +95,7 @@ class TrackHistory {
   std::vector<PathDecimator> tracks_;
   std::vector<OutlierMark> outliers_;
   std::size_t generation_ = 0;
+  std::size_t revision_ = 0;
   Pose2 pose_;
 };
 
