@@ -30,12 +30,23 @@ add_library(odomice_ui STATIC
   exporters.cpp exporters.hpp
   end_mark_dialog.cpp end_mark_dialog.hpp
   udev_rule_dialog.cpp udev_rule_dialog.hpp
+  status_line.cpp status_line.hpp
+  live_status.cpp live_status.hpp
+  source_chooser.cpp source_chooser.hpp
+  export_actions.cpp export_actions.hpp
+  ab_runner.cpp ab_runner.hpp
+  record_action.cpp record_action.hpp
+  calibration_actions.cpp calibration_actions.hpp
+  window_actions.cpp window_actions.hpp
   main_window.cpp main_window.hpp)
 include(calibration_wizard/sources.cmake)
 set_target_properties(odomice_ui PROPERTIES AUTOMOC ON)
 target_include_directories(odomice_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No QT_NO_FOREACH here: qcustomplot.h itself uses foreach in its templates.
 target_compile_definitions(odomice_ui PUBLIC QT_NO_CAST_FROM_ASCII)
+if(ODOMICE_PCH)  # qcustomplot.h (all of QtWidgets + QtPrintSupport) is ~8.7 s of each file's compile
+  target_precompile_headers(odomice_ui PRIVATE <QtWidgets> <qcustomplot.h> <vector> <string>)
+endif()
 find_package(Threads REQUIRED)
 target_link_libraries(odomice_ui
   PUBLIC odomice::core Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 Threads::Threads

@@ -1,34 +1,37 @@
 // MainWindow: assembles the views and binds them to one TrackingSession.
-// No maths here: the session tracks, the views draw, the dialogs ask; the
-// window wires signals, asks for file names and shows every error in the
-// status bar (never only on stderr).
+// No logic of its own: the session tracks, the views draw, and one small
+// part per job does what the menus ask — SourceChooser (which source, with
+// which files), ExportActions, AbRunner, CalibrationActions, RecordAction,
+// StatusLine and LiveStatus (the status bar), build_window_actions (where
+// each action sits). The window places the docks, wires the session's
+// signals to the views and keeps its layout in AppSettings.
 #pragma once
 
 #include <QMainWindow>
-#include <QElapsedTimer>
-#include <QPointer>
 
-#include <atomic>
 #include <memory>
 
 #include "source_factory.hpp"
 
-class QAction;
+class QCustomPlot;
 class QLabel;
-class QMenu;
 class QTableView;
-class QThread;
 
 namespace odomice::ui {
 
+class AbRunner;
 class AppSettings;
+class CalibrationActions;
 class CalibrationWizard;
-class SurfaceMenu;
+class ExportActions;
+class LiveStatus;
 class MiceTableModel;
 class PathView;
 class ReplayBar;
 class ResidualPlot;
+class SourceChooser;
 class SourcePicker;
+class StatusLine;
 class TrackingSession;
 class TwistPlot;
 
@@ -47,25 +50,17 @@ class MainWindow : public QMainWindow {
   MiceTableModel* miceModel() const { return mice_model_; }
   SourcePicker* sourcePicker() const { return source_picker_; }
   ReplayBar* replayBar() const { return replay_bar_; }
+  QLabel* liveLabel() const;
 
+  // The status line's (status_line.hpp): errors stay up against news.
   void showError(const QString& message);
-  // Status news the user did not ask for (end of a run, a background job):
-  // never hides an error or warning shown less than kKeepProblemMs ago.
   void showNews(const QString& message, int timeout_ms);
-  static constexpr int kKeepProblemMs = 30000;
 
-  // What the menu actions do once their dialogs were answered (the actions
-  // ask for file names, then call these). Errors go to showError().
+  // What the menu actions do once their dialogs were answered (export_actions.hpp, ab_runner.hpp).
   bool exportCsvTo(const QString& path);
-  bool exportMcapTo(const QString& path);  // File → Export run as MCAP…
-  bool exportPlotTo(QWidget* plot, const QString& path);
-  // A/B: re-runs the current source as `b` on a worker thread and overlays
-  // its path; abFinished() tells when it is drawn (or failed).
-  void runAbWith(const SourceSpec& b, const QString& label);
-  QLabel* liveLabel() const { return live_label_; }
-  // Calibration menu: opens the wizard on the current source kind, comparing
-  // with (and by default replacing) the current calibration; on save the
-  // window tracks with the new file.
+  bool exportMcapTo(const QString& path);
+  bool exportPlotTo(QCustomPlot* plot, const QString& path);
+  void runAbWith(const SourceSpec& b, const QString& label);  // abFinished() tells when drawn (or failed)
   CalibrationWizard* openCalibrationWizard();
 
  signals:
@@ -75,24 +70,8 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
-  void buildMenus();
-  void buildToolbar();
-  void buildCalibrationMenu();
   void onSourceChanged();
   void onUpdated();
-  void pickSource(SourceKind kind);
-  void chooseCalibration();
-  void openRecordingDialog();
-  void toggleRecording(bool on);
-  void exportCsv();
-  void exportMcap();
-  void exportPlot(QWidget* plot, const QString& what);
-  void runAb();
-  void markEnd();
-  void rebuildRecentMenu();
-  void showLiveCounters();
-  QString askCalibration();
-  void showUdevRule();  // Hide calibrated mice from the desktop… (udev_rule_dialog.hpp)
 
   TrackingSession* session_;
   std::unique_ptr<AppSettings> settings_;
@@ -103,18 +82,12 @@ class MainWindow : public QMainWindow {
   QTableView* mice_view_ = nullptr;
   SourcePicker* source_picker_ = nullptr;
   ReplayBar* replay_bar_ = nullptr;
-  QLabel* pose_label_ = nullptr;
-  QLabel* recording_label_ = nullptr;
-  QLabel* live_label_ = nullptr;
-  QElapsedTimer problem_shown_;
-  QMenu* recent_menu_ = nullptr;
-  SurfaceMenu* surface_menu_ = nullptr;
-  QAction* record_action_ = nullptr;
-  QAction* follow_action_ = nullptr;
-  QPointer<QThread> ab_thread_;
-  bool ab_running_ = false;  // until its result (or error) is shown
-  std::shared_ptr<std::atomic<bool>> ab_cancel_;
-  std::vector<Vec2> gap_marks_;  // remote source: where its connection was lost
+  StatusLine* status_ = nullptr;
+  LiveStatus* live_status_ = nullptr;
+  SourceChooser* sources_ = nullptr;
+  ExportActions* exports_ = nullptr;
+  AbRunner* ab_ = nullptr;
+  CalibrationActions* calibration_ = nullptr;
 };
 
 }  // namespace odomice::ui
