@@ -11,7 +11,7 @@ void CachedCurve::clearPath() {
   path_ = nullptr;
   level_ = nullptr;
   fed_ = 0;
-  tail_ = false;
+  tail_ = 0;
   ++data_revision_;
 }
 
@@ -27,19 +27,26 @@ void CachedCurve::show(const PathDecimator& path, double m_per_px, double max_px
     level_ = &level;
     path_rewrites_ = path.rewrites();
     from_ = from;
-  } else if (tail_) {
-    data()->remove(double(data()->size() - 1));  // the newest point moves on
-    tail_ = false;
+    sleeve_.reset(level.tolerance_m * kSleeveFraction);
+  } else if (tail_ > 0) {
+    // The provisional end moves on. (A data point's key is its place in the data.)
+    data()->removeAfter(double(data()->size() - tail_) - 0.5);
+    tail_ = 0;
   }
-  // The curve parameter t is the point's place in the data (the order drawn).
   QVector<QCPCurveData> added;
   double t = double(data()->size());
-  for (std::size_t i = from_ + fed_; i < level.x_m.size(); ++i) added.append(QCPCurveData(t++, level.x_m[i], level.y_m[i]));
+  double kx, ky;
+  for (std::size_t i = from_ + fed_; i < level.x_m.size(); ++i)
+    if (sleeve_.add(level.x_m[i], level.y_m[i], kx, ky)) added.append(QCPCurveData(t++, kx, ky));
   fed_ = level.x_m.size() - from_;
+  if (sleeve_.pending(kx, ky)) {
+    added.append(QCPCurveData(t++, kx, ky));
+    ++tail_;
+  }
   const bool newest_kept = !level.index.empty() && level.index.back() + 1 == path.appended();
   if (!path.empty() && !newest_kept) {
     added.append(QCPCurveData(t, path.last_x_m(), path.last_y_m()));
-    tail_ = true;
+    ++tail_;
   }
   data()->add(added, /*alreadySorted=*/true);
 }
@@ -61,7 +68,7 @@ void CachedCurve::draw(QCPPainter* painter) {
     QCPCurve::draw(painter);
     return;
   }
-  const int stable = n - (tail_ ? 1 : 0);
+  const int stable = n - tail_;
   const QRect viewport = mParentPlot->viewport();
   const qreal dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
   const CacheKey key{keyAxis()->axisRect()->rect(), keyAxis()->range(), valueAxis()->range(), pen(), antialiased(),
@@ -87,7 +94,7 @@ void CachedCurve::draw(QCPPainter* painter) {
     cached_points_ = stable;
   }
   painter->drawImage(QPointF(viewport.topLeft()), cache_);
-  if (tail_ && stable >= 1) {
+  if (tail_ > 0 && stable >= 1) {
     painter->setPen(pen());
     painter->setBrush(Qt::NoBrush);
     strokeInto(painter, stable - 1, n);

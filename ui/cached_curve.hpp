@@ -9,7 +9,11 @@
 //
 // show() feeds the curve incrementally too: when the same level is shown
 // from the same start, only its new points are added to the curve's data
-// (the old per-tick copy of ~100 k points cost ~10 ms).
+// (the old per-tick copy of ~100 k points cost ~10 ms). On their way the
+// level's points go through a SleeveSimplifier at a quarter of the level's
+// tolerance (≤ 0.5 px): the level bounds spacing, the sleeve the deviation,
+// and on a robot's arcs it keeps ~1 point in 10 — stroking fewer segments
+// is what makes a pan or zoom of an hour of path fit in a frame.
 //
 // Exports (PDF, PNG via savePng, which paint with pmNoCaching) and small
 // curves draw as a plain QCPCurve.
@@ -22,6 +26,7 @@
 #include <qcustomplot.h>
 
 #include "path_decimator.hpp"
+#include "sleeve_simplifier.hpp"
 
 namespace odomice::ui {
 
@@ -29,6 +34,8 @@ class CachedCurve : public QCPCurve {
  public:
   // Below this many points a plain stroke is as cheap as the blit.
   static constexpr int kCacheFromPoints = 4000;
+  // Sleeve tolerance as a fraction of the drawn level's tolerance.
+  static constexpr double kSleeveFraction = 0.25;
 
   CachedCurve(QCPAxis* key_axis, QCPAxis* value_axis);
 
@@ -39,6 +46,7 @@ class CachedCurve : public QCPCurve {
 
   void setCaching(bool on) { caching_ = on; }  // off: always a plain QCPCurve (benchmarks, tests)
   std::size_t shownPoints() const { return std::size_t(data()->size()); }
+  std::size_t levelPoints() const { return fed_; }  // the level's points shown (before the sleeve)
   // Full renders of the cached image so far (tests: a tick must not cause one).
   std::uint64_t cacheRenders() const { return renders_; }
 
@@ -65,7 +73,8 @@ class CachedCurve : public QCPCurve {
   const PathDecimator::Level* level_ = nullptr;
   std::uint64_t path_rewrites_ = 0;
   std::size_t from_ = 0, fed_ = 0;
-  bool tail_ = false;  // the last data point is the path's newest point, not a kept one
+  SleeveSimplifier sleeve_;
+  int tail_ = 0;  // provisional last data points: the sleeve's pending one, the path's newest
   std::uint64_t data_revision_ = 0;  // +1 on any change but appending
 
   bool caching_ = true;

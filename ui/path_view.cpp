@@ -159,7 +159,7 @@ void PathView::updateCurves() {
   const auto& history = session_->history();
   estimated_->show(history.path(), mpp, tol_px);
   // Wide pens are ~20× slower to stroke: long paths get a 1 px pen.
-  const bool long_path = drawnPathPoints() > PathDecimator::kLongPathPoints;
+  const bool long_path = estimated_->levelPoints() > PathDecimator::kLongPathPoints;
   estimated_->setPen(QPen(QColor(20, 70, 190), long_path ? PathDecimator::kLongPathPenPx : 2.0));
   estimated_->setAntialiased(!long_path);
   truth_->setAntialiased(!long_path);

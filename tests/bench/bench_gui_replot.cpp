@@ -7,7 +7,9 @@
 // a long run on a 3 × 2 m playfield looks like: it retraces itself.
 // Both plots are 900 × 700 px, 1 px pen without antialiasing (what PathView uses for
 // long paths), decimated at PathDecimator::kDrawTolerancePx; the time is
-// QCustomPlot::replotTime() (drawing only), median of 15 replots.
+// QCustomPlot::replotTime() (drawing only), median of 15 replots. A third
+// plot strokes what the view strokes: that level through CachedCurve::show,
+// whose sleeve keeps the points needed for <= 0.5 px of deviation.
 //
 // Then the whole path view as the window shows it (PathView fed through
 // TrackingSession::showSteps): the estimated path, the true path (100 Hz,
@@ -214,11 +216,14 @@ bool bench_whole_view(const std::vector<double>& xs, const std::vector<double>& 
   std::printf("all points: %zu in the view's curves (whole mouse tracks, no cache)\n", full_points);
   const ReplotTimes full = median_replot(view, 3, [](int) {});
   print_row("all points", full);
-  std::printf("PathView replotTime as shown, tick: %.1f ms (target <= 16 ms: %s); pan %.1f ms, zoom %.1f ms (%s)\n",
+  std::printf("PathView replotTime as shown, tick: %.1f ms (target <= 16 ms: %s); pan %.1f ms, zoom %.1f ms (%s)"
+              " — CPU pan %.1f ms, zoom %.1f ms (%s)\n",
               decimated_ms, decimated_ms <= 16.0 ? "met" : "MISSED", pan_t.wall_ms, zoom_t.wall_ms,
-              std::max(pan_t.wall_ms, zoom_t.wall_ms) <= 16.0 ? "met" : "MISSED");
+              std::max(pan_t.wall_ms, zoom_t.wall_ms) <= 16.0 ? "met" : "MISSED", pan_t.cpu_ms, zoom_t.cpu_ms,
+              std::max(pan_t.cpu_ms, zoom_t.cpu_ms) <= 16.0 ? "met" : "MISSED");
   std::printf("ratio all points / as shown: tick %.0fx, pan %.1fx\n", full.wall_ms / decimated_ms, full.wall_ms / pan_t.wall_ms);
-  return decimated_ms <= 16.0;
+  // A tick only blits: the honest figure is a replot that strokes the whole view (pan / zoom).
+  return std::max(pan_t.wall_ms, zoom_t.wall_ms) <= 16.0;
 }
 
 }  // namespace
@@ -270,14 +275,31 @@ int main(int argc, char** argv) {
   const double wide_ms = median_replot_ms(*decimated, 3);
   wide->setPen(QPen(QColor(20, 70, 190), PathDecimator::kLongPathPenPx));
   const double decimated_ms = median_replot_ms(*decimated);
+  // What the view strokes: the same level through CachedCurve::show (its
+  // sleeve: <= 0.5 px deviation), drawn plainly (no image cache).
+  QCustomPlot* shown = make_plot(1.1, 0.9);
+  auto* shown_curve = new CachedCurve(shown->xAxis, shown->yAxis);
+  shown_curve->setCaching(false);
+  shown_curve->setPen(QPen(QColor(20, 70, 190), PathDecimator::kLongPathPenPx));
+  shown_curve->setAntialiased(false);
+  QElapsedTimer feed;
+  feed.start();
+  shown_curve->show(decimator, m_per_px, PathDecimator::kDrawTolerancePx);
+  const double feed_ms = feed.nsecsElapsed() * 1e-6;
+  const double shown_ms = median_replot_ms(*shown);
   std::printf("append to PathDecimator: %.1f ns per point\n", append_ns);
   std::printf("replotTime, all %zu points: %.1f ms\n", kPoints, full_ms);
   std::printf("replotTime, decimated:      %.1f ms (target <= 16 ms: %s)\n", decimated_ms,
               decimated_ms <= 16.0 ? "met" : "MISSED");
   std::printf("replotTime, decimated, 2 px pen: %.1f ms\n", wide_ms);
   std::printf("ratio all/decimated: %.1fx\n", full_ms / decimated_ms);
+  std::printf("as the view strokes it (level + sleeve): %zu of %zu level points (fed in %.1f ms), replotTime %.1f ms "
+              "(target <= 16 ms: %s); ratio all / shown %.1fx\n",
+              shown_curve->shownPoints(), shown_curve->levelPoints(), feed_ms, shown_ms, shown_ms <= 16.0 ? "met" : "MISSED",
+              full_ms / shown_ms);
   delete full;
   delete decimated;
+  delete shown;
   const bool whole_ok = bench_whole_view(xs, ys);
-  return decimated_ms <= 16.0 && whole_ok ? 0 : 1;
+  return shown_ms <= 16.0 && whole_ok ? 0 : 1;
 }

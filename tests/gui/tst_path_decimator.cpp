@@ -10,6 +10,7 @@
 #include "frame_log.hpp"
 #include "mouse_activity.hpp"
 #include "path_decimator.hpp"
+#include "sleeve_simplifier.hpp"
 #include "track_history.hpp"
 
 using namespace odomice::ui;
@@ -41,6 +42,37 @@ void random_walk(std::size_t n, std::vector<double>& x, std::vector<double>& y, 
     x.push_back(px);
     y.push_back(py);
   }
+}
+
+// Distance from (px, py) to the segment (ax, ay)–(bx, by).
+double distance_to_segment(double px, double py, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(px - ax - t * dx, py - ay - t * dy);
+}
+
+// Runs `x, y` through a sleeve of tolerance `tol`; returns the worst distance
+// of a dropped point to the drawn segment over it (kept points, then the
+// pending end), and the number of points drawn.
+double sleeve_worst_m(const std::vector<double>& x, const std::vector<double>& y, double tol, std::size_t& drawn) {
+  SleeveSimplifier sleeve(tol);
+  std::vector<std::size_t> kept;
+  double kx, ky;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (sleeve.add(x[i], y[i], kx, ky)) {
+      // The kept point is this one (the first) or the previous one.
+      const std::size_t at = kept.empty() ? i : i - 1;
+      if (x[at] != kx || y[at] != ky) return INFINITY;
+      kept.push_back(at);
+    }
+  }
+  if (sleeve.pending(kx, ky)) kept.push_back(x.size() - 1);
+  drawn = kept.size();
+  double worst = 0;
+  for (std::size_t k = 0; k + 1 < kept.size(); ++k)
+    for (std::size_t i = kept[k] + 1; i < kept[k + 1]; ++i)
+      worst = std::max(worst, distance_to_segment(x[i], y[i], x[kept[k]], y[kept[k]], x[kept[k + 1]], y[kept[k + 1]]));
+  return worst;
 }
 
 bool same_levels(const PathDecimator& a, const PathDecimator& b) {
@@ -181,6 +213,40 @@ class TestPathDecimator : public QObject {
     QCOMPARE(px.front(), level.x_m[std::size_t(first)]);
     QCOMPARE(px.size(), level.x_m.size() - std::size_t(first) + (level.index.back() == 19999u ? 0 : 1));
     QCOMPARE(px.back(), x.back());
+  }
+
+  void sleeve_bounds_the_deviation_and_drops_most_of_an_arc() {
+    // The drawn curve (CachedCurve feeds the level through a sleeve): every
+    // dropped point within √2 · tol of the segment drawn over it (the
+    // documented bound), on a random walk, a circle and a path that turns
+    // back on itself; on a 1 m arc at 1 mm spacing with tol 0.5 mm, chords
+    // may be √(8 · R · tol) = 63 mm long: at least 20× fewer points.
+    const double tol = 0.5e-3;
+    std::vector<double> x, y;
+    random_walk(50000, x, y, 7);
+    std::size_t drawn = 0;
+    double worst = sleeve_worst_m(x, y, tol, drawn);
+    QVERIFY2(worst <= std::sqrt(2.0) * tol, qPrintable(QStringLiteral("walk: %1 m").arg(worst)));
+    QVERIFY(drawn < x.size());
+    x.clear();
+    y.clear();
+    for (int i = 0; i <= 6283; ++i) {
+      x.push_back(std::cos(i * 1e-3));
+      y.push_back(std::sin(i * 1e-3));
+    }
+    worst = sleeve_worst_m(x, y, tol, drawn);
+    QVERIFY2(worst <= std::sqrt(2.0) * tol, qPrintable(QStringLiteral("circle: %1 m").arg(worst)));
+    QVERIFY2(drawn * 20 <= x.size(), qPrintable(QStringLiteral("circle: %1 of %2 points").arg(drawn).arg(x.size())));
+    // Forward 1 m, back 0.5 m on the same line, then sideways: the turn at
+    // 1 m must be drawn (a cone alone would skip it: same direction).
+    x.clear();
+    y.clear();
+    for (int i = 0; i <= 1000; ++i) x.push_back(i * 1e-3), y.push_back(0.0);
+    for (int i = 1; i <= 500; ++i) x.push_back(1.0 - i * 1e-3), y.push_back(0.0);
+    for (int i = 1; i <= 300; ++i) x.push_back(0.5), y.push_back(i * 1e-3);
+    worst = sleeve_worst_m(x, y, tol, drawn);
+    QVERIFY2(worst <= std::sqrt(2.0) * tol, qPrintable(QStringLiteral("turn back: %1 m").arg(worst)));
+    QVERIFY2(drawn <= 6, qPrintable(QString::number(drawn)));  // start, turn, corner, end (+ at most two)
   }
 
   void history_truncate_equals_a_shorter_run() {

@@ -305,7 +305,10 @@ class TestTrackingSession : public QObject {
     for (int tick = 0; tick < 8; ++tick) {
       for (int i = 0; i < 4000; ++i) {  // a rosette: the curve crosses itself
         const double a = (tick * 4000 + i) * 1e-3;
-        path.append(std::cos(a) * std::cos(2.7 * a), std::sin(a) * std::cos(2.7 * a));
+        // ±1 mm of zig-zag: noise the sleeve (0.25 mm here) cannot smooth
+        // away, so thousands of points stay and the cache is in use.
+        const double r = std::cos(2.7 * a) + (i % 2 ? 1e-3 : -1e-3);
+        path.append(std::cos(a) * r, std::sin(a) * r);
       }
       cached->show(path, m_per_px, max_px);
       cached_plot->replot(QCustomPlot::rpImmediateRefresh);
