@@ -124,8 +124,8 @@ CalibrationWizard* MainWindow::openCalibrationWizard() { return calibration_->op
 void MainWindow::onSourceChanged() {
   live_status_->sourceChanged();
   const QString calibration = session_->calibrationLabel();
-  setWindowTitle(session_->isOpen() ? tr("odomice — %1 — calibration %2").arg(session_->description(), calibration)
-                                    : tr("odomice"));
+  // The application's display name ("odomice") is appended by Qt: not here too.
+  setWindowTitle(session_->isOpen() ? tr("%1 — calibration %2").arg(session_->description(), calibration) : QString());
   source_picker_->setCurrentKind(session_->spec().kind);
   mice_model_->reload();
   mice_view_->resizeColumnsToContents();
