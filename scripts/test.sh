@@ -4,14 +4,18 @@
 #
 # Two builds, each tier in one of them:
 #  - build-asan/ (CMakePresets.json `asan`: AddressSanitizer + UBSan, -O1):
-#    the unit and device tiers, so every parser, the estimator, calibration,
-#    the live reader and the fault tests run under the sanitizers;
+#    the unit tier, so every parser, the estimator, calibration, the pose CSV
+#    and the fault tests run under the sanitizers;
 #  - build/ (scripts/build.sh, RelWithDebInfo): the programs and the other
-#    tiers (cli, gui, packaging: the CLI end to end, the GUI, the installed
-#    package), which need the optimised build or Qt Widgets.
+#    tiers (cli, gui, packaging, device: the CLI end to end, the GUI, the
+#    installed package, the umockdev fake mice).
+# The device tier is not in the sanitizer pass: under umockdev's preload an
+# ASan-built `odomice record` read EINVAL from the fake mice and LSan reports
+# a Qt allocation (README "Continuous integration"); scripts/test-asan.sh
+# runs it for whoever works on that.
 # Each build compiles only what its tiers run (a cold CI machine has 2 cores;
 # times in README "Continuous integration"). ODOMICE_CI_ASAN=0 runs the unit
-# and device tiers in build/ instead (no sanitizers).
+# tier in build/ instead (no sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
@@ -20,7 +24,7 @@ bash scripts/install-deps.sh
 if [ "${ODOMICE_CI_ASAN:-1}" = 0 ]; then
   normal=(-LE bench)
 else
-  normal=(-LE 'bench|unit|device')
+  normal=(-LE 'bench|unit')
 fi
 # Configure (and build the programs), then the tests the normal tiers run.
 ODOMICE_BUILD_TARGETS="odomice odomice-gui" bash scripts/build.sh -DODOMICE_BUILD_BENCHMARKS=OFF
@@ -37,6 +41,6 @@ cmake --build build -j2 --target "${targets[@]}"
 echo "test.sh: install, build and the ${normal[*]} tiers took $((SECONDS - start)) s" >&2
 
 if [ "${ODOMICE_CI_ASAN:-1}" != 0 ]; then
-  bash scripts/test-asan.sh  # unit + device tiers (the preset's filter)
-  echo "test.sh: total with the ASan + UBSan unit and device tiers $((SECONDS - start)) s" >&2
+  bash scripts/test-asan.sh -L unit
+  echo "test.sh: total with the ASan + UBSan unit tier $((SECONDS - start)) s" >&2
 fi
