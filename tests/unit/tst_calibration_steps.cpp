@@ -108,6 +108,33 @@ class TestCalibrationSteps : public QObject {
     QVERIFY(!s.next().ok());
   }
 
+  // The tape is read after the push: a value typed after stop() replaces the
+  // one stop() got, only for a finished maneuver of the current step.
+  void set_measured_corrects_the_current_maneuver() {
+    const SimulatedRobot r = robot();
+    CalibrationSteps s(devices_of(r), std::nullopt, file());
+    QVERIFY(s.choose_mice(all_mice()).ok());
+    QVERIFY(!s.set_measured(0.55).ok());  // nothing recorded yet
+    QVERIFY(s.start().ok());
+    feed(s, r, Scenario::forward);
+    QVERIFY(!s.set_measured(0.55).ok());  // still recording
+    QVERIFY(s.stop(0.50).ok());
+    QCOMPARE(s.maneuver(CalibrationStep::forward)->distance_m, 0.50);
+    QVERIFY(s.set_measured(0.55).ok());
+    QCOMPARE(s.maneuver(CalibrationStep::forward)->distance_m, 0.55);
+    QCOMPARE(s.maneuver(CalibrationStep::forward)->turns, 0.0);
+    QVERIFY(s.next().ok());
+    QCOMPARE(s.step(), CalibrationStep::spin);
+    QVERIFY(!s.set_measured(1.0).ok());  // the spin holds nothing yet
+    QCOMPARE(s.maneuver(CalibrationStep::forward)->distance_m, 0.55);  // untouched
+    QVERIFY(s.start().ok());
+    feed(s, r, Scenario::spin);
+    QVERIFY(s.stop(2.0).ok());
+    QVERIFY(s.set_measured(1.0).ok());  // spins take turns, not metres
+    QCOMPARE(s.maneuver(CalibrationStep::spin)->turns, 1.0);
+    QCOMPARE(s.maneuver(CalibrationStep::spin)->distance_m, 0.0);
+  }
+
   // A spin seen with a previous calibration (the truth): live angle 2π ± 1 %.
   void spin_live_angle_with_previous() {
     const SimulatedRobot r = robot();
