@@ -47,6 +47,11 @@ struct ServeArgs {
 
 // Raw frames go out in batches of this much stream time.
 constexpr std::int64_t kFrameBatchUs = 10'000;
+// While no frames flow (a robot standing still), an empty batch carries the
+// device list this often: a viewer that connects to a still robot learns
+// its mice at once instead of waiting for the first motion (odomice-gui's
+// "Connect to robot…" gives up after 5 s without a frames message).
+constexpr auto kIdleDeviceListPeriod = std::chrono::milliseconds(500);
 // Health at most 10 Hz of stream time (protocol), stats at 1 Hz of wall time.
 constexpr double kHealthPeriodS = 0.1;
 constexpr auto kStatsPeriod = std::chrono::seconds(1);
@@ -113,10 +118,26 @@ class Publisher {
   void flush_frames() {
     if (batch_.empty()) return;
     const std::int64_t t_us = batch_.back().t_us;
-    if (server_.has_subscribers(channel(Channel::frames)))
+    if (server_.has_subscribers(channel(Channel::frames))) {
       server_.publish(channel(Channel::frames), remote::log_time_ns(t_us),
                       remote::encode_frames(t_us, devices_, batch_.data(), batch_.size()));
+      last_frames_sent_ = Clock::now();
+    }
     batch_.clear();
+  }
+
+  // Idle (no frames read): flush, or send the device list in an empty batch
+  // once per kIdleDeviceListPeriod, stamped with the newest frame's time
+  // (log times stay in order) or 0 before any frame.
+  void idle_frames() {
+    flush_frames();
+    if (!server_.has_subscribers(channel(Channel::frames))) return;
+    const auto now = Clock::now();
+    if (now - last_frames_sent_ < kIdleDeviceListPeriod) return;
+    const std::int64_t t_us = last_t_us_ == std::numeric_limits<std::int64_t>::min() ? 0 : last_t_us_;
+    server_.publish(channel(Channel::frames), remote::log_time_ns(t_us),
+                    remote::encode_frames(t_us, devices_, nullptr, 0));
+    last_frames_sent_ = now;
   }
 
   // /odomice/stats once per kStatsPeriod of wall time.
@@ -146,6 +167,7 @@ class Publisher {
   std::uint64_t last_log_ns_ = 0;
   std::int64_t last_t_us_ = std::numeric_limits<std::int64_t>::min();
   Clock::time_point next_stats_ = Clock::now();
+  Clock::time_point last_frames_sent_{};  // epoch: the first idle read sends the device list
 };
 
 // Sleeps until `until` in slices, so SIGINT/SIGTERM and stats stay responsive.
@@ -249,7 +271,7 @@ int run_serve(const ServeArgs& args) {
         const std::int64_t now_us = idle_clock.now_us();
         if (now_us > *last_frame_us) estimator.advance(now_us, on_step);
       }
-      pub.flush_frames();  // the last batch must not wait for the next motion
+      pub.idle_frames();  // the last batch must not wait for the next motion
       pub.maybe_stats();
       continue;
     }

@@ -2,6 +2,7 @@
 // Node.js Foxglove client: the raw frames arrive complete (what lets a
 // remote odomice-gui run its own estimator) and the served pose ends where
 // the push ended. Label device (umockdev replays in real time).
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QStandardPaths>
@@ -65,6 +66,13 @@ class TestRemoteLive : public QObject {
       QCOMPARE(d.value(QStringLiteral("sum_dx")).toInt(), 0);
       QCOMPARE(d.value(QStringLiteral("sum_dy")).toInt(), -3000);
     }
+    // The mice are still for 2.5 s after the client subscribed: the first
+    // frames message is the idle device list (what lets a viewer that
+    // connects to a standing robot start at once), frames empty.
+    const QJsonObject first = s.value(QStringLiteral("first")).toObject()
+                                  .value(QStringLiteral("/odomice/frames")).toObject();
+    QCOMPARE(first.value(QStringLiteral("devices")).toArray().size(), 3);
+    QCOMPARE(first.value(QStringLiteral("frames")).toArray().size(), 0);
     const QJsonObject counts = s.value(QStringLiteral("counts")).toObject();
     QVERIFY(counts.value(QStringLiteral("/odomice/pose")).toInt() > 100);  // ~120 steps of 10 ms
     QVERIFY(counts.value(QStringLiteral("/odomice/health")).toInt() > 5);
