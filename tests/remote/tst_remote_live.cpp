@@ -37,11 +37,11 @@ class TestRemoteLive : public QObject {
     const QString out = bed.path(QStringLiteral("serve.out"));
     const QString summary = bed.path(QStringLiteral("client.json"));
     // serve in the background; the client once the port is printed. Once
-    // the client has all 450 motion frames (the push is over; on a cold
-    // machine that took more than the 5 s a fixed wait gave it: the last
-    // steps were still open, x short by 3.5 mm), serve gets SIGTERM: it
-    // closes its last steps, sends them and closes the connection, which
-    // ends the client. The 20 s client timeout only bounds a broken run.
+    // the client has all 450 motion frames and 30 poses after them (serve
+    // closes the steps of still mice 200 ms behind; a fixed 5 s wait was
+    // overrun on a cold machine: x short by 3.5 mm, the last steps still
+    // open), serve gets SIGTERM and closes the connection, which ends the
+    // client. The 20 s client timeout only bounds a broken run.
     const QString done = bed.path(QStringLiteral("client.done"));
     const QString script =
         QStringLiteral("'%1' serve --params '%2' --listen 127.0.0.1:0 > '%3' & pid=$!; "

@@ -14,9 +14,11 @@
 //    "last":{topic:message}, "first":{topic:message}, "log_time_ordered":{topic:bool},
 //    "last_log_time_ns":{topic:"n"}, "closed":bool, "timed_out":bool,
 //    "frames":{port:{"motion","dropped","sum_dx","sum_dy"}}}   (from /odomice/frames)
-// --done-file F is created once N motion frames (all devices) have arrived:
-// a test script waits for it instead of guessing how long a cold machine
-// takes, then stops the server, whose last poses arrive before the close.
+// --done-file F is created once N motion frames (all devices) have arrived
+// and then 30 more /odomice/pose messages: the steps holding the last frames
+// have closed (a live server closes them 200 ms after the mice went still).
+// A test script waits for it instead of guessing how long a cold machine
+// takes.
 "use strict";
 
 const fs = require("fs");
@@ -32,6 +34,7 @@ let out = null;
 let doneAfterMotion = 0;
 let doneFile = null;
 let motionSeen = 0;
+let posesAfterMotion = 0;
 for (let i = 1; i < args.length; ++i) {
   if (args[i] === "--subscribe") topics = args[++i].split(",").filter((t) => t.length > 0);
   else if (args[i] === "--abuse") abuse = true;
@@ -118,6 +121,10 @@ client.on("message", ({ subscriptionId, timestamp, data }) => {
   }
   const message = JSON.parse(decoder.decode(data));
   if (summary.counts[topic] === 0) summary.first[topic] = message;
+  if (topic === "/odomice/pose" && doneFile !== null && doneAfterMotion > 0 && motionSeen >= doneAfterMotion) {
+    posesAfterMotion += 1;
+    if (posesAfterMotion === 30) fs.writeFileSync(doneFile, `${motionSeen}\n`);
+  }
   summary.counts[topic] += 1;
   summary.last[topic] = message;
   if (topic === "/odomice/frames") {
@@ -128,7 +135,7 @@ client.on("message", ({ subscriptionId, timestamp, data }) => {
       if (f.kind === "motion") {
         d.motion += 1;
         motionSeen += 1;
-        if (doneFile !== null && motionSeen === doneAfterMotion) fs.writeFileSync(doneFile, `${motionSeen}\n`);
+
         d.sum_dx += f.dx;
         d.sum_dy += f.dy;
       } else if (f.kind === "dropped") {
