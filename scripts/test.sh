@@ -23,8 +23,10 @@ bash scripts/install-deps.sh
 
 if [ "${ODOMICE_CI_ASAN:-1}" = 0 ]; then
   normal=(-LE bench)
+  first=(-LE 'bench|device')
 else
   normal=(-LE 'bench|unit')
+  first=(-LE 'bench|unit|device')
 fi
 # Configure (and build the programs), then the tests the normal tiers run.
 ODOMICE_BUILD_TARGETS="odomice odomice-gui" bash scripts/build.sh -DODOMICE_BUILD_BENCHMARKS=OFF
@@ -37,7 +39,14 @@ for t in "${tests[@]}"; do
   done
 done
 cmake --build build -j2 --target "${targets[@]}"
-(cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j2 "${normal[@]}")
+# umockdev replays each fake mouse on its own thread in real time; its
+# scheduling jitter now and then splits one push's simultaneous reports
+# across steps (a pose a few mm off the 3 mm bound of the live-pose checks,
+# seen on an idle machine too). The device tier (run serially) gets a second
+# run of a failing test; a real regression fails both, and a first failure
+# stays in the log.
+(cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j2 "${first[@]}")
+(cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -L device --repeat until-pass:2)
 echo "test.sh: install, build and the ${normal[*]} tiers took $((SECONDS - start)) s" >&2
 
 if [ "${ODOMICE_CI_ASAN:-1}" != 0 ]; then
