@@ -25,6 +25,7 @@
 #include "odomice/calibration_file.hpp"
 #include "odomice/pose_csv.hpp"
 #include "odomice/recording.hpp"
+#include "process_run.hpp"
 
 using namespace odomice;
 
@@ -35,25 +36,8 @@ void write_text(const std::string& path, const std::string& text) {
   f << text;
 }
 
-struct Run {
-  int exit_code = -1;
-  QByteArray out, err;
-};
-
-Run odomice_cli(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(ODOMICE_CLI), args);
-  Run r;
-  if (!p.waitForFinished(60000)) {
-    p.kill();
-    p.waitForFinished();
-    r.err = "timed out";
-    return r;
-  }
-  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = p.readAllStandardOutput();
-  r.err = p.readAllStandardError();
-  return r;
+odomice::test::Run odomice_cli(const QStringList& args) {
+  return odomice::test::run_process(QStringLiteral(ODOMICE_CLI), args, 60000);
 }
 
 // Watches one folder for opens/reads of the files in it.
@@ -166,7 +150,7 @@ class TestFaultsSecurity : public QObject {
          c, QStringLiteral("-o"), QString::fromStdString(path("sim.yaml"))},
     };
     for (const QStringList& args : commands) {
-      const Run run = odomice_cli(args);
+      const odomice::test::Run run = odomice_cli(args);
       QVERIFY2(run.exit_code == 0, qPrintable(args.join(QLatin1Char(' ')) + QStringLiteral(": ") +
                                               QString::fromUtf8(run.err)));
       const std::string touched = watch.touched();
@@ -197,7 +181,7 @@ class TestFaultsSecurity : public QObject {
     QFETCH(int, exit_code);
     const std::string cal = path("hostile.json");
     write_text(cal, calibration_json("/dev/input/event5", port.toStdString(), name.toStdString()));
-    const Run run = odomice_cli({QStringLiteral("udev-rule"), QString::fromStdString(cal)});
+    const odomice::test::Run run = odomice_cli({QStringLiteral("udev-rule"), QString::fromStdString(cal)});
     QVERIFY2(run.exit_code == exit_code, run.err.constData());
     // Every line is a comment or one of the rule's own key lines; none
     // outside a comment says RUN.

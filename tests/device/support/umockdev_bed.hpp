@@ -18,30 +18,9 @@
 #include <vector>
 
 #include "fake_mouse.hpp"
+#include "process_run.hpp"
 
 namespace odomice::test {
-
-struct Run {
-  int exit_code = -1;  // -1: crashed or timed out
-  QByteArray out, err;
-};
-
-// PROGRAM ARGS, waited for up to `timeout_ms` (then killed: exit_code -1).
-inline Run run_process(const QString& program, const QStringList& args, int timeout_ms = 20000) {
-  QProcess p;
-  p.start(program, args);
-  Run r;
-  if (!p.waitForFinished(timeout_ms)) {
-    p.kill();
-    p.waitForFinished();
-    r.err = "timed out";
-    return r;
-  }
-  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = p.readAllStandardOutput();
-  r.err = p.readAllStandardError();
-  return r;
-}
 
 // odomice ARGS outside the bed (reading back what a test recorded).
 inline Run run_odomice(const QStringList& args, int timeout_ms = 20000) {
