@@ -327,8 +327,10 @@ void AcquisitionWorker::run_real_time() {
       return;
     }
     process(frames.data(), *n, local);
+    // One wall-clock read per read(): its frames were all read at that moment.
+    const auto read_at = StreamClock::WallClock::now();
     for (std::size_t i = 0; i < *n; ++i)
-      if (frames[i].kind == FrameKind::motion) clock.saw(frames[i].t_us);
+      if (frames[i].kind == FrameKind::motion) clock.saw(frames[i].t_us, read_at);
     if (*n == 0) {
       if (source_->at_end()) {
         estimator_.finish(on_step);

@@ -67,9 +67,11 @@ int run_track_live(const Calibration& calibration, const std::string& params_pat
   while (!stop_requested()) {
     auto n = (*source)->read(frames);
     if (!n) return report(n.error());
+    // One wall-clock read per read(): its frames were all read at that moment.
+    const auto read_at = StreamClock::WallClock::now();
     for (std::size_t i = 0; i < *n; ++i) {
       if (frames[i].device >= device_to_mouse->size()) continue;
-      if (frames[i].kind == FrameKind::motion) clock.saw(frames[i].t_us);
+      if (frames[i].kind == FrameKind::motion) clock.saw(frames[i].t_us, read_at);
       estimator.push(frames[i], on_step);
     }
     if (clock.known()) estimator.advance(clock.now_us(), on_step);
