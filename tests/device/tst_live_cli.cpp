@@ -52,13 +52,14 @@ class TestLiveCli : public QObject {
   }
 
   void record_then_info_gives_the_injected_sums() {
-    // Two mice, 300 reports each (0.6 s in real time as umockdev replays it).
+    // Two mice, 300 reports each (0.6 s in real time as umockdev replays it,
+    // after motion()'s 1 s lead-in).
     const std::vector<Injected> motion{odomice::test::motion(300, 1), odomice::test::motion(300, 4)};
     const Bed bed({fake(10, "Mouse A", "usb-0000:00:14.0-1/input0"), fake(11, "Mouse B", "usb-0000:00:14.0-2/input0")},
                   motion);
     const QString rec = bed.path(QStringLiteral("run.yaml"));
     const Run r = bed.run({QStringLiteral("record"), QStringLiteral("-o"), rec, QStringLiteral("--duration"),
-                           QStringLiteral("1.5"), QStringLiteral("--grab")});
+                           QStringLiteral("2.5"), QStringLiteral("--grab")});
     QVERIFY2(r.exit_code == 0, r.err.constData());
     QVERIFY2(r.err.contains("recorded 600 frames"), r.err.constData());
 
@@ -85,8 +86,9 @@ class TestLiveCli : public QObject {
     const std::vector<Injected> motion{odomice::test::motion(200, 2)};
     const Bed bed({fake(10, "Mouse A", "usb-0000:00:14.0-1/input0")}, motion);
     const QString rec = bed.path(QStringLiteral("term.yaml"));
-    // No --duration: only the signal ends it (after the 0.4 s of motion).
-    const QString script = QStringLiteral("'%1' record -o '%2' & pid=$!; sleep 1.2; kill -TERM $pid; wait $pid")
+    // No --duration: only the signal ends it (after the 1 s lead-in and the
+    // 0.4 s of motion).
+    const QString script = QStringLiteral("'%1' record -o '%2' & pid=$!; sleep 2.5; kill -TERM $pid; wait $pid")
                                .arg(QStringLiteral(ODOMICE_CLI), rec);
     const Run r = bed.run_shell(script);
     QVERIFY2(r.exit_code == 0, r.err.constData());

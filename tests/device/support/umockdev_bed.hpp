@@ -31,6 +31,17 @@ inline Run run_odomice(const QStringList& args, int timeout_ms = 20000) {
 // The stamps stay within 5.100000..5.898000 s: umockdev 0.17 parses the
 // microseconds of an evemu line with a leading zero as octal ("5.004000"
 // becomes 5.002048), which a kernel device never does.
+//
+// Each file starts with a bare SYN_REPORT at kMotionLeadInUs, so the motion
+// starts 1 s after the node is opened (umockdev replays from the open). The
+// fake node is a pty: once more than 4095 bytes wait in it (57 reports at
+// 72 bytes, 114 ms of this motion) a read() returns 4095 bytes, splitting an
+// input_event, which libevdev rejects with EINVAL — a real evdev node only
+// ever returns whole events. An ASan-built `odomice record` took ~110 ms
+// from open to its first read and lost every mouse that way; the lead-in
+// gives any build on a loaded machine a second to start reading.
+inline constexpr std::int64_t kMotionLeadInUs = 4'100'000;
+
 struct Injected {
   std::string events;
   long long sum_x = 0, sum_y = 0;
@@ -40,6 +51,7 @@ struct Injected {
 
 inline Injected motion(int n, int seed) {
   Injected m;
+  m.events = evemu_line(kMotionLeadInUs, 0, 0, 0);  // EV_SYN SYN_REPORT, no motion
   for (int k = 0; k < n; ++k) {
     const int dx = (k * 7 + seed) % 23 - 11, dy = (k * 5 + 3 * seed) % 19 - 9;
     const int x = (dx == 0 && dy == 0) ? 1 : dx;  // no empty report
