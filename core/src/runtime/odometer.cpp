@@ -2,27 +2,20 @@
 // publishes each step (odometer.hpp). The factories are in open_odometer.cpp.
 #include "odometer_impl.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 
 #include "odomice/paced_reader.hpp"
+#include "odomice/stream_clock.hpp"
 
 namespace odomice {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = StreamClock::WallClock;
 
 // A paced replay sleeps until its next frame is due, but never longer than
 // this, so stop() and a late wall clock are answered quickly.
 constexpr std::chrono::microseconds kMaxPacedSleep{20'000};
 constexpr std::size_t kReadFrames = 4096;
-
-std::int64_t monotonic_now_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return std::int64_t(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
-}
 
 EstimatorOptions estimator_options(EstimatorOptions options, bool live) {
   // Live mice are read in rounds: a frame may come after a later one of
