@@ -3,7 +3,8 @@
 // tests: @foxglove/ws-protocol's FoxgloveClient over the `ws` package.
 //
 //   node client.js URL [--subscribe TOPIC,TOPIC...] [--abuse] [--timeout-s S]
-//                      [--out FILE] [--done-after-motion N --done-file F]
+//                      [--out FILE] [--done-after-motion N --done-file F [--done-poses K]]
+//                      [--log]
 //
 // Connects, subscribes to the named topics once they are advertised, and
 // collects every message until the server closes the connection (or the
@@ -15,10 +16,15 @@
 //    "last_log_time_ns":{topic:"n"}, "closed":bool, "timed_out":bool,
 //    "frames":{port:{"motion","dropped","sum_dx","sum_dy"}}}   (from /odomice/frames)
 // --done-file F is created once N motion frames (all devices) have arrived
-// and then 30 more /odomice/pose messages: the steps holding the last frames
-// have closed (a live server closes them 200 ms after the mice went still).
-// A test script waits for it instead of guessing how long a cold machine
-// takes.
+// and then K (default 30) more /odomice/pose messages: the steps holding the
+// last frames have closed (a live server closes them 200 ms after the mice
+// went still). A test script waits for it instead of guessing how long a
+// cold machine takes. With K = 0 it is created on the Nth motion frame
+// itself (a test of the server's stop path: SIGTERM while steps are open).
+// --log adds, in arrival order, "frame_log": [[t_us, device, kind, dx, dy]]
+// of every /odomice/frames entry, "devices" (the last frames message's list)
+// and "pose_log": [[sec, nsec, x, y, qz, qw]] of every /odomice/pose: what
+// a test needs to rerun the estimator on exactly the frames the server had.
 "use strict";
 
 const fs = require("fs");
@@ -35,6 +41,8 @@ let doneAfterMotion = 0;
 let doneFile = null;
 let motionSeen = 0;
 let posesAfterMotion = 0;
+let donePoses = 30;
+let log = false;
 for (let i = 1; i < args.length; ++i) {
   if (args[i] === "--subscribe") topics = args[++i].split(",").filter((t) => t.length > 0);
   else if (args[i] === "--abuse") abuse = true;
@@ -42,6 +50,8 @@ for (let i = 1; i < args.length; ++i) {
   else if (args[i] === "--out") out = args[++i];
   else if (args[i] === "--done-after-motion") doneAfterMotion = Number(args[++i]);
   else if (args[i] === "--done-file") doneFile = args[++i];
+  else if (args[i] === "--done-poses") donePoses = Number(args[++i]);
+  else if (args[i] === "--log") log = true;
   else {
     process.stderr.write(`client.js: unknown argument ${args[i]}\n`);
     process.exit(2);
@@ -62,6 +72,18 @@ const summary = {
   closed: false,
   timed_out: false,
 };
+if (log) {
+  summary.frame_log = [];
+  summary.devices = [];
+  summary.pose_log = [];
+}
+let doneWritten = false;
+function maybeDone() {
+  if (doneWritten || doneFile === null || doneAfterMotion <= 0) return;
+  if (motionSeen < doneAfterMotion || posesAfterMotion < donePoses) return;
+  doneWritten = true;
+  fs.writeFileSync(doneFile, `${motionSeen}\n`);
+}
 const decoder = new TextDecoder();
 const subscriptionTopic = new Map();
 let finished = false;
@@ -123,19 +145,26 @@ client.on("message", ({ subscriptionId, timestamp, data }) => {
   if (summary.counts[topic] === 0) summary.first[topic] = message;
   if (topic === "/odomice/pose" && doneFile !== null && doneAfterMotion > 0 && motionSeen >= doneAfterMotion) {
     posesAfterMotion += 1;
-    if (posesAfterMotion === 30) fs.writeFileSync(doneFile, `${motionSeen}\n`);
+    maybeDone();
+  }
+  if (log && topic === "/odomice/pose") {
+    const p = message.pose;
+    summary.pose_log.push([message.timestamp.sec, message.timestamp.nsec, p.position.x, p.position.y,
+                           p.orientation.z, p.orientation.w]);
   }
   summary.counts[topic] += 1;
   summary.last[topic] = message;
   if (topic === "/odomice/frames") {
     // What a remote estimator would consume: raw counts per device port.
+    if (log) summary.devices = message.devices;
     for (const f of message.frames) {
+      if (log) summary.frame_log.push([f.t_us, f.device, f.kind, f.dx, f.dy]);
       const port = message.devices[f.device].port;
       const d = (summary.frames[port] ??= { motion: 0, dropped: 0, sum_dx: 0, sum_dy: 0 });
       if (f.kind === "motion") {
         d.motion += 1;
         motionSeen += 1;
-
+        maybeDone();
         d.sum_dx += f.dx;
         d.sum_dy += f.dy;
       } else if (f.kind === "dropped") {
