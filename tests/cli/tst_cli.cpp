@@ -1,27 +1,20 @@
 // End-to-end tests of the odomice command line (DESIGN.md §6): real
 // processes, real files, exit codes and the one-line error contract.
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
 
 #include "odomice/pose_csv.hpp"
+#include "process_run.hpp"
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  QString out;
-  QString err;
-};
+using Run = odomice::test::TextRun;
 
+// `odomice ARGS`, killed after 120 s.
 Run run_cli(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(ODOMICE_CLI), args);
-  if (!p.waitForFinished(120000)) return {};
-  return Run{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-             QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+  return odomice::test::as_text(odomice::test::run_process(QStringLiteral(ODOMICE_CLI), args, 120000));
 }
 
 QString resource(const char* rel) {

@@ -1,25 +1,19 @@
 // `odomice udev-rule CAL.json` end to end (DESIGN.md §6): the rule that hides
 // the calibrated mice from the desktop, its syntax, and the one-line errors.
 #include <QFile>
-#include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "process_run.hpp"
+
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  QString out;
-  QString err;
-};
+using Run = odomice::test::TextRun;
 
+// `odomice ARGS`, killed after 30 s.
 Run run_cli(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(ODOMICE_CLI), args);
-  if (!p.waitForFinished(30000)) return {};
-  return Run{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-             QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+  return odomice::test::as_text(odomice::test::run_process(QStringLiteral(ODOMICE_CLI), args, 30000));
 }
 
 QByteArray calibration(const QByteArray& port1, const QByteArray& port2 = "usb-0000:00:14.0-2.1") {

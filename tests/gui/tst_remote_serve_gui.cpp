@@ -35,6 +35,7 @@
 #include "gui_test_support.hpp"
 #include "main_window.hpp"
 #include "path_view.hpp"
+#include "process_run.hpp"
 #include "remote_source.hpp"
 #include "tracking_session.hpp"
 
@@ -55,16 +56,11 @@ double monotonic_now_s() {
 // Every thread of this process (QThreads and std::threads alike).
 int thread_count() { return int(QDir(QStringLiteral("/proc/self/task")).entryList(QDir::Dirs | QDir::NoDotAndDotDot).size()); }
 
-struct Run {
-  int exit_code = -1;
-  QString out, err;
-};
+using Run = odomice::test::TextRun;
+
+// `odomice ARGS`, killed after 60 s.
 Run run_cli(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(ODOMICE_CLI), args);
-  if (!p.waitForFinished(60000)) return {};
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError())};
+  return odomice::test::as_text(odomice::test::run_process(QStringLiteral(ODOMICE_CLI), args, 60000));
 }
 
 // `odomice track --params CAL REC`: first and last CSV rows.

@@ -19,24 +19,18 @@
 #include <cmath>
 #include <memory>
 
+#include "process_run.hpp"
 #include "raw_ws_client.hpp"
 
 namespace {
 
 QString resource(const char* rel) { return QStringLiteral(ODOMICE_RESOURCES_DIR "/") + QString::fromLatin1(rel); }
 
-struct Run {
-  int exit_code = -1;
-  QString out;
-  QString err;
-};
+using Run = odomice::test::TextRun;
 
+// `odomice ARGS`, killed after 120 s.
 Run run_cli(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(ODOMICE_CLI), args);
-  if (!p.waitForFinished(120000)) return {};
-  return Run{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-             QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+  return odomice::test::as_text(odomice::test::run_process(QStringLiteral(ODOMICE_CLI), args, 120000));
 }
 
 // A running `odomice serve` on an ephemeral loopback port.

@@ -33,4 +33,12 @@ inline Run run_process(const QString& program, const QStringList& args, int time
   return r;
 }
 
+// A Run's output as text (UTF-8), for the tests that compare strings.
+struct TextRun {
+  int exit_code = -1;  // -1: crashed or timed out
+  QString out, err;
+};
+
+inline TextRun as_text(const Run& r) { return {r.exit_code, QString::fromUtf8(r.out), QString::fromUtf8(r.err)}; }
+
 }  // namespace odomice::test
