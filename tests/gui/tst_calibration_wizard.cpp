@@ -151,10 +151,7 @@ class TestCalibrationWizard : public QObject {
     QVERIFY(!w.context()->steps().result()->axes_tied);
     shot(w, "6-results");
     next(w, W::kSave);
-    auto* surface = w.currentPage()->findChild<QLineEdit*>(QStringLiteral("surface"));
-    surface->setFocus();
-    surface->selectAll();
-    QTest::keyClicks(surface, QStringLiteral("test table"));
+    type_into(w.currentPage()->findChild<QLineEdit*>(QStringLiteral("surface")), QStringLiteral("test table"));
     QCOMPARE(w.currentPage()->findChild<QLineEdit*>(QStringLiteral("save_path"))->text(), file);
     QVERIFY(!QFile::exists(file));
     shot(w, "7-save");
@@ -235,9 +232,7 @@ class TestCalibrationWizard : public QObject {
     W w(simulator_options(file.toStdString(), file.toStdString()));
     w.show();
     next(w, W::kForward);
-    record(w, 0.55);
-    next(w, W::kSpin);
-    record(w, 1.0);
+    record_push_and_spin(w);
     // With the previous calibration the live angle is known: one turn.
     const QString angle = page_text(w.currentPage(), "angle");
     QVERIFY2(angle.contains(QStringLiteral("(1.0")) || angle.contains(QStringLiteral("(0.99")), qPrintable(angle));
@@ -288,9 +283,7 @@ class TestCalibrationWizard : public QObject {
     QCOMPARE(w.context()->state(CalibrationStep::spin), StepState::done);
     const auto spin2 = w.context()->steps().maneuver(CalibrationStep::spin)->total;
     for (std::size_t i = 0; i < spin1.size(); ++i) QVERIFY(spin1[i].dx == spin2[i].dx && spin1[i].dy == spin2[i].dy);
-    next(w, W::kLateral);  // the kept spin is accepted as it is
-    next(w, W::kDrive);
-    next(w, W::kResults);
+    skip_to_results(w);  // the kept spin is accepted as it is
     QVERIFY(w.context()->steps().result().has_value());
     click(w.button(QWizard::CancelButton));
   }
@@ -308,12 +301,8 @@ class TestCalibrationWizard : public QObject {
     shot(w, "1b-two-mice");
     next(w, W::kForward);
     QCOMPARE(w.context()->steps().chosen().size(), std::size_t(2));
-    record(w, 0.55);
-    next(w, W::kSpin);
-    record(w, 1.0);
-    next(w, W::kLateral);
-    next(w, W::kDrive);
-    next(w, W::kResults);
+    record_push_and_spin(w);
+    skip_to_results(w);
     const QStringList list = warnings(w);
     QVERIFY2(list.filter(QStringLiteral("2 mice")).size() == 1, qPrintable(list.join(QStringLiteral("\n"))));
     QCOMPARE(w.currentPage()->findChild<QTableWidget*>(QStringLiteral("results_table"))->rowCount(), 2);
@@ -428,9 +417,7 @@ class TestCalibrationWizard : public QObject {
     click(button(w.currentPage(), "record"));
     QTRY_COMPARE(w.context()->state(CalibrationStep::spin), StepState::done);
     QCOMPARE(answers.answered(), 3);
-    next(w, W::kLateral);
-    next(w, W::kDrive);
-    next(w, W::kResults);
+    skip_to_results(w);
     QVERIFY(w.context()->steps().result().has_value());
     // The same maneuvers read in batch, as `odomice calibrate` does.
     const auto devices = w.context()->steps().devices();

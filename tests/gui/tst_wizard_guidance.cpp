@@ -60,9 +60,7 @@ class TestWizardGuidance : public QObject {
     QCOMPARE(w.context()->steps().maneuver(CalibrationStep::forward)->distance_m, distance_m);
     next(w, W::kSpin);
     record(w, 1.0, silent_mouse ? StepState::needs_redo : StepState::done);  // mouse 3 silent here too
-    next(w, W::kLateral);
-    next(w, W::kDrive);
-    next(w, W::kResults);
+    skip_to_results(w);
 
     StepPanel* panel = w.stepPanel();
     QVERIFY(!w.context()->steps().result());
@@ -99,9 +97,7 @@ class TestWizardGuidance : public QObject {
     QCOMPARE(w.context()->steps().maneuver(CalibrationStep::forward)->total[0].dx, counts[0].dx);
     QCOMPARE(panel->stateOf(CalibrationStep::forward), StepState::done);
     next(w, W::kSpin);
-    next(w, W::kLateral);
-    next(w, W::kDrive);
-    next(w, W::kResults);
+    skip_to_results(w);
     QVERIFY(w.context()->steps().result().has_value());
     QCOMPARE(panel->stateOf(CalibrationStep::review), StepState::done);
     QVERIFY2(page_text(w.currentPage(), "solve_error").isEmpty(), qPrintable(page_text(w.currentPage(), "solve_error")));
@@ -156,17 +152,10 @@ class TestWizardGuidance : public QObject {
     W w(simulator_options(file));
     w.show();
     next(w, W::kForward);
-    record(w, 0.55);
-    next(w, W::kSpin);
-    record(w, 1.0);
-    next(w, W::kLateral);
-    next(w, W::kDrive);
-    next(w, W::kResults);
+    record_push_and_spin(w);
+    skip_to_results(w);
     next(w, W::kSave);
-    auto* surface = w.currentPage()->findChild<QLineEdit*>(QStringLiteral("surface"));
-    surface->setFocus();
-    surface->selectAll();
-    QTest::keyClicks(surface, QStringLiteral("umbmark table"));
+    type_into(w.currentPage()->findChild<QLineEdit*>(QStringLiteral("surface")), QStringLiteral("umbmark table"));
     next(w, W::kExport);
     QCOMPARE(w.button(QWizard::CancelButton)->text(), QStringLiteral("Close"));  // saved: leaving loses nothing
     next(w, W::kUmbmark);

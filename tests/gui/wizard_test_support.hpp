@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QTest>
 
@@ -54,6 +55,14 @@ inline void type_into(QDoubleSpinBox* box, double value) {
   QCOMPARE(box->value(), value);
 }
 
+// Types a text into a line edit like a user: select all, type.
+inline void type_into(QLineEdit* edit, const QString& text) {
+  QVERIFY(edit);
+  edit->setFocus();
+  edit->selectAll();
+  QTest::keyClicks(edit, text);
+}
+
 inline void next(W& w, int expected_id) {
   QAbstractButton* b = w.button(w.currentPage()->isCommitPage() ? QWizard::CommitButton : QWizard::NextButton);
   QTRY_VERIFY2(b->isEnabled(), qPrintable(QStringLiteral("Next disabled on page %1").arg(w.currentId())));
@@ -70,6 +79,21 @@ inline void record(W& w, double value, ui::StepState expected = ui::StepState::d
   click(button(page, "record"));
   QTRY_COMPARE(w.context()->state(page->step()), expected);
   QVERIFY(w.context()->steps().has_recording());
+}
+
+// On the forward page: record the 0.55 m push, Next, record one spin turn —
+// the two maneuvers a calibration cannot do without.
+inline void record_push_and_spin(W& w) {
+  record(w, 0.55);
+  next(w, W::kSpin);
+  record(w, 1.0);
+}
+
+// From the spin page to Results, lateral and drive skipped (not recorded).
+inline void skip_to_results(W& w) {
+  next(w, W::kLateral);
+  next(w, W::kDrive);
+  next(w, W::kResults);
 }
 
 inline QString page_text(QWidget* w, const char* label) {
