@@ -106,13 +106,22 @@ std::string json_quote(const std::string& s) {
   return out + '"';
 }
 
+// Built by appending to one string, not as a chain of `string&& + "..."`:
+// GCC 12 at -O2 follows each link's move constructor into its copy from a
+// short string's inline buffer (dead: these strings are longer) and warns
+// -Warray-bounds on it, a false positive.
 std::string calibration_json(const std::string& node0, const std::string& port0, const std::string& name0) {
-  const auto q = json_quote;
-  return std::string(R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[)") +
-         R"({"device":{"port":)" + q(port0) + R"(,"name":)" + q(name0) + R"(,"node":)" + q(node0) +
-         R"(},"theta_rad":0,"position_m":[0,0.05],"counts_per_m":[10000,10000]},)" +
-         R"({"device":{"port":"usb-0000:00:14.0-2","node":"/dev/input/event6"},)" +
-         R"("theta_rad":0,"position_m":[0,-0.05],"counts_per_m":[10000,10000]}]})";
+  std::string json = R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[)"
+                     R"({"device":{"port":)";
+  json += json_quote(port0);
+  json += R"(,"name":)";
+  json += json_quote(name0);
+  json += R"(,"node":)";
+  json += json_quote(node0);
+  json += R"(},"theta_rad":0,"position_m":[0,0.05],"counts_per_m":[10000,10000]},)"
+          R"({"device":{"port":"usb-0000:00:14.0-2","node":"/dev/input/event6"},)"
+          R"("theta_rad":0,"position_m":[0,-0.05],"counts_per_m":[10000,10000]}]})";
+  return json;
 }
 
 }  // namespace
@@ -205,7 +214,9 @@ class TestFaultsSecurity : public QObject {
                                       " bytes (not a pose CSV?)",
              r.error().message.c_str());
     // A header beyond the bound too.
-    write_text(huge, std::string(kPoseCsvMaxLineBytes + 1, 't') + "\n");
+    std::string long_header(kPoseCsvMaxLineBytes + 1, 't');
+    long_header += '\n';  // appended, not `string(...) + "\n"`: see calibration_json
+    write_text(huge, long_header);
     const auto h = read_pose_csv(huge);
     QVERIFY2(!h.ok() && h.error().message.starts_with(huge + ":1: line longer than"), h.error().message.c_str());
     // At the bound exactly, a line is read; CRLF and a missing final newline too.
