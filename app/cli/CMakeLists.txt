@@ -1,5 +1,6 @@
 add_executable(odomice
   main.cpp
+  command_line.cpp
   cli_support.cpp
   recording_summary.cpp
   cmd_simulate.cpp
@@ -14,9 +15,9 @@ add_executable(odomice
   live_cli.cpp)
 target_link_libraries(odomice PRIVATE odomice::core odomice::remote odomice_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
-if(ODOMICE_PCH)  # CLI11 alone is ~7.7 s of each command's ~11 s compile
-  target_precompile_headers(odomice PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <string> <vector>)
-endif()
+# No precompiled header: CLI11 is only in command_line.cpp (commands.hpp says
+# why), nlohmann only in two commands; a shared header would put CLI11's
+# namespace-scope validator objects, built in every file, back into all.
 set_source_files_properties(cmd_serve.cpp PROPERTIES
   COMPILE_DEFINITIONS ODOMICE_VERSION="${PROJECT_VERSION}")
 install(TARGETS odomice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -18,19 +18,6 @@
 namespace odomice::cli {
 namespace {
 
-struct CalibrateArgs {
-  std::string forward;
-  double distance_m = 0.0;
-  std::string spin;
-  double turns = 0.0;
-  std::string lateral;
-  std::optional<double> lateral_distance_m;
-  std::vector<std::string> drives;
-  std::string method = "joint";
-  std::string surface = "unnamed surface";
-  std::string output;
-};
-
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // The forward push's devices define the mice; every other recording must
@@ -77,6 +64,8 @@ void print_result(const CalibrationResult& r, const std::optional<Calibration>& 
                 d.counts_per_m_rel.x * 100, d.counts_per_m_rel.y * 100);
   }
 }
+
+}  // namespace
 
 int run_calibrate(const CalibrateArgs& args) {
   auto method = parse_calibration_method(args.method);
@@ -139,27 +128,6 @@ int run_calibrate(const CalibrateArgs& args) {
   if (auto s = save_calibration(to_save, args.output); !s) return report(s.error());
   print_result(*result, previous);
   return kExitOk;
-}
-
-}  // namespace
-
-Runner add_calibrate(CLI::App& app) {
-  auto args = std::make_shared<CalibrateArgs>();
-  auto* sub = app.add_subcommand("calibrate", "Calibrate the mice from recorded maneuvers");
-  sub->add_option("--forward", args->forward, "Recording of a straight forward push")->required();
-  sub->add_option("--distance", args->distance_m, "Measured length of the forward push, metres")->required();
-  sub->add_option("--spin", args->spin, "Recording of N full turns about the robot origin")->required();
-  sub->add_option("--turns", args->turns, "Signed number of turns (CCW > 0)")->required();
-  sub->add_option("--lateral", args->lateral, "Recording of a sideways push (optional)");
-  sub->add_option("--lateral-distance", args->lateral_distance_m,
-                  "Measured length of the sideways push, metres (> 0 to the left)");
-  sub->add_option("--drive", args->drives, "Recording of free driving (repeatable)");
-  sub->add_option("--method", args->method, "joint (default: least squares) or paper (Eq. 6-9)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"joint", "paper"}));
-  sub->add_option("--surface", args->surface, "Name of the surface calibrated on")->capture_default_str();
-  sub->add_option("-o,--output", args->output, "Calibration JSON to write")->required();
-  return [args] { return run_calibrate(*args); };
 }
 
 }  // namespace odomice::cli

@@ -18,7 +18,10 @@ std::string hex4(unsigned v) {
   return b;
 }
 
-int run_devices(bool json) {
+}  // namespace
+
+int run_devices(const DevicesArgs& args) {
+  const bool json = args.json;
   auto mice = discover_mice();
   if (!mice) return report(mice.error());
   if (json) {
@@ -42,15 +45,6 @@ int run_devices(bool json) {
     }
   }
   return std::fflush(stdout) == 0 ? kExitOk : kExitRuntime;
-}
-
-}  // namespace
-
-Runner add_devices(CLI::App& app) {
-  auto json = std::make_shared<bool>(false);
-  auto* sub = app.add_subcommand("devices", "List the mice (evdev devices with REL_X and REL_Y)");
-  sub->add_flag("--json", *json, "Print JSON");
-  return [json] { return run_devices(*json); };
 }
 
 }  // namespace odomice::cli

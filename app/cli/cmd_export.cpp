@@ -12,14 +12,6 @@
 #include "odomice/calibration_file.hpp"
 
 namespace odomice::cli {
-namespace {
-
-struct ExportArgs {
-  std::string format;
-  std::string input;
-  std::string output;
-};
-
 int run_export(const ExportArgs& args) {
   auto format = parse_export_format(args.format);
   if (!format) return report(format.error());
@@ -34,19 +26,6 @@ int run_export(const ExportArgs& args) {
   }
   if (auto s = write_file_atomically(args.output, out); !s) return report(s.error());
   return kExitOk;
-}
-
-}  // namespace
-
-Runner add_export(CLI::App& app) {
-  auto args = std::make_shared<ExportArgs>();
-  auto* sub = app.add_subcommand("export", "Export a calibration as a C header, JSON or YAML");
-  sub->add_option("--format", args->format, "c-header, json or yaml")
-      ->required()
-      ->check(CLI::IsMember({"c-header", "json", "yaml"}));
-  sub->add_option("calibration", args->input, "Calibration JSON")->required();
-  sub->add_option("-o,--output", args->output, "File to write ('-': stdout)")->required();
-  return [args] { return run_export(*args); };
 }
 
 }  // namespace odomice::cli

@@ -13,11 +13,6 @@
 namespace odomice::cli {
 namespace {
 
-struct InfoArgs {
-  std::string recording;
-  bool json = false;
-};
-
 void print_json(const std::vector<DeviceSummary>& devices) {
   nlohmann::json doc;
   doc["devices"] = nlohmann::json::array();
@@ -51,6 +46,8 @@ void print_text(const std::string& path, const std::vector<DeviceSummary>& devic
   }
 }
 
+}  // namespace
+
 int run_info(const InfoArgs& args) {
   auto source = open_recording(args.recording);
   if (!source) return report(source.error());
@@ -61,17 +58,6 @@ int run_info(const InfoArgs& args) {
   else
     print_text(args.recording, *summary);
   return std::fflush(stdout) == 0 ? kExitOk : kExitRuntime;
-}
-
-}  // namespace
-
-Runner add_info(CLI::App& app) {
-  auto args = std::make_shared<InfoArgs>();
-  auto* sub = app.add_subcommand("info", "Per-device statistics of a recording");
-  sub->add_option("recording", args->recording, "libinput-record YAML, .evemu, or .events (+ .desc)")
-      ->required();
-  sub->add_flag("--json", args->json, "Print JSON");
-  return [args] { return run_info(*args); };
 }
 
 }  // namespace odomice::cli

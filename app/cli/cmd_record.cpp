@@ -22,12 +22,7 @@ namespace {
 
 constexpr auto kFlushEvery = std::chrono::milliseconds(500);
 
-struct RecordArgs {
-  std::string output;
-  double duration_s = 0.0;  // 0: until SIGINT / SIGTERM
-  bool grab = false;
-  std::vector<std::string> nodes;
-};
+}  // namespace
 
 int run_record(const RecordArgs& args) {
   install_stop_signals();
@@ -89,19 +84,6 @@ int run_record(const RecordArgs& args) {
                static_cast<unsigned long long>(frames_written), static_cast<unsigned long long>(dropped),
                args.output.c_str());
   return kExitOk;
-}
-
-}  // namespace
-
-Runner add_record(CLI::App& app) {
-  auto args = std::make_shared<RecordArgs>();
-  auto* sub = app.add_subcommand("record", "Record live mice to a libinput-record YAML file");
-  sub->add_option("-o,--output", args->output, "Recording to write (REC.yaml)")->required();
-  sub->add_option("--duration", args->duration_s, "Stop after S seconds (default: at Ctrl-C)")
-      ->check(CLI::PositiveNumber);
-  sub->add_flag("--grab", args->grab, "Grab the mice (EVIOCGRAB): they stop moving the desktop cursor");
-  sub->add_option("nodes", args->nodes, "Event nodes to record (default: every mouse)");
-  return [args] { return run_record(*args); };
 }
 
 }  // namespace odomice::cli

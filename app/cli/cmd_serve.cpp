@@ -33,18 +33,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using remote::Channel;
 
-struct ServeArgs {
-  std::string params;
-  std::string listen = "127.0.0.1:8765";
-  double period_ms = kDefaultPeriodS * 1e3;
-  std::string method = "twist";
-  bool no_outliers = false;
-  double speed = 1.0;
-  bool exit_at_end = false;
-  std::size_t wait_subscribers = 0;
-  std::string recording;
-};
-
 // Raw frames go out in batches of this much stream time.
 constexpr std::int64_t kFrameBatchUs = 10'000;
 // While no frames flow (a robot standing still), an empty batch carries the
@@ -188,6 +176,8 @@ void print_client_summary(const remote::FoxgloveServer& server) {
                  static_cast<unsigned long long>(c.status_messages));
 }
 
+}  // namespace
+
 int run_serve(const ServeArgs& args) {
   install_stop_signals();
   std::signal(SIGPIPE, SIG_IGN);  // a viewer that vanishes must not kill the robot's server
@@ -305,30 +295,6 @@ int run_serve(const ServeArgs& args) {
   (*server)->stop(stop_requested() ? kDrainOnSignal : kDrainAtEnd);
   print_client_summary(**server);
   return exit_code;
-}
-
-}  // namespace
-
-Runner add_serve(CLI::App& app) {
-  auto args = std::make_shared<ServeArgs>();
-  auto* sub = app.add_subcommand(
-      "serve", "Serve the pose, mouse health and raw frames over the Foxglove WebSocket protocol");
-  sub->add_option("--params", args->params, "Calibration JSON")->required();
-  sub->add_option("--listen", args->listen, "ADDR:PORT to listen on (port 0: any free port)")
-      ->capture_default_str();
-  sub->add_option("--period-ms", args->period_ms, "Step length in milliseconds (1-100)")
-      ->capture_default_str()->check(CLI::Range(1.0, 100.0));
-  sub->add_option("--method", args->method, "twist (default) or paper (Lu-Milios + Eq. 1)")
-      ->capture_default_str()->check(CLI::IsMember({"twist", "paper"}));
-  sub->add_flag("--no-outliers", args->no_outliers, "Disable leave-one-out outlier rejection");
-  sub->add_option("--speed", args->speed, "Replay speed (1 = real time, 0 = as fast as possible)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1000.0));
-  sub->add_flag("--exit-at-end", args->exit_at_end, "Exit when the recording ends (default: keep serving)");
-  sub->add_option("--wait-for-subscribers", args->wait_subscribers,
-                  "Start the replay once this many clients have subscribed")
-      ->capture_default_str();
-  sub->add_option("recording", args->recording, "Recording to replay (omit for the live mice)");
-  return [args] { return run_serve(*args); };
 }
 
 }  // namespace odomice::cli

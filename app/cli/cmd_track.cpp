@@ -15,20 +15,13 @@
 namespace odomice::cli {
 namespace {
 
-struct TrackArgs {
-  std::string params;
-  double period_ms = kDefaultPeriodS * 1e3;
-  std::string method = "twist";
-  bool no_outliers = false;
-  std::string recording;
-  std::string output;
-};
-
 // `-o RUN.mcap` writes the run as MCAP (poses, tf, mouse tracks, health, raw
 // frames); any other name is the pose CSV.
 bool wants_mcap(const std::string& output) {
   return output.size() > 5 && output.compare(output.size() - 5, 5, ".mcap") == 0;
 }
+
+}  // namespace
 
 int run_track(const TrackArgs& args) {
   auto calibration = load_calibration(args.params);
@@ -86,22 +79,6 @@ int run_track(const TrackArgs& args) {
     return report(Error{Errc::io_error, (args.output.empty() ? std::string("stdout") : args.output) +
                                             ": write failed"});
   return kExitOk;
-}
-
-}  // namespace
-
-Runner add_track(CLI::App& app) {
-  auto args = std::make_shared<TrackArgs>();
-  auto* sub = app.add_subcommand("track", "Estimate the robot's path from a recording");
-  sub->add_option("--params", args->params, "Calibration JSON")->required();
-  sub->add_option("--period-ms", args->period_ms, "Step length in milliseconds (1-100)")
-      ->capture_default_str()->check(CLI::Range(1.0, 100.0));
-  sub->add_option("--method", args->method, "twist (default) or paper (Lu-Milios + Eq. 1)")
-      ->capture_default_str()->check(CLI::IsMember({"twist", "paper"}));
-  sub->add_flag("--no-outliers", args->no_outliers, "Disable leave-one-out outlier rejection");
-  sub->add_option("recording", args->recording, "Recording to track (omit for live mice)");
-  sub->add_option("-o,--output", args->output, "Pose CSV to write (default: stdout); a .mcap name writes the run as MCAP");
-  return [args] { return run_track(*args); };
 }
 
 }  // namespace odomice::cli

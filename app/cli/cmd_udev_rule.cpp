@@ -10,13 +10,6 @@
 #include "odomice/udev_rule.hpp"
 
 namespace odomice::cli {
-namespace {
-
-struct UdevRuleArgs {
-  std::string calibration;
-  std::string output;
-};
-
 int run_udev_rule(const UdevRuleArgs& args) {
   auto calibration = load_calibration(args.calibration);
   if (!calibration) return report(calibration.error());
@@ -28,17 +21,6 @@ int run_udev_rule(const UdevRuleArgs& args) {
   }
   if (Status st = write_file_atomically(args.output, *rule); !st) return report(st.error());
   return kExitOk;
-}
-
-}  // namespace
-
-Runner add_udev_rule(CLI::App& app) {
-  auto args = std::make_shared<UdevRuleArgs>();
-  auto* sub = app.add_subcommand("udev-rule", "Print a udev rule hiding the calibrated mice from the desktop");
-  sub->add_option("calibration", args->calibration, "Calibration JSON")->required();
-  sub->add_option("-o,--output", args->output,
-                  "File to write (default: stdout), e.g. /etc/udev/rules.d/71-odomice-hide.rules");
-  return [args] { return run_udev_rule(*args); };
 }
 
 }  // namespace odomice::cli
