@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "live_trace.hpp"
 #include "odomice/live_source.hpp"
 #include "odomice/pose_csv.hpp"
 #include "odomice/stream_clock.hpp"
@@ -49,6 +50,10 @@ int run_track_live(const Calibration& calibration, const std::string& params_pat
   live_options.reorder_window_s = std::max(live_options.reorder_window_s, kLiveReorderWindowS);
   Estimator estimator(calibration.mice, *device_to_mouse, live_options);
 
+  LiveTrace trace;  // $ODOMICE_LIVE_TRACE: the estimator's input, to redo the run offline
+  if (!trace.open_from_env(devices))
+    return report(Error{Errc::io_error, trace.path() + ": cannot open for writing (" + kLiveTraceEnv + ")"});
+
   OutputFile out(output);
   if (!out.ok()) return report(Error{Errc::io_error, output + ": cannot open for writing"});
   PoseCsvWriter csv(out.get(), calibration.mice.size());
@@ -72,13 +77,19 @@ int run_track_live(const Calibration& calibration, const std::string& params_pat
     for (std::size_t i = 0; i < *n; ++i) {
       if (frames[i].device >= device_to_mouse->size()) continue;
       if (frames[i].kind == FrameKind::motion) clock.saw(frames[i].t_us, read_at);
+      trace.push(frames[i]);
       estimator.push(frames[i], on_step);
     }
-    if (clock.known()) estimator.advance(clock.now_us(), on_step);
+    if (clock.known()) {
+      const std::int64_t now_us = clock.now_us();
+      trace.advance(now_us);
+      estimator.advance(now_us, on_step);
+    }
     if (csv.failed()) break;  // the reader of the pipe went away
   }
   (*source)->stop();
   estimator.finish(on_step);
+  if (!trace.finish()) return report(Error{Errc::io_error, trace.path() + ": write failed (" + kLiveTraceEnv + ")"});
   if (!out.close())
     return report(Error{Errc::io_error, (output.empty() ? std::string("stdout") : output) + ": write failed"});
   return kExitOk;

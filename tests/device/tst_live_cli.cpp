@@ -6,9 +6,14 @@
 #include <QJsonObject>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "fake_mouse.hpp"
+#include "offline_replay.hpp"
 #include "umockdev_bed.hpp"
 
 using namespace odomice::test;
@@ -105,22 +110,76 @@ class TestLiveCli : public QObject {
     // umockdev_bed.hpp's push: three mice, nose forward, each report REL_Y
     // −20 = 2 mm forward, 150 reports 8 ms apart (125 Hz, 0.25 m/s) → a
     // 0.3 m straight push. Checks the wiring of live tracking: rows come
-    // out flushed, one per step, and end where the push ended. Frame-exact
-    // delivery is tst_live_source's job; here umockdev replays each mouse's
-    // file on its own thread, and under load their relative timing is off by
-    // a few ms, which no kernel does: at 0.25 m/s that is ~1 mm of apparent
-    // disagreement between mice, so 3 mm / 0.02 rad are the bounds (a lost
-    // frame is 2 mm per mouse, a mirrored axis 0.6 m, a lost mouse fails
-    // the match). The lead-in SYN_REPORT is 1 s before the motion.
+    // out flushed, one per step, and are the estimator's on exactly what
+    // live track read. Its input (ODOMICE_LIVE_TRACE, app/cli/live_trace.hpp:
+    // the frames in the order read, and the wall-clock advances) holds the
+    // injected frames with their files' stamps, exactly; redone offline it
+    // gives every row to the CSV's 9 digits; in stamp order the frames end
+    // on the push to 1e-9. umockdev's per-mouse replay threads fall behind
+    // one another under load (frames tens of ms late, which no kernel does),
+    // so the live end is only held to offline_replay.hpp's loose bound. The
+    // lead-in SYN_REPORT is 1 s before the motion.
     const Bed bed(push_mice(), push_motion(4'100'000));
-    const Run r = bed.run_track(bed.push_calibration(), 3);
+    const QString cal = bed.push_calibration();
+    const QString trace = bed.path(QStringLiteral("live.trace"));
+    const Run r = bed.run_shell(
+        QStringLiteral("ODOMICE_LIVE_TRACE='%3' '%1' track --params '%2' & pid=$!; sleep 3; kill -TERM $pid; wait $pid")
+            .arg(QStringLiteral(ODOMICE_CLI), cal, trace));
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const auto lines = r.out.trimmed().split('\n');
     QVERIFY2(lines.size() > 100, r.out.constData());  // ~120 steps of 10 ms
     QVERIFY(lines[0].startsWith("t_s,x_m,y_m,phi_rad"));
-    const auto last = lines.back().split(',');
-    const double x = last[1].toDouble(), y = last[2].toDouble(), phi = last[3].toDouble();
-    QVERIFY2(std::abs(x - 0.3) < 3e-3 && std::abs(y) < 3e-3 && std::abs(phi) < 0.02,
+
+    const TraceReplay replay = replay_trace(cal, trace);
+    QVERIFY2(replay.error.empty(), replay.error.c_str());
+    QVERIFY(replay.finished);
+    // The input is the injected push: per mouse 150 reports of (0, −20)
+    // stamped as umockdev reads the file's 5.1 s + k·8 ms. It parses the
+    // microseconds with strtol(base 0): the 12 reports in 6.000–6.099 s
+    // ("6.004000") are read as octal, cut at an 8 or 9 ("6.028000" →
+    // 6.000002), 4 of them back in time by up to 31.7 ms — the same for all
+    // three mice, so no disagreement between them, but out of order within
+    // each (the reader sorts each poll round). Compared as sorted sets.
+    QCOMPARE(replay.devices.size(), std::size_t{3});
+    std::vector<std::int64_t> expected;
+    for (int k = 0; k < 150; ++k) {
+      const std::int64_t us = 5'100'000 + k * 8000;
+      const std::string usec = QStringLiteral("%1").arg(us % 1'000'000, 6, 10, QLatin1Char('0')).toStdString();
+      expected.push_back(us / 1'000'000 * 1'000'000 + std::strtol(usec.c_str(), nullptr, 0));
+    }
+    std::sort(expected.begin(), expected.end());
+    std::vector<std::vector<std::int64_t>> stamps(3);
+    for (const odomice::Frame& f : replay.frames) {
+      QVERIFY(f.device < 3 && f.kind == odomice::FrameKind::motion);
+      QVERIFY2(f.dx == 0 && f.dy == -20, qPrintable(QStringLiteral("%1 %2").arg(f.dx).arg(f.dy)));
+      stamps[f.device].push_back(f.t_us);
+    }
+    for (auto& d : stamps) {
+      std::sort(d.begin(), d.end());
+      QCOMPARE(d, expected);
+    }
+
+    // Every row is the offline step (t_s printed %.6f, the pose %.9g).
+    QCOMPARE(std::size_t(lines.size() - 1), replay.steps.size());
+    for (std::size_t i = 0; i < replay.steps.size(); ++i) {
+      const auto row = lines[qsizetype(i) + 1].split(',');
+      const ReplayedStep& st = replay.steps[i];
+      const odomice::Pose2 live{row[1].toDouble(), row[2].toDouble(), row[3].toDouble()};
+      QVERIFY2(std::abs(row[0].toDouble() - st.t_s) < 1e-6 && pose_distance(live, st.pose) < 1e-8,
+               qPrintable(QStringLiteral("row %1: %2; offline %3 %4 %5 %6")
+                              .arg(i + 1).arg(QString::fromUtf8(lines[qsizetype(i) + 1]))
+                              .arg(st.t_s, 0, 'f', 6).arg(st.pose.x_m).arg(st.pose.y_m).arg(st.pose.phi_rad)));
+    }
+    const auto ideal = replay_frames(cal, replay.devices, sorted_by_stamp(replay.frames));
+    QVERIFY(!ideal.empty());
+    const odomice::Pose2 id = ideal.back().pose;
+    const odomice::Pose2 end = replay.steps.back().pose;
+    qInfo("live end x %.6f y %.6f phi %.6f, frames up to %.1f ms late; the same frames in stamp order: %.9f %.9f %.9f",
+          end.x_m, end.y_m, end.phi_rad, max_lateness_us(replay.frames) * 1e-3, id.x_m, id.y_m, id.phi_rad);
+    QVERIFY2(pose_distance(id, odomice::Pose2{kPushLengthM, 0.0, 0.0}) < 1e-9,
+             qPrintable(QStringLiteral("stamp order: end %1 %2 %3").arg(id.x_m).arg(id.y_m).arg(id.phi_rad)));
+    QVERIFY2(std::abs(end.x_m - kPushLengthM) < kLivePushBoundM && std::abs(end.y_m) < kLivePushBoundM &&
+                 std::abs(end.phi_rad) < kLivePushBoundRad,
              lines.back().constData());
   }
 

@@ -8,13 +8,16 @@
 // frame then reaches the estimator after a step it belongs to closed, its
 // counts land in the next open step, and the pose ends a few mm off the
 // push — which no kernel does. The stamps themselves are the events file's
-// (exact), so the frames and their order are all the input there is: the
-// live estimate must equal the estimator on them to rounding, whatever the
-// drift. Options are the live commands' (10 ms steps, twist, outliers on,
-// kLiveReorderWindowS).
+// as umockdev parses it (tst_live_cli checks them), so the frames and their
+// order are all the input there is (with live track's wall-clock advances:
+// its ODOMICE_LIVE_TRACE): the live estimate must equal the estimator on
+// them to rounding, whatever the drift. Options are the live commands'
+// (10 ms steps, twist, outliers on, kLiveReorderWindowS).
 #pragma once
 
+#include <QFile>
 #include <QString>
+#include <QStringList>
 
 #include <algorithm>
 #include <cmath>
@@ -64,6 +67,82 @@ inline std::vector<ReplayedStep> replay_frames(const QString& calibration_path,
   return steps;
 }
 
+// A live `odomice track` run's ODOMICE_LIVE_TRACE file (app/cli/live_trace.hpp)
+// redone: every push / advance / finish in its order, so the steps are
+// those the live run computed, to rounding.
+struct TraceReplay {
+  std::vector<DeviceInfo> devices;
+  std::vector<Frame> frames;  // the pushed frames, in order
+  std::vector<ReplayedStep> steps;
+  bool finished = false;      // the trace ends with `finish`
+  std::string error;          // set when the file, a line or the match is bad
+};
+
+inline TraceReplay replay_trace(const QString& calibration_path, const QString& trace_path) {
+  TraceReplay r;
+  QFile f(trace_path);
+  if (!f.open(QIODevice::ReadOnly)) {
+    r.error = trace_path.toStdString() + ": cannot read";
+    return r;
+  }
+  struct Op {
+    char kind;  // 'p' push, 'a' advance, 'f' finish
+    Frame frame;
+    std::int64_t t_us = 0;
+  };
+  std::vector<Op> ops;
+  for (const QByteArray& raw : f.readAll().split('\n')) {
+    const QStringList w = QString::fromUtf8(raw).split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    if (w.isEmpty() || w[0].startsWith(QLatin1Char('#'))) continue;
+    if (w[0] == QStringLiteral("device") && w.size() == 4) {
+      DeviceInfo d;
+      d.port = w[2] == QStringLiteral("-") ? std::string() : w[2].toStdString();
+      d.node = w[3] == QStringLiteral("-") ? std::string() : w[3].toStdString();
+      r.devices.push_back(d);
+    } else if (w[0] == QStringLiteral("push") && w.size() == 6) {
+      Op op{'p', {}, 0};
+      op.frame.t_us = w[1].toLongLong();
+      op.frame.device = static_cast<DeviceIndex>(w[2].toUInt());
+      op.frame.kind = w[3] == QStringLiteral("dropped")   ? FrameKind::dropped
+                      : w[3] == QStringLiteral("added")   ? FrameKind::device_added
+                      : w[3] == QStringLiteral("removed") ? FrameKind::device_removed
+                                                          : FrameKind::motion;
+      op.frame.dx = w[4].toInt();
+      op.frame.dy = w[5].toInt();
+      r.frames.push_back(op.frame);
+      ops.push_back(op);
+    } else if (w[0] == QStringLiteral("advance") && w.size() == 2) {
+      ops.push_back(Op{'a', {}, w[1].toLongLong()});
+    } else if (w[0] == QStringLiteral("finish") && w.size() == 1) {
+      ops.push_back(Op{'f', {}, 0});
+    } else {
+      r.error = "bad trace line: " + raw.toStdString();
+      return r;
+    }
+  }
+  auto calibration = load_calibration(calibration_path.toStdString());
+  if (!calibration) {
+    r.error = calibration.error().message;
+    return r;
+  }
+  auto device_to_mouse = match_devices(*calibration, r.devices);
+  if (!device_to_mouse) {
+    r.error = device_to_mouse.error().message;
+    return r;
+  }
+  Estimator estimator(calibration->mice, *device_to_mouse, live_estimator_options());
+  const StepCallback on_step = [&r](const Step& s) { r.steps.push_back({s.t_s, s.pose}); };
+  for (const Op& op : ops) {
+    if (op.kind == 'p') estimator.push(op.frame, on_step);
+    else if (op.kind == 'a') estimator.advance(op.t_us, on_step);
+    else {
+      estimator.finish(on_step);
+      r.finished = true;
+    }
+  }
+  return r;
+}
+
 // The same frames in stamp order (stable: one mouse's frames keep theirs):
 // what a drift-free delivery would have given.
 inline std::vector<Frame> sorted_by_stamp(std::vector<Frame> frames) {
@@ -74,6 +153,8 @@ inline std::vector<Frame> sorted_by_stamp(std::vector<Frame> frames) {
 // How far behind the newest stamp already delivered the latest-delivered
 // frame was (0 when the frames came in stamp order), in µs. Beyond one
 // report period + the reorder window (8 + 5 ms here) a frame misses its step.
+// The push's own stamps give 31.7 ms (umockdev reads 4 of each mouse's
+// stamps back in time: tst_live_cli); more is the replay threads' drift.
 inline std::int64_t max_lateness_us(const std::vector<Frame>& frames) {
   std::int64_t newest = 0, worst = 0;
   bool any = false;
