@@ -46,8 +46,10 @@ void LiveStatus::refresh() {
                         .arg(QString::fromStdString(st->state))
                         .arg(st->gaps)
                         .arg(st->dropped_frames));
-    label_->setStyleSheet(st->state.rfind("streaming", 0) == 0 ? QString()
-                                                               : QStringLiteral("color: #c60; font-weight: bold"));
+    // Streaming, or a replay that finished: news, not trouble.
+    label_->setStyleSheet(st->state.rfind("streaming", 0) == 0 || st->ended
+                              ? QString()
+                              : QStringLiteral("color: #c60; font-weight: bold"));
     return;
   }
   const auto counters = session_->liveCounters();

@@ -30,6 +30,19 @@ constexpr std::size_t kMaxQueuedFrames = 240000;
 // the GUI's live loop advances the estimator on it while no frame comes, and
 // a frame stamped before "now" could land in a step already closed.
 constexpr std::int64_t kMarginUs = 100'000;
+// Mid-stream the offset is only raised at a pause of the robot's stream (no
+// frame of any mouse for this long), where it inserts still time where the
+// robot stood still anyway: a frame's counts are spread back over at most
+// 1.5 report periods (<= 12.75 ms), so no mouse's interval straddles such a
+// pause either. Raised in motion (a batch held > kMarginUs by the network),
+// it shifted every later frame by the delay: a false stop of that length in
+// the steps (tst_remote_source: 250 ms held, 25 still steps inserted, the
+// speed plot dropping to 0) and the last poll before the cut split between
+// steps for one mouse and not the others.
+constexpr std::int64_t kRetimePauseUs = 50'000;
+// The close reason `odomice serve` gives when its replay ended (--exit-at-end,
+// docs/remote-protocol.md): not a drop, nothing to reconnect to.
+constexpr const char* kReplayFinishedReason = "replay finished";
 
 std::optional<FrameKind> frame_kind(const QString& s) {
   if (s == QLatin1String("motion")) return FrameKind::motion;
@@ -127,7 +140,19 @@ class Client : public QObject {
   }
 
   void onLost(const QString& why) {
-    if (stopping_ || retry_->isActive() || in_lost_) return;
+    if (stopping_ || ended_ || retry_->isActive() || in_lost_) return;
+    if (socket_->closeCode() == QWebSocketProtocol::CloseCodeGoingAway &&
+        socket_->closeReason() == QLatin1String(kReplayFinishedReason)) {
+      // The served recording ended: its last frames are in the queue; read()
+      // hands them over, then at_end() says so (the estimator finishes).
+      ended_ = true;
+      std::lock_guard lock(shared_->mutex);
+      shared_->status.connected = false;
+      shared_->status.ended = true;
+      shared_->status.state = "replay finished (" + shared_->address + ")";
+      shared_->cv.notify_all();
+      return;
+    }
     in_lost_ = true;  // abort() below emits disconnected() at once
     if (socket_->state() != QAbstractSocket::UnconnectedState) socket_->abort();
     in_lost_ = false;
@@ -201,18 +226,25 @@ class Client : public QObject {
       }
       const std::int64_t remote_us = o.value(QLatin1String("t_us")).toInteger();
       std::int64_t t_us = remote_us + offset_us_;
-      // The offset stays constant (the robot's time steps are kept) unless a
-      // frame would fall behind the local clock (first frame, a network
-      // that got slower) or, after a reconnection, behind the last frame (a
-      // restarted server whose clock starts over): then it only grows.
+      // The offset stays constant (the robot's time steps are kept). It only
+      // grows, for the first frame, after a reconnection when a frame would
+      // fall behind the local clock or the last frame (a restarted server
+      // whose clock starts over), and mid-stream for a frame behind the
+      // local clock (a network that got slower) only at a pause of the
+      // robot's stream (kRetimePauseUs). A late frame in motion keeps its
+      // place: the estimator has not closed its step unless the window
+      // waited past the margin for it (then its counts go to the next step).
       const std::int64_t now_us = monotonic_now_us();
-      if (last_t_us_ < 0 || t_us < now_us || (after_reconnect_ && t_us <= last_t_us_)) {
+      const bool at_pause = last_remote_us_ >= 0 && remote_us - last_remote_us_ >= kRetimePauseUs;
+      if (last_t_us_ < 0 || (after_reconnect_ && (t_us < now_us || t_us <= last_t_us_)) ||
+          (t_us < now_us && at_pause)) {
         offset_us_ = std::max(now_us + kMarginUs - remote_us,
                               last_t_us_ < 0 ? INT64_MIN / 2 : last_t_us_ + 1000 - remote_us);
         t_us = remote_us + offset_us_;
       }
       after_reconnect_ = false;
       last_t_us_ = std::max(last_t_us_, t_us);
+      last_remote_us_ = remote_us;
       Frame frame{t_us, DeviceIndex(local[std::size_t(device)]), *kind,
                   std::int32_t(o.value(QLatin1String("dx")).toInteger()),
                   std::int32_t(o.value(QLatin1String("dy")).toInteger())};
@@ -242,7 +274,9 @@ class Client : public QObject {
   bool after_reconnect_ = false;
   bool stopping_ = false;
   bool in_lost_ = false;
+  bool ended_ = false;
   std::int64_t last_t_us_ = -1, offset_us_ = 0;
+  std::int64_t last_remote_us_ = -1;  // the robot's stamp of the last frame delivered
   std::map<std::string, int> index_of_;
 };
 
@@ -294,6 +328,11 @@ Result<std::size_t> RemoteSource::read(std::span<Frame> out) {
   std::copy_n(impl_->queue.begin(), n, out.begin());
   impl_->queue.erase(impl_->queue.begin(), impl_->queue.begin() + std::ptrdiff_t(n));
   return n;
+}
+
+bool RemoteSource::at_end() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->status.ended && impl_->queue.empty();
 }
 
 std::string RemoteSource::description() const { return "robot " + impl_->address; }

@@ -9,15 +9,20 @@
 // waits for it): frames of devices that appear later are dropped and counted
 // (the estimator's device → mouse map is fixed when the source opens).
 //
-// A dropped connection is retried with backoff (0.25 s doubling to 4 s);
-// motion while disconnected is lost: status() counts such gaps, and the
+// A dropped connection is retried with backoff (0.25 s doubling to 4 s),
+// except when the server closes with "replay finished" (`odomice serve
+// --exit-at-end` at the end of its recording): then status() says so, no
+// gap is counted, and at_end() turns true once the last frames were read.
+// Motion while disconnected is lost: status() counts such gaps, and the
 // window marks where they were in the path. Times: the robot's stream clock
 // (its CLOCK_MONOTONIC, or a served recording's file time) is not this
 // machine's, so frames are re-timed by a constant offset onto the local
 // CLOCK_MONOTONIC, 100 ms ahead (the GUI advances a live estimator on it
-// while no frame comes). The offset only grows: when a frame would fall
-// behind the local clock, or — a restarted server whose clock starts over —
-// behind the last frame; steps keep the robot's spacing.
+// while no frame comes). The offset only grows: for a frame that would fall
+// behind the local clock, at a pause of the robot's stream (>= 50 ms
+// without frames: raised in motion, it inserted a false stop as long as the
+// network's delay) or after a reconnection, and — a restarted server whose
+// clock starts over — behind the last frame; steps keep the robot's spacing.
 #pragma once
 
 #include <chrono>
@@ -39,6 +44,7 @@ struct RemoteStatus {
   std::uint64_t gaps = 0;            // connections lost after frames had come
   std::uint64_t frames = 0;          // frames delivered
   std::uint64_t dropped_frames = 0;  // frames of devices unknown when the source opened
+  bool ended = false;                // the server's replay finished (no reconnecting)
 };
 
 class RemoteSource : public Source {
@@ -51,7 +57,7 @@ class RemoteSource : public Source {
 
   std::vector<DeviceInfo> devices() const override;
   Result<std::size_t> read(std::span<Frame> out) override;
-  bool at_end() const override { return false; }
+  bool at_end() const override;  // the replay finished and every frame was read
   std::string description() const override;
 
   RemoteStatus status() const;  // thread-safe

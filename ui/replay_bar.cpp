@@ -61,9 +61,10 @@ void ReplayBar::refresh() {
     slider_->setRange(int(std::floor(start / kSliderStepS)), int(std::ceil(std::max(end, now) / kSliderStepS)));
     slider_->setValue(int(std::lround(now / kSliderStepS)));
   }
-  // Stream time, as on the plots' time axis and in the CSV's t_s.
-  QString text = tr("t = %1 s").arg(now, 0, 'f', 1);
-  if (!session_->truth().empty() || session_->isFinished()) text += tr(" / %1 s").arg(end, 0, 'f', 1);
+  // Stream time as on the plots' time axis (a live run's since its first frame).
+  const double origin = session_->timeOriginS();
+  QString text = tr("t = %1 s").arg(now - origin, 0, 'f', 1);
+  if (!session_->truth().empty() || session_->isFinished()) text += tr(" / %1 s").arg(end - origin, 0, 'f', 1);
   if (session_->isFinished()) text += tr(" (end)");
   time_->setText(text);
 }

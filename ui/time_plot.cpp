@@ -3,9 +3,30 @@
 #include "tracking_session.hpp"
 
 namespace odomice::ui {
+namespace {
+
+// Tick labels as time since `origin_s` (TrackingSession::timeOriginS()):
+// the graphs keep the stream's clock as keys (what seeks, the cursor and
+// the CSV use), the ticks are placed at round numbers of the shown time.
+class OriginTicker : public QCPAxisTicker {
+ public:
+  double origin_s = 0.0;
+  void generate(const QCPRange& range, const QLocale& locale, QChar formatChar, int precision,
+                QVector<double>& ticks, QVector<double>* subTicks, QVector<QString>* tickLabels) override {
+    QCPAxisTicker::generate(range - origin_s, locale, formatChar, precision, ticks, subTicks, tickLabels);
+    for (double& t : ticks) t += origin_s;
+    if (subTicks)
+      for (double& t : *subTicks) t += origin_s;
+  }
+};
+
+}  // namespace
 
 TimePlot::TimePlot(const TrackingSession* session, QWidget* parent) : QCustomPlot(parent), session_(session) {
   xAxis->setLabel(tr("time (s)"));
+  auto ticker = QSharedPointer<OriginTicker>::create();
+  ticker_ = ticker.get();
+  xAxis->setTicker(ticker);
   setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   axisRect()->setRangeDrag(Qt::Horizontal);
   axisRect()->setRangeZoom(Qt::Horizontal);
@@ -81,6 +102,7 @@ void TimePlot::refresh() {
     appended_ = history.size();
   }
   const double now = session_->streamTimeS();
+  static_cast<OriginTicker*>(ticker_)->origin_s = session_->timeOriginS();
   cursor_->point1->setCoords(now, 0);
   cursor_->point2->setCoords(now, 1);
   if (follow_time_) {

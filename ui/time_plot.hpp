@@ -2,7 +2,9 @@
 // only the history's new steps to its QCPGraphs (which sample adaptively),
 // shows the replay position as a vertical line, scrolls with the run (last
 // kWindowS seconds) until the user pans or zooms, and shares its time axis
-// with the other time plots (link()). A click asks to seek there.
+// with the other time plots (link()). A click asks to seek there. The axis
+// labels time since TrackingSession::timeOriginS() (a live or remote run:
+// its first frame, not the machine's uptime).
 #pragma once
 
 #include <qcustomplot.h>
@@ -39,6 +41,7 @@ class TimePlot : public QCustomPlot {
   void setTimeRange(const QCPRange& range);
 
   QCPItemStraightLine* cursor_ = nullptr;
+  QCPAxisTicker* ticker_ = nullptr;  // an OriginTicker (time_plot.cpp), owned by xAxis
   std::size_t appended_ = 0;
   std::size_t revision_ = 0;  // the history's revision() the graphs were built from
   bool follow_time_ = true;

@@ -68,6 +68,11 @@ class TrackingSession : public QObject {
   const PathDecimator& truthPath() const { return truth_path_; }  // up to streamTimeS()
 
   double startTimeS() const { return start_time_s_; }
+  // Where the shown time (plots' axis, "t = … s") counts from: recordings and
+  // the simulator show their own clock (as the CSV's t_s, and seeks use it);
+  // live mice and a robot's stream (CLOCK_MONOTONIC: this machine's uptime,
+  // e.g. 6075 s) count from their first frame.
+  double timeOriginS() const { return real_time_ ? start_time_s_ : 0.0; }
   double streamTimeS() const { return stream_time_s_; }
   double endTimeS() const;  // known end (simulator) or the furthest seen
   bool isFinished() const { return finished_; }

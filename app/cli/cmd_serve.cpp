@@ -292,7 +292,10 @@ int run_serve(const ServeArgs& args) {
       while (!stop_requested()) sleep_until(Clock::now() + std::chrono::milliseconds(200), pub);
     }
   }
-  (*server)->stop(stop_requested() ? kDrainOnSignal : kDrainAtEnd);
+  // The end of a replay says so in the close (a viewer stops reconnecting).
+  const bool replay_finished = !args.recording.empty() && exit_code == kExitOk && !stop_requested();
+  (*server)->stop(stop_requested() ? kDrainOnSignal : kDrainAtEnd,
+                  replay_finished ? remote::kReplayFinishedReason : remote::kServerStoppingReason);
   print_client_summary(**server);
   return exit_code;
 }

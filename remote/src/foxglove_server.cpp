@@ -320,7 +320,7 @@ struct FoxgloveServer::Impl {
     }
   }
 
-  void close_all() {
+  void close_all(const std::string& reason) {
     websocketpp::lib::error_code ec;
     ws.stop_listening(ec);
     std::vector<Hdl> hdls;
@@ -328,7 +328,7 @@ struct FoxgloveServer::Impl {
       std::lock_guard<std::mutex> lock(mutex);
       for (auto& [hdl, id] : by_hdl) hdls.push_back(hdl);
     }
-    for (Hdl& h : hdls) ws.close(h, websocketpp::close::status::going_away, "server stopping", ec);
+    for (Hdl& h : hdls) ws.close(h, websocketpp::close::status::going_away, reason, ec);
   }
 };
 
@@ -435,7 +435,7 @@ std::vector<ClientStats> FoxgloveServer::client_stats() const {
   return out;
 }
 
-void FoxgloveServer::stop(std::chrono::milliseconds drain) {
+void FoxgloveServer::stop(std::chrono::milliseconds drain, std::string_view close_reason) {
   Impl& s = *impl_;
   if (s.stopped.exchange(true)) return;
   using clock = std::chrono::steady_clock;
@@ -454,7 +454,7 @@ void FoxgloveServer::stop(std::chrono::milliseconds drain) {
     asio::post(s.ws.get_io_service(), [&s] { s.flush(); });  // refreshes the backlogs
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  asio::post(s.ws.get_io_service(), [&s] { s.close_all(); });
+  asio::post(s.ws.get_io_service(), [&s, reason = std::string(close_reason)] { s.close_all(reason); });
   // A client that reads answers the close at once; a stalled one never will.
   const auto close_end = clock::now() + std::chrono::milliseconds(500);
   while (clock::now() < close_end) {

@@ -212,7 +212,6 @@ class TestRemoteServeGui : public QObject {
     auto* action = window.findChild<QAction*>(QStringLiteral("action_connect_robot"));
     QVERIFY(action);
     action->trigger();  // returns once the first frames came (RemoteSource::connect)
-    const double t_first_s = monotonic_now_s();  // at or after the first frame arrived
     QCOMPARE(answers.answered(), 1);
     QVERIFY2(session.isOpen(), qPrintable(window.statusBar()->currentMessage()));
     QCOMPARE(session.spec().kind, SourceKind::remote);
@@ -221,21 +220,24 @@ class TestRemoteServeGui : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!serve.running(), 30000);
     QCOMPARE(serve.finished(), 0);
     QCOMPARE(serve.dropped_messages(), 0);  // the server's queue dropped nothing
-    // The replay ended: the server went away (code 1001) and the window,
-    // which cannot tell that from a robot shutting down, says so and retries.
-    QTRY_VERIFY2_WITH_TIMEOUT(window.liveLabel()->text().contains(QStringLiteral("reconnecting in")),
+    // The replay ended: the server closed with "replay finished" (code
+    // 1001) and the window says so instead of reconnecting; its run
+    // finishes (the estimator closes the last steps).
+    QTRY_VERIFY2_WITH_TIMEOUT(window.liveLabel()->text().startsWith(QStringLiteral("replay finished")),
                               qPrintable(window.liveLabel()->text()), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(session.isFinished(), 10000);
     const RemoteStatus st = remote_status();
     QCOMPARE(qint64(st.frames), frames_a_);
     QCOMPARE(st.dropped_frames, std::uint64_t{0});
-    QCOMPARE(st.gaps, std::uint64_t{1});
-
-    // The window closes steps on its own clock once no frame comes: wait
-    // until it passed the last frame (re-timed: first frame + 100 ms margin
-    // + the recording's span) by three steps.
+    QCOMPARE(st.gaps, std::uint64_t{0});
+    QVERIFY(st.ended);
+    QCOMPARE(window.pathView()->gapMarkCount(), std::size_t{0});
     const auto& h = session.history();
-    const double last_frame_s = t_first_s + 0.1 + (truth_a_.last_t_s - truth_a_.first_t_s);
-    QTRY_VERIFY_WITH_TIMEOUT(!h.t_s().empty() && h.t_s().back() > last_frame_s + 0.03, 30000);
+    // Its time counts from the first frame: the last step is the
+    // recording's span after it (within the idle steps closed meanwhile).
+    QVERIFY(!h.t_s().empty());
+    const double shown_s = h.t_s().back() - session.timeOriginS();
+    QVERIFY2(shown_s >= truth_a_.last_t_s - truth_a_.first_t_s - 0.02 && shown_s < 30.0, qPrintable(QString::number(shown_s)));
     // Same frames, same spacing, same estimator: the poses agree to the
     // CSV's 9 significant digits (< 1e-8 over these few metres; the re-timed
     // absolute times change the last bits, ~1e-12). One lost 10 ms batch
@@ -244,7 +246,7 @@ class TestRemoteServeGui : public QObject {
     QVERIFY2(std::abs(got.x_m - want.x_m) < 1e-7 && std::abs(got.y_m - want.y_m) < 1e-7 &&
                  std::abs(got.phi_rad - want.phi_rad) < 1e-7,
              qPrintable(pose_text(got) + QStringLiteral(" vs odomice track ") + pose_text(want)));
-    QVERIFY(h.size() > std::size_t(truth_a_.rows));  // every step of the CLI, then still ones
+    QVERIFY(h.size() >= std::size_t(truth_a_.rows));  // every step of the CLI (then still ones)
 
     session.close();
     QCOMPARE(RemoteSource::latest_status().has_value(), false);

@@ -4,10 +4,12 @@
 // message data of a simulated recording, batched by 10 ms of stream time as
 // `odomice serve` does, far faster than real time); the truth is the CLI's
 // own tracking loop on that recording.
+#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLocale>
 #include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
@@ -27,7 +29,9 @@
 #include "main_window.hpp"
 #include "path_view.hpp"
 #include "remote_source.hpp"
+#include "replay_bar.hpp"
 #include "tracking_session.hpp"
+#include "twist_plot.hpp"
 
 using namespace odomice;
 using namespace odomice::ui;
@@ -39,6 +43,7 @@ namespace {
 struct Batch {
   std::uint64_t t_ns;
   QByteArray json;
+  std::vector<Frame> frames;
 };
 std::vector<Batch> batches_of(const std::string& recording) {
   std::vector<Batch> out;
@@ -51,7 +56,7 @@ std::vector<Batch> batches_of(const std::string& recording) {
     std::string json;
     const std::uint64_t t_ns = foxglove::us_to_ns(batch.back().t_us);
     foxglove::append_raw_frames(json, t_ns, devices, batch);
-    out.push_back({t_ns, QByteArray::fromStdString(json)});
+    out.push_back({t_ns, QByteArray::fromStdString(json), batch});
     batch.clear();
   };
   (void)for_each_frame(**source, [&](const Frame& f) {
@@ -63,7 +68,10 @@ std::vector<Batch> batches_of(const std::string& recording) {
 }
 
 // A scripted Foxglove server: serverInfo + advertise on connect; after a
-// subscribe to /odomice/frames it sends batches [next, stop_at) in bursts.
+// subscribe to /odomice/frames it sends batches [next, stop_at) in bursts,
+// or paced at 1x (setPaced) with the batches from `hold_at` on held back
+// `hold_ms` (a stalled network); after the last one it closes with
+// `close_reason` when set (as `odomice serve --exit-at-end` does).
 class ScriptedServer : public QObject {
  public:
   ScriptedServer(std::vector<Batch> batches) : batches_(std::move(batches)) {}
@@ -88,6 +96,12 @@ class ScriptedServer : public QObject {
     next_ = next;
     stop_at_ = stop_at;
   }
+  void setPaced(std::size_t hold_at, double hold_ms) {
+    paced_ = true;
+    hold_at_ = hold_at;
+    hold_ms_ = hold_ms;
+  }
+  void setCloseReason(const QString& reason) { close_reason_ = reason; }
 
   quint16 port_ = 0;
   std::atomic<std::size_t> sent{0};  // index one past the last batch sent
@@ -112,12 +126,21 @@ class ScriptedServer : public QObject {
       ++subscriptions;
       timer_.disconnect();
       connect(&timer_, &QTimer::timeout, this, [this, c] { burst(c); });
+      clock_.start();
+      first_ = next_;
       timer_.start(1);
     });
   }
+  // When batch i is due (paced): its stream time since the first one sent,
+  // held ones not before the hold's start + hold_ms.
+  double due_ms(std::size_t i) const {
+    const auto since_ms = [this](std::size_t k) { return double(batches_[k].t_ns - batches_[first_].t_ns) * 1e-6; };
+    return i >= hold_at_ ? std::max(since_ms(i), since_ms(hold_at_) + hold_ms_) : since_ms(i);
+  }
   void burst(QWebSocket* c) {
-    // 20 batches (0.2 s of stream time) per millisecond-ish tick.
-    for (int k = 0; k < 20 && next_ < stop_at_; ++k, ++next_) {
+    // Bursts: 20 batches (0.2 s of stream time) per millisecond-ish tick.
+    for (int k = 0; (paced_ || k < 20) && next_ < stop_at_; ++k, ++next_) {
+      if (paced_ && due_ms(next_) > double(clock_.nsecsElapsed()) * 1e-6) break;
       const Batch& b = batches_[next_];
       QByteArray msg(13, '\0');
       msg[0] = 0x01;
@@ -126,7 +149,10 @@ class ScriptedServer : public QObject {
       c->sendBinaryMessage(msg + b.json);
       sent = next_ + 1;
     }
-    if (next_ >= stop_at_) timer_.stop();
+    if (next_ >= stop_at_) {
+      timer_.stop();
+      if (!close_reason_.isEmpty()) c->close(QWebSocketProtocol::CloseCodeGoingAway, close_reason_);
+    }
   }
 
   std::vector<Batch> batches_;
@@ -134,7 +160,12 @@ class ScriptedServer : public QObject {
   QWebSocket* client_ = nullptr;
   QTimer timer_{this};
   quint32 sub_id_ = 0;
-  std::size_t next_ = 0, stop_at_ = 0;
+  std::size_t next_ = 0, stop_at_ = 0, first_ = 0;
+  bool paced_ = false;
+  std::size_t hold_at_ = SIZE_MAX;
+  double hold_ms_ = 0.0;
+  QElapsedTimer clock_;
+  QString close_reason_;
 };
 
 // The CLI loop's steps (t_s, pose), to compare with the window's history.
@@ -148,6 +179,23 @@ std::vector<TimedPose> cli_steps(const std::string& recording, const std::string
   Estimator estimator(cal->mice, *map, {});
   const StepCallback on_step = [&](const Step& s) { steps.push_back({s.t_s, s.pose}); };
   (void)for_each_frame(**source, [&](const Frame& f) { estimator.push(f, on_step); });
+  estimator.finish(on_step);
+  return steps;
+}
+
+// The CLI loop's steps over the frames of batches [from, n), then finish().
+std::vector<TimedPose> steps_of(const std::vector<Batch>& batches, std::size_t from, std::size_t n,
+                                const std::string& recording, const std::string& calibration) {
+  std::vector<TimedPose> steps;
+  auto cal = load_calibration(calibration);
+  auto source = open_recording(recording);
+  if (!cal || !source) return steps;
+  auto map = match_devices(*cal, (*source)->devices());
+  if (!map) return steps;
+  Estimator estimator(cal->mice, *map, {});
+  const StepCallback on_step = [&](const Step& s) { steps.push_back({s.t_s, s.pose}); };
+  for (std::size_t b = from; b < n && b < batches.size(); ++b)
+    for (const Frame& f : batches[b].frames) estimator.push(f, on_step);
   estimator.finish(on_step);
   return steps;
 }
@@ -292,6 +340,143 @@ class TestRemoteSource : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(window.liveLabel()->text().startsWith(QStringLiteral("streaming from")), 10000);
     QCOMPARE(window.pathView()->gapMarkCount(), std::size_t{1});
     session.close();
+  }
+
+  // `odomice serve --exit-at-end` closes with "replay finished" (1001) at
+  // the end of its recording: the window says so, does not reconnect or
+  // count a gap, and finishes the run (the estimator's last steps close:
+  // the final pose is the CLI's on those frames). Its time axis counts from
+  // the first frame, not from this machine's boot (CLOCK_MONOTONIC).
+  void a_finished_replay_says_so_and_ends_the_run() {
+    ServerThread st(batches_);
+    ScriptedServer& server = st.server;
+    constexpr std::size_t n = 300;  // 3 s of the square
+    bool listening = false;
+    on_thread(&server, [&] {
+      listening = server.listen(0);
+      server.setRange(0, n);
+      server.setCloseReason(QStringLiteral("replay finished"));
+    });
+    QVERIFY(listening);
+
+    TrackingSession session;
+    MainWindow window(&session);
+    SourceSpec spec;
+    spec.kind = SourceKind::remote;
+    spec.remote_address = "127.0.0.1:" + std::to_string(server.port_);
+    spec.calibration_path = cal_.toStdString();
+    QVERIFY(window.openSource(spec));
+    QTRY_VERIFY_WITH_TIMEOUT(session.isFinished(), 30000);
+    QTRY_VERIFY2_WITH_TIMEOUT(window.liveLabel()->text().startsWith(QStringLiteral("replay finished")),
+                              qPrintable(window.liveLabel()->text()), 5000);
+    QTest::qWait(800);  // a reconnection would come 0.25 s after the close
+    QCOMPARE(server.subscriptions.load(), 1);
+    QVERIFY2(!window.liveLabel()->text().contains(QStringLiteral("reconnecting")),
+             qPrintable(window.liveLabel()->text()));
+    QVERIFY2(window.liveLabel()->text().contains(QStringLiteral("gaps: 0")), qPrintable(window.liveLabel()->text()));
+    QCOMPARE(window.pathView()->gapMarkCount(), std::size_t{0});
+
+    const auto want = steps_of(batches_, 0, n, rec_.toStdString(), cal_.toStdString());
+    QVERIFY(want.size() > 250);
+    const Pose2 got = session.history().pose();
+    QVERIFY2(std::abs(got.x_m - want.back().pose.x_m) < 1e-9 && std::abs(got.y_m - want.back().pose.y_m) < 1e-9 &&
+                 std::abs(got.phi_rad - want.back().pose.phi_rad) < 1e-9,
+             qPrintable(pose_text(got) + QStringLiteral(" vs ") + pose_text(want.back().pose)));
+
+    // "t = 3.0 s": the frames' span (first to last frame, bursts keep one
+    // offset), 0.05 s for the one decimal shown.
+    const double span_s = double(batches_[n - 1].frames.back().t_us - batches_[0].frames.front().t_us) * 1e-6;
+    QLabel* t_label = nullptr;
+    for (QLabel* l : window.replayBar()->findChildren<QLabel*>())
+      if (l->text().startsWith(QStringLiteral("t = "))) t_label = l;
+    QVERIFY(t_label);
+    window.replayBar()->refresh();
+    const double shown_s = t_label->text().section(QLatin1Char(' '), 2, 2).toDouble();
+    QVERIFY2(std::abs(shown_s - span_s) < 0.051, qPrintable(t_label->text() + QStringLiteral(" vs %1 s").arg(span_s)));
+    // The twist plot's time ticks label the run's 0 .. 3 s too.
+    window.twistPlot()->replot();
+    const QVector<QString> ticks = window.twistPlot()->xAxis->tickVectorLabels();
+    QVERIFY(ticks.size() >= 2);
+    for (const QString& tick : ticks) {
+      const double t_s = QLocale().toDouble(tick);
+      QVERIFY2(t_s >= -1.0 && t_s <= span_s + 1.0, qPrintable(ticks.join(QLatin1Char(' '))));
+    }
+    session.close();
+  }
+
+  // At 1x a batch the network holds back 250 ms (beyond RemoteSource's
+  // 100 ms margin) in the middle of motion: the frames keep the robot's
+  // spacing (one offset for all), so an estimator on them gives the CLI's
+  // steps. Raising the offset there shifted every later frame by 249.7 ms:
+  // 25 still steps inserted (192 vs 167), a false stop in the speed plot
+  // (the final pose only 2e-8 m off: the counts are all there).
+  void a_late_frame_in_motion_keeps_the_robots_spacing() {
+    // Batches [from, n) at 1x: held in motion, 1 s into it (the first batch
+    // after which the CLI's path moves > 1 mm in 0.1 s, + 100), 1 s after
+    // the first one sent; then 0.6 s more.
+    const auto moving = [&](std::size_t b) {
+      const double t_s = double(batches_[b].frames.front().t_us) * 1e-6;
+      const auto at = std::lower_bound(truth_.begin(), truth_.end(), t_s,
+                                       [](const TimedPose& p, double t) { return p.t_s < t; });
+      return at - truth_.begin() > 5 && truth_.end() - at > 5 &&
+             std::hypot((at + 5)->pose.x_m - (at - 5)->pose.x_m, (at + 5)->pose.y_m - (at - 5)->pose.y_m) > 1e-3;
+    };
+    std::size_t hold_at = 0;
+    while (hold_at < batches_.size() && !moving(hold_at)) ++hold_at;
+    hold_at += 100;
+    QVERIFY(hold_at + 60 < batches_.size() && moving(hold_at));
+    const std::size_t from = hold_at - 100, n = hold_at + 60;
+
+    ServerThread st(batches_);
+    ScriptedServer& server = st.server;
+    bool listening = false;
+    on_thread(&server, [&] {
+      listening = server.listen(0);
+      server.setRange(from, n);
+      server.setPaced(hold_at, 250.0);
+    });
+    QVERIFY(listening);
+    auto remote = RemoteSource::connect("127.0.0.1:" + std::to_string(server.port_));
+    QVERIFY2(remote.ok(), remote.ok() ? "" : remote.error().message.c_str());
+    std::vector<Frame> sent;
+    for (std::size_t b = from; b < n; ++b) sent.insert(sent.end(), batches_[b].frames.begin(), batches_[b].frames.end());
+    std::vector<Frame> got, buffer(4096);
+    QElapsedTimer waited;
+    waited.start();
+    while (got.size() < sent.size() && waited.elapsed() < 20000) {
+      auto k = (*remote)->read(buffer);
+      QVERIFY(k.ok());
+      got.insert(got.end(), buffer.begin(), buffer.begin() + long(*k));
+    }
+    QCOMPARE(got.size(), sent.size());
+    const std::int64_t offset_us = got.front().t_us - sent.front().t_us;
+    std::int64_t worst_us = 0;
+    std::size_t worst_at = 0;
+    for (std::size_t i = 0; i < got.size(); ++i)
+      if (std::abs(got[i].t_us - sent[i].t_us - offset_us) > worst_us) {
+        worst_us = std::abs(got[i].t_us - sent[i].t_us - offset_us);
+        worst_at = i;
+      }
+
+    // The estimator on the received frames, back on the robot's clock.
+    auto cal = load_calibration(cal_.toStdString());
+    QVERIFY(cal.ok());
+    auto map = match_devices(*cal, (*remote)->devices());
+    QVERIFY(map.ok());
+    Estimator estimator(cal->mice, *map, {});
+    std::vector<TimedPose> steps;
+    const StepCallback on_step = [&](const Step& s) { steps.push_back({s.t_s, s.pose}); };
+    for (const Frame& f : got) estimator.push(f, on_step);
+    estimator.finish(on_step);
+    const auto want = steps_of(batches_, from, n, rec_.toStdString(), cal_.toStdString());
+    const Pose2 a = steps.back().pose, b = want.back().pose;
+    const double error_m = std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
+    // One offset: the same frames with the same spacing give the same steps
+    // (1e-9: the absolute times change the last bits only).
+    QVERIFY2(worst_us == 0 && steps.size() == want.size() && error_m < 1e-9,
+             qPrintable(QStringLiteral("frame %1 re-timed %2 us off the first one's offset; %3 vs %4 steps; "
+                                       "final pose %5 m off the CLI's")
+                            .arg(worst_at).arg(worst_us).arg(steps.size()).arg(want.size()).arg(error_m)));
   }
 
   void export_run_as_mcap_is_the_cli_export() {

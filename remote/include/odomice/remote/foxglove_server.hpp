@@ -37,6 +37,10 @@ struct ServerChannel {
   std::string_view schema;       // JSON Schema text (schemaEncoding "jsonschema", encoding "json")
 };
 
+// Close reasons (code 1001, going away) of stop(): docs/remote-protocol.md.
+inline constexpr std::string_view kServerStoppingReason = "server stopping";
+inline constexpr std::string_view kReplayFinishedReason = "replay finished";
+
 struct ServerOptions {
   std::string host = "127.0.0.1";  // loopback unless asked
   std::uint16_t port = 8765;       // 0: any free port (see FoxgloveServer::port())
@@ -89,8 +93,11 @@ class FoxgloveServer {
   std::vector<ClientStats> client_stats() const;
 
   // Waits up to `drain` for the queues to empty, closes the connections
-  // (going away) and joins the network thread. Idempotent.
-  void stop(std::chrono::milliseconds drain = std::chrono::milliseconds(0));
+  // (going away, with `close_reason`: kReplayFinishedReason tells a viewer
+  // the stream ended rather than dropped) and joins the network thread.
+  // Idempotent.
+  void stop(std::chrono::milliseconds drain = std::chrono::milliseconds(0),
+            std::string_view close_reason = kServerStoppingReason);
 
  private:
   struct Impl;
