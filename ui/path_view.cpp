@@ -78,7 +78,11 @@ PathView::PathView(const TrackingSession* session, QWidget* parent)
   outliers_ = new QCPCurve(xAxis, yAxis);  // a curve keeps the marks in the order added (a graph sorts by x)
   outliers_->setName(tr("outlier (a mouse rejected)"));
   outliers_->setLineStyle(QCPCurve::lsNone);
-  outliers_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, QPen(QColor(220, 30, 30), 2), Qt::NoBrush, 9));
+  // Translucent dots under the mouse tracks: a faulty mouse has a mark on
+  // (nearly) every cell of its track, and opaque 9 px crosses over it hid
+  // the track they mark; now the track line runs on top of a light red band.
+  outliers_->setScatterStyle(
+      QCPScatterStyle(QCPScatterStyle::ssDisc, Qt::NoPen, QColor(220, 30, 30, kMarkAlpha), kMarkSizePx));
 
   start_ = new QCPGraph(xAxis, yAxis);
   start_->setName(tr("start"));
@@ -138,7 +142,9 @@ void PathView::sourceChanged() {
     if (!show_tracks_) track->removeFromLegend();
     tracks_.push_back(track);
   }
-  // Layers: tracks under the estimated path, the robot on top.
+  // Drawing order in the layer: outlier marks, then the tracks over them,
+  // then the estimated path.
+  outliers_->setLayer(QStringLiteral("main"));
   for (auto* track : tracks_) track->setLayer(QStringLiteral("main"));
   estimated_->setLayer(QStringLiteral("main"));
   clearOverlay();

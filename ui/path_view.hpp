@@ -38,8 +38,11 @@ class PathView : public QCustomPlot {
   // Mouse tracks show the last two minutes unless asked for the whole run.
   static constexpr double kRecentTracksS = 120.0;
   // Outlier marks: at most one per mouse in each cell of this many pixels
-  // (world-anchored, so panning keeps them; a cross is 9 px wide).
+  // (world-anchored, so panning keeps them).
   static constexpr double kMarkCellPx = 10.0;
+  // A mark: a translucent disc this wide, drawn under the mouse tracks.
+  static constexpr double kMarkSizePx = 7.0;
+  static constexpr int kMarkAlpha = 80;
 
   explicit PathView(const TrackingSession* session, QWidget* parent = nullptr);
 

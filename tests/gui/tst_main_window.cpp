@@ -38,6 +38,7 @@
 #include "gui_test_support.hpp"
 #include "main_window.hpp"
 #include "odomice/pose_csv.hpp"
+#include "mouse_colors.hpp"
 #include "path_view.hpp"
 #include "residual_plot.hpp"
 #include "source_factory.hpp"
@@ -456,6 +457,67 @@ class TestMainWindow : public QObject {
     QVERIFY(window.openSource(SourceSpec{}));
     QVERIFY(!label->isVisible());
     session.close();  // joins the worker before `overflowed` goes out of scope
+  }
+
+  void outlier_marks_leave_the_faulty_track_readable() {
+    // A faulty mouse is an outlier in (nearly) every step: its marks cover
+    // its whole track. Drawn as they are, the track must still show: its
+    // pixels (mouse colour, drawn without the marks) keep that colour with
+    // the marks drawn, and no strong red is painted beside it. The opaque
+    // 9 px crosses drawn before painted 44 % of the track's 4 px
+    // neighbourhood strong red (the track's own pixels stayed: it was drawn
+    // over them, a 1 px line in a red band); the light discs 0.3 %.
+    StepBatch b(4);
+    for (std::size_t s = 0; s < 1800; ++s) {  // 0.25 m/s on a circle of r = 0.4 m
+      StepRow row;
+      row.t_s = 0.01 * double(s + 1);
+      const double a = 0.00625 * double(s + 1);
+      row.pose = {0.4 * std::sin(a), 0.4 * (1.0 - std::cos(a)), a};
+      row.duration_s = 0.01;
+      b.steps.push_back(row);
+      for (std::size_t m = 0; m < 4; ++m) {
+        b.residual_m.push_back(m == 2 ? 5e-4 : 1e-5);
+        b.outlier.push_back(m == 2 ? 1 : 0);
+        b.health.push_back(m == 2 ? MouseHealth::outlier : MouseHealth::ok);
+      }
+    }
+    TrackingSession session;
+    session.showSteps(calibration_of(default_simulated_robot()).mice, b);
+    PathView view(&session);
+    view.resize(700, 700);
+    view.show();
+    view.replot();   // lays out the axis rect: the marks' cells are in pixels
+    view.refresh();
+    QVERIFY2(view.drawnOutlierMarks() > 50, qPrintable(QString::number(view.drawnOutlierMarks())));
+    const QImage with = view.toPixmap(700, 700).toImage();
+    view.outlierMarks()->setVisible(false);
+    const QImage without = view.toPixmap(700, 700).toImage();
+    const QColor track = mouse_color(2);
+    const auto near_track = [&](QRgb c) {
+      return std::abs(qRed(c) - track.red()) + std::abs(qGreen(c) - track.green()) +
+                 std::abs(qBlue(c) - track.blue()) < 60;
+    };
+    const auto strong_red = [](QRgb c) { return qRed(c) - std::max(qGreen(c), qBlue(c)) > 100; };
+    std::size_t track_px = 0, kept_px = 0, around_px = 0, red_px = 0;
+    for (int y = 4; y < without.height() - 4; ++y)
+      for (int x = 4; x < without.width() - 4; ++x) {
+        if (!near_track(without.pixel(x, y))) continue;
+        ++track_px;
+        kept_px += near_track(with.pixel(x, y));
+        for (int dy = -4; dy <= 4; dy += 2)
+          for (int dx = -4; dx <= 4; dx += 2) {
+            if (near_track(without.pixel(x + dx, y + dy))) continue;
+            ++around_px;
+            red_px += strong_red(with.pixel(x + dx, y + dy));
+          }
+      }
+    QVERIFY2(track_px > 300, qPrintable(QString::number(track_px)));  // a 3 m track, 1 px pen (its core pixels)
+    const double kept = double(kept_px) / double(track_px), red = double(red_px) / double(around_px);
+    // The track is drawn over its marks: (nearly) all of its pixels stay;
+    // beside it the marks are a light band, not strong red.
+    QVERIFY2(kept > 0.9 && red < 0.02,
+             qPrintable(QStringLiteral("%1 of the track's pixels kept, %2 of its neighbourhood strong red")
+                            .arg(kept, 0, 'f', 3).arg(red, 0, 'f', 3)));
   }
 
  private:
