@@ -4,7 +4,7 @@
 # build-asan/. Any sanitizer report aborts its test. scripts/test.sh (CI)
 # runs this after the normal tiers; run it alone after scripts/install-deps.sh.
 #
-#   scripts/test-asan.sh                      unit + device tiers
+#   scripts/test-asan.sh                      unit + device tiers (CI)
 #   scripts/test-asan.sh -L 'unit|cli|device' extra arguments go to ctest
 #
 # Only the executables of the selected tests are built (their names are
@@ -17,7 +17,7 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -
 cmake --preset asan "${launcher[@]}" >/dev/null
 
 # The selected tests (`ctest -N` lists them before anything is built) that
-# are also build targets, plus the CLI the fault tests start.
+# are also build targets, plus the CLI the fault and device tests start.
 mapfile -t tests < <(ctest --preset asan -N "$@" | sed -n 's/^ *Test *#[0-9]*: *//p')
 mapfile -t known < <(ninja -C build-asan -t targets all | sed -n 's/^\([A-Za-z0-9_.-]*\): .*/\1/p')
 targets=(odomice)
@@ -27,4 +27,15 @@ for t in "${tests[@]}"; do
   done
 done
 cmake --build --preset asan --target "${targets[@]}"
-ctest --preset asan "$@"
+if [ $# -gt 0 ]; then
+  ctest --preset asan "$@"
+  exit
+fi
+ctest --preset asan -L unit
+# The device tier serially: umockdev replays each fake mouse on its own
+# thread in real time, and two tests at once on 2 cores put a live push's
+# reports of different mice into different steps. Its scheduling jitter does
+# that now and then even alone (a pose a few mm off; seen on an idle machine
+# too), so a failing device test gets a second run: a real regression fails
+# both, and the first failure stays in the log.
+ctest --preset asan -L device -j1 --repeat until-pass:2

@@ -4,18 +4,16 @@
 #
 # Two builds, each tier in one of them:
 #  - build-asan/ (CMakePresets.json `asan`: AddressSanitizer + UBSan, -O1):
-#    the unit tier, so every parser, the estimator, calibration, the pose CSV
-#    and the fault tests run under the sanitizers;
+#    the unit and device tiers, so every parser, the estimator, calibration,
+#    the fault tests and the live-mice code (reader thread, record, live
+#    track, serve, the Odometer runtime, against umockdev's fake mice) run
+#    under the sanitizers;
 #  - build/ (scripts/build.sh, RelWithDebInfo): the programs and the other
-#    tiers (cli, gui, packaging, device: the CLI end to end, the GUI, the
-#    installed package, the umockdev fake mice).
-# The device tier is not in the sanitizer pass: under umockdev's preload an
-# ASan-built `odomice record` read EINVAL from the fake mice and LSan reports
-# a Qt allocation (README "Continuous integration"); scripts/test-asan.sh
-# runs it for whoever works on that.
+#    tiers (cli, gui, packaging: the CLI end to end, the GUI, the installed
+#    package).
 # Each build compiles only what its tiers run (a cold CI machine has 2 cores;
 # times in README "Continuous integration"). ODOMICE_CI_ASAN=0 runs the unit
-# tier in build/ instead (no sanitizers).
+# and device tiers in build/ instead (no sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
@@ -25,7 +23,7 @@ if [ "${ODOMICE_CI_ASAN:-1}" = 0 ]; then
   normal=(-LE bench)
   first=(-LE 'bench|device')
 else
-  normal=(-LE 'bench|unit')
+  normal=(-LE 'bench|unit|device')
   first=(-LE 'bench|unit|device')
 fi
 # Configure (and build the programs), then the tests the normal tiers run.
@@ -39,17 +37,13 @@ for t in "${tests[@]}"; do
   done
 done
 cmake --build build -j2 --target "${targets[@]}"
-# umockdev replays each fake mouse on its own thread in real time; its
-# scheduling jitter now and then splits one push's simultaneous reports
-# across steps (a pose a few mm off the 3 mm bound of the live-pose checks,
-# seen on an idle machine too). The device tier (run serially) gets a second
-# run of a failing test; a real regression fails both, and a first failure
-# stays in the log.
 (cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j2 "${first[@]}")
-(cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -L device --repeat until-pass:2)
 echo "test.sh: install, build and the ${normal[*]} tiers took $((SECONDS - start)) s" >&2
 
-if [ "${ODOMICE_CI_ASAN:-1}" != 0 ]; then
-  bash scripts/test-asan.sh -L unit
-  echo "test.sh: total with the ASan + UBSan unit tier $((SECONDS - start)) s" >&2
+if [ "${ODOMICE_CI_ASAN:-1}" = 0 ]; then
+  # Serially, a failing test gets a second run: see scripts/test-asan.sh.
+  (cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -L device --repeat until-pass:2)
+else
+  bash scripts/test-asan.sh
+  echo "test.sh: total with the ASan + UBSan unit and device tiers $((SECONDS - start)) s" >&2
 fi
