@@ -82,7 +82,11 @@ PathView::PathView(const TrackingSession* session, QWidget* parent)
   // (nearly) every cell of its track, and opaque 9 px crosses over it hid
   // the track they mark; now the track line runs on top of a light red band.
   outliers_->setScatterStyle(
-      QCPScatterStyle(QCPScatterStyle::ssDisc, Qt::NoPen, QColor(220, 30, 30, kMarkAlpha), kMarkSizePx));
+      // (ssCircle with a brush: ssDisc fills with the pen's colour; a scatter
+      // style without a pen draws with the curve's, so the curve has none.)
+      QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::NoPen), QBrush(QColor(220, 30, 30, kMarkAlpha)),
+                      kMarkSizePx));
+  outliers_->setPen(QPen(Qt::NoPen));
 
   start_ = new QCPGraph(xAxis, yAxis);
   start_->setName(tr("start"));

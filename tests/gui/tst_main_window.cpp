@@ -463,10 +463,10 @@ class TestMainWindow : public QObject {
     // A faulty mouse is an outlier in (nearly) every step: its marks cover
     // its whole track. Drawn as they are, the track must still show: its
     // pixels (mouse colour, drawn without the marks) keep that colour with
-    // the marks drawn, and no strong red is painted beside it. The opaque
-    // 9 px crosses drawn before painted 44 % of the track's 4 px
-    // neighbourhood strong red (the track's own pixels stayed: it was drawn
-    // over them, a 1 px line in a red band); the light discs 0.3 %.
+    // the marks drawn, and nothing is painted over strongly beside it. The opaque
+    // 9 px crosses drawn before painted over 45 % of the track's 4 px
+    // neighbourhood (the track's own pixels stayed: it was drawn over them,
+    // a 1 px line in a red band); the light discs 3 % (where two overlap).
     StepBatch b(4);
     for (std::size_t s = 0; s < 1800; ++s) {  // 0.25 m/s on a circle of r = 0.4 m
       StepRow row;
@@ -497,7 +497,11 @@ class TestMainWindow : public QObject {
       return std::abs(qRed(c) - track.red()) + std::abs(qGreen(c) - track.green()) +
                  std::abs(qBlue(c) - track.blue()) < 60;
     };
-    const auto strong_red = [](QRgb c) { return qRed(c) - std::max(qGreen(c), qBlue(c)) > 100; };
+    // Painted over strongly: > 250 of 765 in RGB from what was there (the
+    // light marks on white: 151; opaque red 485, black 765).
+    const auto strongly_painted = [](QRgb was, QRgb is) {
+      return std::abs(qRed(was) - qRed(is)) + std::abs(qGreen(was) - qGreen(is)) + std::abs(qBlue(was) - qBlue(is)) > 250;
+    };
     std::size_t track_px = 0, kept_px = 0, around_px = 0, red_px = 0;
     for (int y = 4; y < without.height() - 4; ++y)
       for (int x = 4; x < without.width() - 4; ++x) {
@@ -508,15 +512,15 @@ class TestMainWindow : public QObject {
           for (int dx = -4; dx <= 4; dx += 2) {
             if (near_track(without.pixel(x + dx, y + dy))) continue;
             ++around_px;
-            red_px += strong_red(with.pixel(x + dx, y + dy));
+            red_px += strongly_painted(without.pixel(x + dx, y + dy), with.pixel(x + dx, y + dy));
           }
       }
     QVERIFY2(track_px > 300, qPrintable(QString::number(track_px)));  // a 3 m track, 1 px pen (its core pixels)
     const double kept = double(kept_px) / double(track_px), red = double(red_px) / double(around_px);
     // The track is drawn over its marks: (nearly) all of its pixels stay;
-    // beside it the marks are a light band, not strong red.
-    QVERIFY2(kept > 0.9 && red < 0.02,
-             qPrintable(QStringLiteral("%1 of the track's pixels kept, %2 of its neighbourhood strong red")
+    // beside it the marks are a light band.
+    QVERIFY2(kept > 0.9 && red < 0.1,
+             qPrintable(QStringLiteral("%1 of the track's pixels kept, %2 of its neighbourhood painted over")
                             .arg(kept, 0, 'f', 3).arg(red, 0, 'f', 3)));
   }
 
