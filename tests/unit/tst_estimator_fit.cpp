@@ -14,6 +14,10 @@ using namespace odomice;
 
 namespace {
 
+// Points as columns, 2 rows fixed: Eigen::umeyama then works on a 2×2 SVD
+// (a MatrixXd made it a dynamic JacobiSVD: 46 s of compile under ASan).
+using PointSet = Eigen::Matrix<double, 2, Eigen::Dynamic>;
+
 std::vector<Vec2> layout(int k) {
   // Sensors on a ring of 0.1–0.2 m around an off-centre point, like mice
   // under a robot (the robot origin need not be among them).
@@ -144,12 +148,12 @@ class TestEstimatorFit : public QObject {
     QVERIFY2(std::abs(r.omega_rad - omega) < 1e-13, qPrintable(QString::number(r.omega_rad)));
     QVERIFY(std::abs(r.t_m.x - t.x) < 1e-13 && std::abs(r.t_m.y - t.y) < 1e-13);
     // Same as Eigen's Umeyama (no scaling) on the same sets.
-    Eigen::MatrixXd src(2, k), dst(2, k);
+    PointSet src(2, k), dst(2, k);
     for (int i = 0; i < k; ++i) {
       src.col(i) << p[i].x, p[i].y;
       dst.col(i) << q[i].x, q[i].y;
     }
-    const Eigen::MatrixXd u = Eigen::umeyama(src, dst, false);
+    const Eigen::Matrix3d u = Eigen::umeyama(src, dst, false);
     QVERIFY(std::abs(std::atan2(u(1, 0), u(0, 0)) - r.omega_rad) < 1e-12);
     QVERIFY(std::abs(u(0, 2) - r.t_m.x) < 1e-12 && std::abs(u(1, 2) - r.t_m.y) < 1e-12);
   }
@@ -160,12 +164,12 @@ class TestEstimatorFit : public QObject {
     std::vector<Vec2> q;
     for (const Vec2& v : p) q.push_back(Vec2{v.x + 0.01 + noise(rng), v.y + noise(rng)});
     const RigidTransform2 r = fit_point_pairs(p.data(), q.data(), p.size());
-    Eigen::MatrixXd src(2, 6), dst(2, 6);
+    PointSet src(2, 6), dst(2, 6);
     for (int i = 0; i < 6; ++i) {
       src.col(i) << p[i].x, p[i].y;
       dst.col(i) << q[i].x, q[i].y;
     }
-    const Eigen::MatrixXd u = Eigen::umeyama(src, dst, false);
+    const Eigen::Matrix3d u = Eigen::umeyama(src, dst, false);
     QVERIFY(std::abs(std::atan2(u(1, 0), u(0, 0)) - r.omega_rad) < 1e-12);
     QVERIFY(std::abs(u(0, 2) - r.t_m.x) < 1e-12 && std::abs(u(1, 2) - r.t_m.y) < 1e-12);
   }
