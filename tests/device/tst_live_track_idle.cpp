@@ -5,9 +5,11 @@
 // past the motion's end, on the step grid, with the pose unchanged.
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fake_mouse.hpp"
+#include "offline_replay.hpp"
 #include "umockdev_bed.hpp"
 
 using namespace odomice::test;
@@ -20,13 +22,26 @@ class TestLiveTrackIdle : public QObject {
     // motion ends at stamp 6.292 s. The lead-in SYN_REPORT at 4.1 s makes
     // the replay of the motion end ~2.2 s after the nodes are opened; the
     // command runs 4 s, so ~1.5 s of stillness follow (less under load).
-    const double motion_end_s = kPushEndS;
     const Bed bed(push_mice(), push_motion(4'100'000));
-    const Run r = bed.run_track(bed.push_calibration(), 4);
+    const QString cal = bed.push_calibration();
+    const QString trace = bed.path(QStringLiteral("live.trace"));
+    const Run r = bed.run_shell(
+        QStringLiteral("ODOMICE_LIVE_TRACE='%3' '%1' track --params '%2' & pid=$!; sleep 4; kill -TERM $pid; wait $pid")
+            .arg(QStringLiteral(ODOMICE_CLI), cal, trace));
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const auto lines = r.out.trimmed().split('\n');
     QVERIFY2(lines.size() > 100, r.out.constData());
     QVERIFY(lines[0].startsWith("t_s,x_m,y_m,phi_rad"));
+    // Stillness starts once live track has READ the last frame, which is
+    // later than its stamp when umockdev's replay threads fell behind (its
+    // counts then land in the steps open when it arrives, and rows there
+    // rightly move: seen 0.279 → 0.280 m at 50 ms past the stamped end under
+    // load). The live trace (app/cli/live_trace.hpp) says when: the
+    // estimator's clock at the first wall-clock advance after the last frame.
+    const TraceReplay replay = replay_trace(cal, trace);
+    QVERIFY2(replay.error.empty(), replay.error.c_str());
+    QCOMPARE(replay.frames.size(), std::size_t{450});
+    const double motion_end_s = std::max(kPushEndS, replay.all_read_us * 1e-6);
     double previous_t = -1.0;
     int idle_rows = 0;
     QList<QByteArray> at_end;  // the first row after the motion
@@ -41,22 +56,20 @@ class TestLiveTrackIdle : public QObject {
       ++idle_rows;
       // Standing still: the same pose as when the motion ended (to the last
       // printed digit).
-      QCOMPARE(f[1], at_end[1]);
-      QCOMPARE(f[2], at_end[2]);
-      QCOMPARE(f[3], at_end[3]);
+      QVERIFY2(f[1] == at_end[1] && f[2] == at_end[2] && f[3] == at_end[3],
+               qPrintable(QStringLiteral("row %1 moved from %2 (the first row after the motion, which ended at %3 s)")
+                              .arg(QString::fromLatin1(lines[i]), QString::fromLatin1(at_end.join(',')))
+                              .arg(motion_end_s, 0, 'f', 3)));
     }
     QVERIFY2(!at_end.isEmpty(), lines.back().constData());
-    // It is the pushed pose. Accuracy is tst_live_cli's test; here only a
-    // sanity bound: umockdev replays each mouse on its own thread, and on a
-    // loaded machine their relative timing drifts by several ms (measured
-    // 3.7 mm off at load 15), while a lost mouse or a mirrored axis is off
-    // by the whole push.
-    QVERIFY2(std::abs(at_end[1].toDouble() - 0.3) < 0.03, lines.back().constData());
+    // It is the pushed pose. Accuracy is tst_live_cli's test; here only
+    // offline_replay.hpp's loose bound (umockdev's replay threads drift).
+    QVERIFY2(std::abs(at_end[1].toDouble() - kPushLengthM) < kLivePushBoundM, lines.back().constData());
     // Without wall-clock steps the rows stop at the motion's end (~0 idle
     // rows); with them, ~150 follow. 50 (0.5 s) leaves room for a loaded
     // machine starting the command late.
-    qInfo("%d rows after the motion ended (last row t = %.3f s, motion ended at %.3f s)", idle_rows, previous_t,
-          motion_end_s);
+    qInfo("%d rows after the motion ended (last row t = %.3f s, motion ended at %.3f s, all read at %.3f s)",
+          idle_rows, previous_t, kPushEndS, motion_end_s);
     QVERIFY2(idle_rows >= 50, qPrintable(QStringLiteral("%1 idle rows; last: %2").arg(idle_rows).arg(QString::fromLatin1(lines.back()))));
   }
 };

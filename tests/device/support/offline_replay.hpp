@@ -75,6 +75,13 @@ struct TraceReplay {
   std::vector<Frame> frames;  // the pushed frames, in order
   std::vector<ReplayedStep> steps;
   bool finished = false;      // the trace ends with `finish`
+  // The estimator's clock (µs: the newest of every stamp and advance so
+  // far) at the first advance after the last push, when live track had read
+  // every frame. Later than the last stamp when umockdev delivered frames
+  // late: a stall of every mouse looks like standing still, the wall-clock
+  // advances closed steps meanwhile, and the late counts land in the steps
+  // open when they arrive. 0 without frames.
+  std::int64_t all_read_us = 0;
   std::string error;          // set when the file, a line or the match is bad
 };
 
@@ -129,6 +136,13 @@ inline TraceReplay replay_trace(const QString& calibration_path, const QString& 
   if (!device_to_mouse) {
     r.error = device_to_mouse.error().message;
     return r;
+  }
+  std::size_t last_push = ops.size();
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    if (ops[i].kind == 'p') last_push = i;
+  for (std::size_t i = 0; i < ops.size() && last_push < ops.size(); ++i) {
+    r.all_read_us = std::max(r.all_read_us, ops[i].kind == 'p' ? ops[i].frame.t_us : ops[i].t_us);
+    if (i > last_push && ops[i].kind == 'a') break;
   }
   Estimator estimator(calibration->mice, *device_to_mouse, live_estimator_options());
   const StepCallback on_step = [&r](const Step& s) { r.steps.push_back({s.t_s, s.pose}); };
