@@ -19,15 +19,17 @@ void CachedCurve::show(const PathDecimator& path, double m_per_px, double max_px
   const PathDecimator::Level& level = path.level_for(m_per_px, max_px);
   const std::size_t from =
       std::size_t(std::lower_bound(level.index.begin(), level.index.end(), first_index) - level.index.begin());
+  const double sleeve_tol_m = level.tolerance_m * sleeve_fraction_;
   const bool appending = path_ == &path && level_ == &level && path_rewrites_ == path.rewrites() &&
-                         from_ == from && level.x_m.size() >= from + fed_;
+                         from_ == from && level.x_m.size() >= from + fed_ && sleeve_tol_m == sleeve_tol_m_;
   if (!appending) {
     clearPath();
     path_ = &path;
     level_ = &level;
     path_rewrites_ = path.rewrites();
     from_ = from;
-    sleeve_.reset(level.tolerance_m * kSleeveFraction);
+    sleeve_.reset(sleeve_tol_m);
+    sleeve_tol_m_ = sleeve_tol_m;
   } else if (tail_ > 0) {
     // The provisional end moves on. (A data point's key is its place in the data.)
     data()->removeAfter(double(data()->size() - tail_) - 0.5);

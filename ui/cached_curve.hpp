@@ -10,10 +10,13 @@
 // show() feeds the curve incrementally too: when the same level is shown
 // from the same start, only its new points are added to the curve's data
 // (the old per-tick copy of ~100 k points cost ~10 ms). On their way the
-// level's points go through a SleeveSimplifier at a quarter of the level's
-// tolerance (≤ 0.5 px): the level bounds spacing, the sleeve the deviation,
-// and on a robot's arcs it keeps ~1 point in 10 — stroking fewer segments
-// is what makes a pan or zoom of an hour of path fit in a frame.
+// level's points go through a SleeveSimplifier at a fraction of the level's
+// tolerance: the level bounds spacing, the sleeve the deviation — stroking
+// fewer segments is what makes a pan or zoom of an hour of path fit in a
+// frame. A quarter (≤ 0.5 px, ~1 point in 10 on a robot's arcs) for context
+// curves (mouse tracks, truth); the estimated path, the curve a user reads,
+// at 1/16 (≤ 0.125 px, ~1 in 5): at a quarter its chords on a 0.3 m arc at
+// 2 mm/px were 28 px long and each vertex turned 9.2° — it looked polygonal.
 //
 // Exports (PDF, PNG via savePng, which paint with pmNoCaching) and small
 // curves draw as a plain QCPCurve.
@@ -36,6 +39,7 @@ class CachedCurve : public QCPCurve {
   static constexpr int kCacheFromPoints = 4000;
   // Sleeve tolerance as a fraction of the drawn level's tolerance.
   static constexpr double kSleeveFraction = 0.25;
+  static constexpr double kFineSleeveFraction = 0.0625;
 
   CachedCurve(QCPAxis* key_axis, QCPAxis* value_axis);
 
@@ -44,6 +48,7 @@ class CachedCurve : public QCPCurve {
   void show(const PathDecimator& path, double m_per_px, double max_px, std::size_t first_index = 0);
   void clearPath();
 
+  void setSleeveFraction(double fraction) { sleeve_fraction_ = fraction; }  // applies from the next show()
   void setCaching(bool on) { caching_ = on; }  // off: always a plain QCPCurve (benchmarks, tests)
   std::size_t shownPoints() const { return std::size_t(data()->size()); }
   std::size_t levelPoints() const { return fed_; }  // the level's points shown (before the sleeve)
@@ -74,6 +79,8 @@ class CachedCurve : public QCPCurve {
   std::uint64_t path_rewrites_ = 0;
   std::size_t from_ = 0, fed_ = 0;
   SleeveSimplifier sleeve_;
+  double sleeve_fraction_ = kSleeveFraction;
+  double sleeve_tol_m_ = -1.0;  // what sleeve_ was reset with
   int tail_ = 0;  // provisional last data points: the sleeve's pending one, the path's newest
   std::uint64_t data_revision_ = 0;  // +1 on any change but appending
 

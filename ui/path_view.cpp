@@ -74,6 +74,7 @@ PathView::PathView(const TrackingSession* session, QWidget* parent)
   estimated_ = new CachedCurve(xAxis, yAxis);
   estimated_->setName(tr("estimated path"));
   estimated_->setPen(QPen(QColor(20, 70, 190), 2));
+  estimated_->setSleeveFraction(CachedCurve::kFineSleeveFraction);  // round arcs (cached_curve.hpp)
 
   outliers_ = new QCPCurve(xAxis, yAxis);  // a curve keeps the marks in the order added (a graph sorts by x)
   outliers_->setName(tr("outlier (a mouse rejected)"));

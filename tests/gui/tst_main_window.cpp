@@ -56,6 +56,26 @@ namespace {
 // physical effect and far above nothing).
 constexpr double kSamePoseM = 1e-9;
 
+// 1800 steps at 0.25 m/s on a circle of r = 0.4 m; mouse 2 an outlier in
+// every step (a faulty mouse).
+StepBatch circle_with_a_faulty_mouse() {
+  StepBatch b(4);
+  for (std::size_t s = 0; s < 1800; ++s) {
+    StepRow row;
+    row.t_s = 0.01 * double(s + 1);
+    const double a = 0.00625 * double(s + 1);
+    row.pose = {0.4 * std::sin(a), 0.4 * (1.0 - std::cos(a)), a};
+    row.duration_s = 0.01;
+    b.steps.push_back(row);
+    for (std::size_t m = 0; m < 4; ++m) {
+      b.residual_m.push_back(m == 2 ? 5e-4 : 1e-5);
+      b.outlier.push_back(m == 2 ? 1 : 0);
+      b.health.push_back(m == 2 ? MouseHealth::outlier : MouseHealth::ok);
+    }
+  }
+  return b;
+}
+
 QAction* action(MainWindow& window, const char* name) {
   return window.findChild<QAction*>(QString::fromLatin1(name));
 }
@@ -459,6 +479,31 @@ class TestMainWindow : public QObject {
     session.close();  // joins the worker before `overflowed` goes out of scope
   }
 
+  void estimated_path_arcs_look_round() {
+    // The path view strokes the estimated path through its decimation level
+    // and a sleeve (cached_curve.hpp): on a circle of r = 0.4 m at the view's
+    // scale (2.0 mm/px) no drawn vertex may turn more than 5° (now 3.6°,
+    // 181 points). With the sleeve at a quarter of the level (0.5 px) they
+    // turned 7.9° (83 points): the polygonal look of
+    // docs/screenshots/odomice-gui-remote.png.
+    TrackingSession session;
+    session.showSteps(calibration_of(default_simulated_robot()).mice, circle_with_a_faulty_mouse());
+    PathView view(&session);
+    view.resize(700, 700);
+    view.show();
+    view.replot();
+    view.refresh();
+    const auto& data = *view.estimatedCurve()->data();
+    QVERIFY(data.size() > 20);
+    double worst_deg = 0.0;
+    for (int i = 1; i + 1 < data.size(); ++i) {
+      const auto &p = data.at(i - 1), &q = data.at(i), &r = data.at(i + 1);
+      const double a0 = std::atan2(q->value - p->value, q->key - p->key), a1 = std::atan2(r->value - q->value, r->key - q->key);
+      worst_deg = std::max(worst_deg, std::abs(std::remainder(a1 - a0, 2 * M_PI)) * 180 / M_PI);
+    }
+    QVERIFY2(worst_deg <= 5.0, qPrintable(QStringLiteral("a vertex turns %1 deg (%2 points drawn)").arg(worst_deg).arg(data.size())));
+  }
+
   void outlier_marks_leave_the_faulty_track_readable() {
     // A faulty mouse is an outlier in (nearly) every step: its marks cover
     // its whole track. Drawn as they are, the track must still show: its
@@ -467,22 +512,8 @@ class TestMainWindow : public QObject {
     // 9 px crosses drawn before painted over 45 % of the track's 4 px
     // neighbourhood (the track's own pixels stayed: it was drawn over them,
     // a 1 px line in a red band); the light discs 3 % (where two overlap).
-    StepBatch b(4);
-    for (std::size_t s = 0; s < 1800; ++s) {  // 0.25 m/s on a circle of r = 0.4 m
-      StepRow row;
-      row.t_s = 0.01 * double(s + 1);
-      const double a = 0.00625 * double(s + 1);
-      row.pose = {0.4 * std::sin(a), 0.4 * (1.0 - std::cos(a)), a};
-      row.duration_s = 0.01;
-      b.steps.push_back(row);
-      for (std::size_t m = 0; m < 4; ++m) {
-        b.residual_m.push_back(m == 2 ? 5e-4 : 1e-5);
-        b.outlier.push_back(m == 2 ? 1 : 0);
-        b.health.push_back(m == 2 ? MouseHealth::outlier : MouseHealth::ok);
-      }
-    }
     TrackingSession session;
-    session.showSteps(calibration_of(default_simulated_robot()).mice, b);
+    session.showSteps(calibration_of(default_simulated_robot()).mice, circle_with_a_faulty_mouse());
     PathView view(&session);
     view.resize(700, 700);
     view.show();

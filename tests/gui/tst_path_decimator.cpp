@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "cached_curve.hpp"
 #include "frame_log.hpp"
 #include "mouse_activity.hpp"
 #include "path_decimator.hpp"
@@ -247,6 +248,37 @@ class TestPathDecimator : public QObject {
     worst = sleeve_worst_m(x, y, tol, drawn);
     QVERIFY2(worst <= std::sqrt(2.0) * tol, qPrintable(QStringLiteral("turn back: %1 m").arg(worst)));
     QVERIFY2(drawn <= 6, qPrintable(QString::number(drawn)));  // start, turn, corner, end (+ at most two)
+  }
+
+  void drawn_arcs_look_round() {
+    // What the path view strokes for an estimated path on an arc of
+    // R = 0.3 m sampled every 2 mm (0.2 m/s in 10 ms steps) at 2 mm/px (a
+    // 1.6 m run): the level for kDrawTolerancePx, then the sleeve at
+    // kFineSleeveFraction of its tolerance. Each vertex may turn at most 5° (a chord's turn is
+    // √(8 · tol / R): at tol 0.25 mm, 4.7°); with the sleeve at a quarter
+    // (0.5 px) 39 chords turned up to 9.2° (now 76, 4.6°): the facets of
+    // docs/screenshots/odomice-gui-remote.png.
+    constexpr double r_m = 0.3, m_per_px = 0.002;
+    PathDecimator path;
+    for (int i = 0; i <= 900; ++i) {  // 1.8 m: 344°
+      const double a = i * 0.002 / r_m;
+      path.append(r_m * std::sin(a), r_m * (1.0 - std::cos(a)));
+    }
+    const PathDecimator::Level& level = path.level_for(m_per_px, PathDecimator::kDrawTolerancePx);
+    SleeveSimplifier sleeve(level.tolerance_m * CachedCurve::kFineSleeveFraction);
+    std::vector<double> x, y;
+    double kx, ky;
+    for (std::size_t i = 0; i < level.x_m.size(); ++i)
+      if (sleeve.add(level.x_m[i], level.y_m[i], kx, ky)) x.push_back(kx), y.push_back(ky);
+    if (sleeve.pending(kx, ky)) x.push_back(kx), y.push_back(ky);
+    QVERIFY(x.size() > 10);
+    double worst_deg = 0.0;
+    for (std::size_t i = 1; i + 1 < x.size(); ++i) {
+      const double a0 = std::atan2(y[i] - y[i - 1], x[i] - x[i - 1]), a1 = std::atan2(y[i + 1] - y[i], x[i + 1] - x[i]);
+      worst_deg = std::max(worst_deg, std::abs(std::remainder(a1 - a0, 2 * std::numbers::pi)) * 180 / std::numbers::pi);
+    }
+    QVERIFY2(worst_deg <= 5.0, qPrintable(QStringLiteral("a vertex turns %1 deg (%2 points for %3 of the level)")
+                                              .arg(worst_deg).arg(x.size()).arg(level.x_m.size())));
   }
 
   void history_truncate_equals_a_shorter_run() {
