@@ -19,10 +19,6 @@
 namespace odomice::recording {
 namespace {
 
-Error parse_error(const std::string& path, std::uint64_t line, std::string_view what) {
-  return Error{Errc::parse_error, at_line(path, line, what)};
-}
-
 bool is_header_line(std::string_view s) {
   if (s.size() < 2 || s[1] != ':') return false;
   switch (s[0]) {

@@ -48,10 +48,6 @@ struct DeviceSection {
   std::uint64_t events_line = 0;
 };
 
-Error parse_error(const std::string& path, std::uint64_t line, std::string_view what) {
-  return Error{Errc::parse_error, at_line(path, line, what)};
-}
-
 std::optional<std::array<std::uint16_t, 4>> parse_id(std::string_view v) {
   v = trim(v);
   if (v.size() < 2 || v.front() != '[') return std::nullopt;

@@ -1,6 +1,7 @@
 // readers.hpp — the format-specific openers behind odomice::open_recording().
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,6 +27,11 @@ std::optional<int> parse_mouse_dpi(std::string_view value);
 
 // "FILE:LINE: what"
 std::string at_line(const std::string& path, std::uint64_t line, std::string_view what);
+
+// A parse_error naming FILE:LINE.
+inline Error parse_error(const std::string& path, std::uint64_t line, std::string_view what) {
+  return Error{Errc::parse_error, at_line(path, line, what)};
+}
 
 std::string base_name(const std::string& path);
 
