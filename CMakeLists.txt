@@ -11,6 +11,16 @@ option(ODOMICE_BUILD_BENCHMARKS "Build the benchmarks (label bench, not run in C
 # Precompiled Qt / QCustomPlot / CLI11 headers: parsing them was most of a
 # cold build (and CI always starts cold): a ui file 13.8 -> 5.4 s of CPU.
 option(ODOMICE_PCH "Precompile the heavy third-party headers" ON)
+# Unity build of our libraries and programs (CMake batches of 8 sources): the
+# headers (Eigen, nlohmann, Qt) and the inline code they instantiate are
+# compiled once per batch instead of once per file. The cli, gui and
+# packaging targets of CI: 417 s of CPU instead of ~900 s. Turn it off for
+# quick incremental rebuilds of one file. The tests are single-source and
+# keep their own files (tests/CMakeLists.txt).
+option(ODOMICE_UNITY_BUILD "Compile each library's sources in batches (a cold build in about half the CPU time)" ON)
+if(ODOMICE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -19,6 +29,12 @@ endif()
 # Warnings are a property of our own targets, not a global flag.
 add_library(odomice_warnings INTERFACE)
 target_compile_options(odomice_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(ODOMICE_UNITY_BUILD)
+  # GCC takes a source file included by a unity file for a header, and then
+  # flags every pimpl `struct X::Impl` holding a type from that file's
+  # anonymous namespace, which is correct in a .cpp of its own.
+  target_compile_options(odomice_warnings INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Wno-subobject-linkage>)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

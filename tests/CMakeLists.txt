@@ -2,6 +2,10 @@
 #
 # odomice_add_qtest(NAME SOURCES a.cpp... LABELS unit... [LIBS ...] [TIMEOUT s])
 # builds one Qt Test executable linked to odomice_core and registers it.
+
+# Each test is one source (plus its moc): a unity build gains nothing.
+set(CMAKE_UNITY_BUILD OFF)
+
 function(odomice_add_qtest name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LABELS;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})

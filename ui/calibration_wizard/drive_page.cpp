@@ -3,7 +3,7 @@
 namespace odomice::ui {
 namespace {
 
-ManeuverSpec spec() {
+ManeuverSpec drive_spec() {
   ManeuverSpec s;
   s.step = CalibrationStep::drive;
   s.title = QObject::tr("Free drive (optional)");
@@ -21,6 +21,6 @@ ManeuverSpec spec() {
 
 }  // namespace
 
-DrivePage::DrivePage(CalibrationContext* context, QWidget* parent) : ManeuverPage(context, spec(), parent) {}
+DrivePage::DrivePage(CalibrationContext* context, QWidget* parent) : ManeuverPage(context, drive_spec(), parent) {}
 
 }  // namespace odomice::ui

@@ -3,7 +3,7 @@
 namespace odomice::ui {
 namespace {
 
-ManeuverSpec spec() {
+ManeuverSpec forward_spec() {
   ManeuverSpec s;
   s.step = CalibrationStep::forward;
   s.title = QObject::tr("Forward push");
@@ -23,6 +23,6 @@ ManeuverSpec spec() {
 
 }  // namespace
 
-ForwardPage::ForwardPage(CalibrationContext* context, QWidget* parent) : ManeuverPage(context, spec(), parent) {}
+ForwardPage::ForwardPage(CalibrationContext* context, QWidget* parent) : ManeuverPage(context, forward_spec(), parent) {}
 
 }  // namespace odomice::ui

@@ -3,7 +3,7 @@
 namespace odomice::ui {
 namespace {
 
-ManeuverSpec spec() {
+ManeuverSpec lateral_spec() {
   ManeuverSpec s;
   s.step = CalibrationStep::lateral;
   s.title = QObject::tr("Lateral push (optional)");
@@ -27,6 +27,6 @@ ManeuverSpec spec() {
 
 }  // namespace
 
-LateralPage::LateralPage(CalibrationContext* context, QWidget* parent) : ManeuverPage(context, spec(), parent) {}
+LateralPage::LateralPage(CalibrationContext* context, QWidget* parent) : ManeuverPage(context, lateral_spec(), parent) {}
 
 }  // namespace odomice::ui

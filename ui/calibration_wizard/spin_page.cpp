@@ -7,7 +7,7 @@
 namespace odomice::ui {
 namespace {
 
-ManeuverSpec spec() {
+ManeuverSpec spin_spec() {
   ManeuverSpec s;
   s.step = CalibrationStep::spin;
   s.title = QObject::tr("Spin");
@@ -30,7 +30,7 @@ ManeuverSpec spec() {
 
 }  // namespace
 
-SpinPage::SpinPage(CalibrationContext* context, QWidget* parent) : ManeuverPage(context, spec(), parent) {
+SpinPage::SpinPage(CalibrationContext* context, QWidget* parent) : ManeuverPage(context, spin_spec(), parent) {
   pictures_ = new LaserIllustration(this);
   pictures_->setObjectName(QStringLiteral("laser_steps"));
   extraArea()->addWidget(pictures_);
