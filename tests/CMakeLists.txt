@@ -20,12 +20,23 @@ function(odomice_add_qtest name)
     ODOMICE_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
     ODOMICE_CLI="$<TARGET_FILE:odomice>")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  if(odomice_ui IN_LIST T_LIBS)
+    # Every GUI test sees the Qt modules of the shared GUI-test PCH: a test
+    # with one more module's QT_*_LIB macro cannot use it (GCC: "not used
+    # because QT_NETWORK_LIB is defined") and parsed it all again (~14 s).
+    target_link_libraries(${name} PRIVATE Qt6::WebSockets)
+  endif()
   if(ODOMICE_PCH)
     if(odomice_ui IN_LIST T_LIBS)
       target_precompile_headers(${name} REUSE_FROM odomice_gui_test_pch)
     else()
       target_precompile_headers(${name} REUSE_FROM odomice_test_pch)
     endif()
+    # AUTOMOC's mocs_compilation.cpp is empty (each test includes its own
+    # .moc), but with the PCH it loaded the 100-240 MB header image: ~1.3 s
+    # per test for nothing.
+    set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp
+      TARGET_DIRECTORY ${name} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
   add_test(NAME ${name} COMMAND ${name})
   if(NOT T_TIMEOUT)
@@ -34,6 +45,10 @@ function(odomice_add_qtest name)
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
+
+if(ODOMICE_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS WebSockets)  # every GUI test links it (odomice_add_qtest)
+endif()
 
 # Precompiled headers shared by every Qt Test executable (REUSE_FROM: one
 # .gch per kind, built once). <QTest> alone is ~3.3 s of a test's ~10 s
@@ -55,7 +70,7 @@ if(ODOMICE_PCH)
   odomice_test_pch(odomice_test_pch DEFS QT_NO_FOREACH
     HEADERS <QTest> <QtCore> <vector> <string> <cmath> <algorithm>)
   if(ODOMICE_BUILD_GUI)
-    odomice_test_pch(odomice_gui_test_pch LIBS odomice_ui
+    odomice_test_pch(odomice_gui_test_pch LIBS odomice_ui Qt6::WebSockets
       HEADERS <QTest> <QtCore> <QtWidgets> <qcustomplot.h> <vector> <string> <cmath> <algorithm>)
   endif()
 endif()

@@ -230,6 +230,15 @@ class TestRemoteSource : public QObject {
   std::vector<Batch> batches_;
   std::vector<TimedPose> truth_;
 
+  // "Connect to robot…" on 127.0.0.1:PORT with the test's calibration.
+  SourceSpec remote_spec(quint16 port) const {
+    SourceSpec spec;
+    spec.kind = SourceKind::remote;
+    spec.remote_address = "127.0.0.1:" + std::to_string(port);
+    spec.calibration_path = cal_.toStdString();
+    return spec;
+  }
+
  private slots:
   void initTestCase() {
     QCoreApplication::setOrganizationName(QStringLiteral("odomice-tests"));
@@ -257,11 +266,7 @@ class TestRemoteSource : public QObject {
 
     TrackingSession session;
     MainWindow window(&session);
-    SourceSpec spec;
-    spec.kind = SourceKind::remote;
-    spec.remote_address = "127.0.0.1:" + std::to_string(server.port_);
-    spec.calibration_path = cal_.toStdString();
-    QVERIFY(window.openSource(spec));
+    QVERIFY(window.openSource(remote_spec(server.port_)));
     QTRY_VERIFY_WITH_TIMEOUT(server.sent == batches_.size(), 30000);
     // The last steps stay open until later frames (or the local clock)
     // close them: every step but the last two or three arrives.
@@ -308,11 +313,7 @@ class TestRemoteSource : public QObject {
 
     TrackingSession session;
     MainWindow window(&session);
-    SourceSpec spec;
-    spec.kind = SourceKind::remote;
-    spec.remote_address = "127.0.0.1:" + std::to_string(port);
-    spec.calibration_path = cal_.toStdString();
-    QVERIFY(window.openSource(spec));
+    QVERIFY(window.openSource(remote_spec(port)));
     QTRY_VERIFY_WITH_TIMEOUT(server.sent == half, 30000);
     QTRY_VERIFY_WITH_TIMEOUT(session.history().size() + 3 >= std::size_t(half), 30000);
     const std::size_t before = session.history().size();
@@ -361,11 +362,7 @@ class TestRemoteSource : public QObject {
 
     TrackingSession session;
     MainWindow window(&session);
-    SourceSpec spec;
-    spec.kind = SourceKind::remote;
-    spec.remote_address = "127.0.0.1:" + std::to_string(server.port_);
-    spec.calibration_path = cal_.toStdString();
-    QVERIFY(window.openSource(spec));
+    QVERIFY(window.openSource(remote_spec(server.port_)));
     QTRY_VERIFY_WITH_TIMEOUT(session.isFinished(), 30000);
     QTRY_VERIFY2_WITH_TIMEOUT(window.liveLabel()->text().startsWith(QStringLiteral("replay finished")),
                               qPrintable(window.liveLabel()->text()), 5000);

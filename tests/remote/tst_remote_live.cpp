@@ -134,14 +134,19 @@ Pose2 check_served_equals_offline(const Served& s, const QString& cal) {
   return steps.back().pose;
 }
 
-// The same frames in stamp order (what a kernel delivers: a frame is
-// readable once stamped) end on the push to 1e-9; the served pose, which
-// also carries umockdev's delivery order, within the loose bound.
-void check_against_truth(const Served& s, const QString& cal) {
+// The served end is the offline replay's (`offline`) to rounding; the same
+// frames in stamp order (what a kernel delivers: a frame is readable once
+// stamped) end on the push to 1e-9; the served pose, which also carries
+// umockdev's delivery order, within the loose bound.
+void check_end(const Served& s, const Pose2& offline, const QString& cal) {
+  const Pose2 end = s.last_pose;
+  QVERIFY2(pose_distance(end, offline) < 1e-12,
+           qPrintable(QStringLiteral("served end %1 %2 %3, offline %4 %5 %6")
+                          .arg(end.x_m).arg(end.y_m).arg(end.phi_rad)
+                          .arg(offline.x_m).arg(offline.y_m).arg(offline.phi_rad)));
   const auto ideal = replay_frames(cal, s.devices, sorted_by_stamp(s.frames));
   QVERIFY(!ideal.empty());
   const Pose2 id = ideal.back().pose;
-  const Pose2 end = s.last_pose;
   qInfo("served end x %.6f y %.6f phi %.6f, frames up to %.1f ms late; the same frames in stamp order: %.9f %.9f %.9f",
         end.x_m, end.y_m, end.phi_rad, max_lateness_us(s.frames) * 1e-3, id.x_m, id.y_m, id.phi_rad);
   QVERIFY2(pose_distance(id, Pose2{kPushLengthM, 0.0, 0.0}) < 1e-9,
@@ -193,12 +198,7 @@ class TestRemoteLive : public QObject {
 
     const Pose2 offline = check_served_equals_offline(s, cal);
     if (QTest::currentTestFailed()) return;
-    const Pose2 end = s.last_pose;
-    QVERIFY2(pose_distance(end, offline) < 1e-12,
-             qPrintable(QStringLiteral("served end %1 %2 %3, offline %4 %5 %6")
-                            .arg(end.x_m).arg(end.y_m).arg(end.phi_rad)
-                            .arg(offline.x_m).arg(offline.y_m).arg(offline.phi_rad)));
-    check_against_truth(s, cal);
+    check_end(s, offline, cal);
     if (QTest::currentTestFailed()) return;
     QVERIFY2(s.run.err.contains("client 1 (") && s.run.err.contains(" 0 dropped"), s.run.err.constData());
   }
@@ -228,12 +228,7 @@ class TestRemoteLive : public QObject {
                                        "closed the last steps before SIGTERM (a machine too slow for this test)")
                             .arg(s.poses.rbegin()->first * 1e-6, 0, 'f', 3)
                             .arg(last_step_us * 1e-6, 0, 'f', 3)));
-    const Pose2 end = s.last_pose;
-    QVERIFY2(pose_distance(end, offline) < 1e-12,
-             qPrintable(QStringLiteral("served end %1 %2 %3, offline %4 %5 %6")
-                            .arg(end.x_m).arg(end.y_m).arg(end.phi_rad)
-                            .arg(offline.x_m).arg(offline.y_m).arg(offline.phi_rad)));
-    check_against_truth(s, cal);
+    check_end(s, offline, cal);
     if (QTest::currentTestFailed()) return;
     QVERIFY2(s.run.err.contains(" 0 dropped"), s.run.err.constData());
   }
