@@ -2,7 +2,7 @@
 # Configures and builds odomice into build/ (Ninja, -j2, ccache when present).
 # Extra arguments go to the CMake configure step; ODOMICE_BUILD_TARGETS
 # (space-separated) builds only those targets (command 1 builds just the
-# programs, not the test suite).
+# programs, not the test suite); ODOMICE_CONFIGURE_ONLY=1 only configures.
 #
 # RelWithDebInfo at -g1: line tables and function names (backtraces, perf,
 # callgrind) without full debug info, which cost a quarter of every compile
@@ -16,6 +16,7 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   "${launcher[@]}" "$@"
+[ "${ODOMICE_CONFIGURE_ONLY:-0}" = 1 ] && exit 0
 targets=()
 if [ -n "${ODOMICE_BUILD_TARGETS:-}" ]; then
   read -r -a names <<<"$ODOMICE_BUILD_TARGETS"

@@ -26,11 +26,12 @@ else
   normal=(-LE 'bench|unit|device')
   first=(-LE 'bench|unit|device')
 fi
-# Configure (and build the programs), then the tests the normal tiers run.
-ODOMICE_BUILD_TARGETS="odomice odomice-gui" bash scripts/build.sh -DODOMICE_BUILD_BENCHMARKS=OFF
+# Configure, then build the programs and the tests the normal tiers run in
+# one go (one ninja run keeps both cores busy to the end).
+ODOMICE_CONFIGURE_ONLY=1 bash scripts/build.sh -DODOMICE_BUILD_BENCHMARKS=OFF
 mapfile -t tests < <(cd build && ctest -N "${normal[@]}" | sed -n 's/^ *Test *#[0-9]*: *//p')
 mapfile -t known < <(ninja -C build -t targets all | sed -n 's/^\([A-Za-z0-9_.-]*\): .*/\1/p')
-targets=()
+targets=(odomice odomice-gui)
 for t in "${tests[@]}"; do
   for k in "${known[@]}"; do
     if [ "$t" = "$k" ]; then targets+=("$t"); break; fi
