@@ -168,8 +168,10 @@ class ScriptedServer : public QObject {
   QString close_reason_;
 };
 
-// The CLI loop's steps (t_s, pose), to compare with the window's history.
-std::vector<TimedPose> cli_steps(const std::string& recording, const std::string& calibration) {
+// The CLI loop's steps (t_s, pose) on the frames `feed(source, push)`
+// pushes, then finish(): what the window's history must equal.
+template <class Feed>
+std::vector<TimedPose> estimator_steps(const std::string& recording, const std::string& calibration, Feed&& feed) {
   std::vector<TimedPose> steps;
   auto cal = load_calibration(calibration);
   auto source = open_recording(recording);
@@ -178,26 +180,24 @@ std::vector<TimedPose> cli_steps(const std::string& recording, const std::string
   if (!map) return steps;
   Estimator estimator(cal->mice, *map, {});
   const StepCallback on_step = [&](const Step& s) { steps.push_back({s.t_s, s.pose}); };
-  (void)for_each_frame(**source, [&](const Frame& f) { estimator.push(f, on_step); });
+  feed(**source, [&](const Frame& f) { estimator.push(f, on_step); });
   estimator.finish(on_step);
   return steps;
 }
 
-// The CLI loop's steps over the frames of batches [from, n), then finish().
+// ... on the whole recording.
+std::vector<TimedPose> cli_steps(const std::string& recording, const std::string& calibration) {
+  return estimator_steps(recording, calibration,
+                         [](Source& source, const auto& push) { (void)for_each_frame(source, push); });
+}
+
+// ... on the frames of batches [from, n).
 std::vector<TimedPose> steps_of(const std::vector<Batch>& batches, std::size_t from, std::size_t n,
                                 const std::string& recording, const std::string& calibration) {
-  std::vector<TimedPose> steps;
-  auto cal = load_calibration(calibration);
-  auto source = open_recording(recording);
-  if (!cal || !source) return steps;
-  auto map = match_devices(*cal, (*source)->devices());
-  if (!map) return steps;
-  Estimator estimator(cal->mice, *map, {});
-  const StepCallback on_step = [&](const Step& s) { steps.push_back({s.t_s, s.pose}); };
-  for (std::size_t b = from; b < n && b < batches.size(); ++b)
-    for (const Frame& f : batches[b].frames) estimator.push(f, on_step);
-  estimator.finish(on_step);
-  return steps;
+  return estimator_steps(recording, calibration, [&](Source&, const auto& push) {
+    for (std::size_t b = from; b < n && b < batches.size(); ++b)
+      for (const Frame& f : batches[b].frames) push(f);
+  });
 }
 
 template <class F>
