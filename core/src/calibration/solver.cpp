@@ -40,7 +40,7 @@ constexpr double kSpinMismatchFraction = 0.05;
 constexpr double kSpinMismatchMinRad = 10.0 * kDeg;
 
 // udev's MOUSE_DPI is a nominal value; sensors on a real surface differ by
-// several per cent, a wrong --distance unit (cm for m) by 100x.
+// several per cent, a wrong distance unit (cm for m) by 100x.
 constexpr double kDpiMismatchFraction = 0.25;
 
 // With c_x = c_y enforced (no lateral push, or the paper's method) the
@@ -250,7 +250,7 @@ void check_spin(const CalibrationInput& in, const Maneuver& m, Warnings& warn) {
   if (std::abs(measured - given) > std::max(kSpinMismatchFraction * std::abs(given), kSpinMismatchMinRad))
     warn(m.origin + ": the previous calibration measures this spin as " +
          fmt("%.3f", measured / (2.0 * std::numbers::pi)) + " turns, not " + fmt("%g", m.turns) +
-         "; positions scale with the turns given, so check --turns and the laser mark");
+         "; positions scale with the turns given, so check the number of turns and the laser mark");
 }
 
 }  // namespace
@@ -332,7 +332,7 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
     if (result.axes_tied)
       warn("no lateral push: c_x = c_y is enforced for every mouse, because a common stretch of the robot's "
            "lateral axis is (nearly) invisible to a robot that never moves sideways (DESIGN.md §4); "
-           "record a lateral push (--lateral) to fit both axes");
+           "record a sideways (lateral) push to fit both axes");
     const Problem problem(in.maneuvers, active, start, result.axes_tied);
     Eigen::VectorXd p = problem.pack(start);
     result.iterations = levenberg_marquardt(problem, p);
@@ -386,7 +386,7 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
       warn(mouse_name(in, i) + ": fitted resolution " + fmt("%.0f", fitted) + " counts/m is " +
            fmt("%.0f", 100.0 * (fitted / nominal - 1.0)) + " % off udev's MOUSE_DPI (" +
            std::to_string(*in.mouse_dpi[i]) + " dpi = " + fmt("%.0f", nominal) +
-           " counts/m); check --distance (metres) and the push");
+           " counts/m); check the measured push distance (in metres) and the push");
   }
   return result;
 }
