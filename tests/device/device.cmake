@@ -23,9 +23,12 @@ function(odomice_add_device_test name)
                                         odomice_fake_testbed ${T_LIBS})
   target_compile_definitions(${name} PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_FOREACH)
   add_test(NAME ${name} COMMAND ${UMOCKDEV_WRAPPER} $<TARGET_FILE:${name}>)
-  # The preload can trip ASan's library-order check in sanitizer builds.
+  # The preload can trip ASan's library-order check in sanitizer builds;
+  # QtTest's watchdog thread leaks now and then at exit next to umockdev's
+  # GLib thread (support/lsan-qtest.supp says why that one is suppressed).
+  # Harmless in builds without sanitizers.
   set_tests_properties(${name} PROPERTIES LABELS device TIMEOUT 60
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=verify_asan_link_order=0")
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=verify_asan_link_order=0:fast_unwind_on_malloc=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/device/support/lsan-qtest.supp")
 endfunction()
 
 odomice_add_device_test(tst_live_discovery SOURCES device/tst_live_discovery.cpp)
