@@ -10,7 +10,7 @@
 //
 //   # odomice live trace 1
 //   device INDEX PORT NODE              (the source's devices, first)
-//   push T_US DEVICE KIND DX DY         (KIND: motion|dropped|added|removed)
+//   push T_US DEVICE KIND DX DY         (KIND: to_string(FrameKind), frame.hpp)
 //   advance T_US
 //   finish
 //
@@ -57,7 +57,7 @@ class LiveTrace {
   void push(const Frame& f) {
     if (file_)
       std::fprintf(file_, "push %" PRId64 " %u %s %" PRId32 " %" PRId32 "\n", f.t_us, static_cast<unsigned>(f.device),
-                   kind_name(f.kind), f.dx, f.dy);
+                   to_string(f.kind), f.dx, f.dy);
   }
   void advance(std::int64_t t_us) {
     if (file_) std::fprintf(file_, "advance %" PRId64 "\n", t_us);
@@ -75,15 +75,6 @@ class LiveTrace {
 
  private:
   static const char* or_dash(const std::string& s) { return s.empty() ? "-" : s.c_str(); }
-  static const char* kind_name(FrameKind k) {
-    switch (k) {
-      case FrameKind::motion: return "motion";
-      case FrameKind::dropped: return "dropped";
-      case FrameKind::device_added: return "added";
-      case FrameKind::device_removed: return "removed";
-    }
-    return "motion";
-  }
 
   std::FILE* file_ = nullptr;
   std::string path_;

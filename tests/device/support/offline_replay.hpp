@@ -110,10 +110,9 @@ inline TraceReplay replay_trace(const QString& calibration_path, const QString& 
       Op op{'p', {}, 0};
       op.frame.t_us = w[1].toLongLong();
       op.frame.device = static_cast<DeviceIndex>(w[2].toUInt());
-      op.frame.kind = w[3] == QStringLiteral("dropped")   ? FrameKind::dropped
-                      : w[3] == QStringLiteral("added")   ? FrameKind::device_added
-                      : w[3] == QStringLiteral("removed") ? FrameKind::device_removed
-                                                          : FrameKind::motion;
+      op.frame.kind = FrameKind::motion;
+      for (FrameKind k : {FrameKind::dropped, FrameKind::device_added, FrameKind::device_removed})
+        if (w[3] == QLatin1String(to_string(k))) op.frame.kind = k;
       op.frame.dx = w[4].toInt();
       op.frame.dy = w[5].toInt();
       r.frames.push_back(op.frame);
