@@ -7,15 +7,21 @@
 //    no angle and to rely on the laser mark, and afterwards the distances
 //    from the centre that N implies, for a ruler check;
 //  - the UMBmark page says its pre-filled end is the simulator's truth, and
-//    a value typed over it is what is kept.
-// Truth: the solver's own error text, the simulator's true mice and run ends.
+//    a value typed over it is what is kept;
+//  - which step a solver warning or error marks "needs redo" follows from
+//    its code and maneuver (adviceFor takes no text): a reworded message,
+//    even one naming another step, changes nothing.
+// Truth: the solver's own error text and issue codes, the simulator's true
+// mice and run ends.
 #include <QLineEdit>
+#include <QListWidget>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
 
+#include "calibration_wizard/issue_advice.hpp"
 #include "calibration_wizard/step_panel.hpp"
 #include "calibration_wizard/umbmark_page.hpp"
 #include "odomice/umbmark.hpp"
@@ -24,6 +30,9 @@
 using namespace odomice;
 using namespace odomice::ui;
 using namespace odomice::wizard_test;
+
+Q_DECLARE_METATYPE(odomice::CalibrationIssueCode)
+Q_DECLARE_METATYPE(odomice::ui::IssueRemedy)
 
 class TestWizardGuidance : public QObject {
   Q_OBJECT
@@ -141,6 +150,109 @@ class TestWizardGuidance : public QObject {
     QVERIFY2(page_text(w.currentPage(), "mouse_paths").contains(QStringLiteral("4: ")),
              qPrintable(page_text(w.currentPage(), "mouse_paths")));
     shot(w, "3b-spin-no-previous");
+    click(w.button(QWizard::CancelButton));
+  }
+
+  // The step (and so the page) each issue belongs to and what it asks,
+  // from the code and the maneuver only: adviceFor has no text to look at.
+  void issue_advice_data() {
+    QTest::addColumn<CalibrationIssueCode>("code");
+    QTest::addColumn<int>("maneuver");  // ManeuverKind, -1 for none
+    QTest::addColumn<int>("page");      // the page it belongs to, -1 for none
+    QTest::addColumn<IssueRemedy>("remedy");
+    using C = CalibrationIssueCode;
+    using R = IssueRemedy;
+    const int none = -1, forward = int(ManeuverKind::forward), lateral = int(ManeuverKind::lateral),
+              spin = int(ManeuverKind::spin), drive = int(ManeuverKind::drive);
+    QTest::newRow("crooked push") << C::crooked_push << forward << int(W::kForward) << R::record_again;
+    QTest::newRow("crooked lateral") << C::crooked_push << lateral << int(W::kLateral) << R::record_again;
+    QTest::newRow("silent in drive") << C::silent_mouse << drive << int(W::kDrive) << R::record_again;
+    QTest::newRow("still in spin") << C::mouse_at_spin_centre << spin << int(W::kSpin) << R::record_again;
+    QTest::newRow("wrong number of turns") << C::spin_turns_mismatch << spin << int(W::kSpin) << R::correct_value;
+    QTest::newRow("wrong push distance") << C::dpi_mismatch << forward << int(W::kForward) << R::correct_value;
+    QTest::newRow("no lateral push") << C::axes_tied << lateral << int(W::kLateral) << R::none;
+    QTest::newRow("2 mice") << C::two_mice << none << int(W::kMice) << R::none;
+    QTest::newRow("undetermined") << C::undetermined << none << -1 << R::none;
+    QTest::newRow("zero lateral distance") << C::bad_distance << lateral << int(W::kLateral) << R::correct_value;
+    QTest::newRow("zero turns") << C::bad_turns << spin << int(W::kSpin) << R::correct_value;
+    QTest::newRow("silent in forward") << C::silent_in_forward << forward << int(W::kForward) << R::record_again;
+    QTest::newRow("no mice") << C::no_mice << none << int(W::kMice) << R::none;
+  }
+  void issue_advice() {
+    QFETCH(CalibrationIssueCode, code);
+    QFETCH(int, maneuver);
+    QFETCH(int, page);
+    QFETCH(IssueRemedy, remedy);
+    const std::optional<ManeuverKind> kind =
+        maneuver < 0 ? std::nullopt : std::optional<ManeuverKind>(static_cast<ManeuverKind>(maneuver));
+    const IssueAdvice advice = adviceFor(code, kind);
+    QCOMPARE(advice.step ? W::pageOf(*advice.step) : -1, page);
+    QCOMPARE(advice.remedy, remedy);
+    QCOMPARE(advice.needsRedo(), remedy != IssueRemedy::none);
+    if (advice.step) QCOMPARE(W::stepOf(page), *advice.step);  // the one map, both ways
+  }
+
+  // A solve error marks the step its code and maneuver name, whatever its
+  // text says: here a message that names the forward push, on an issue of
+  // the spin's turns. Without an issue no maneuver is blamed, only Results.
+  void solve_error_step_comes_from_the_code() {
+    W w(simulator_options(path("reworded.json")));
+    w.show();
+    next(w, W::kForward);
+    record_push_and_spin(w);
+    CalibrationContext* c = w.context();
+    const QString text = QStringLiteral("forward push: a reworded message naming another step");
+    const auto step =
+        c->markSolveError(text, CalibrationIssue{CalibrationIssueCode::bad_turns, ManeuverKind::spin, text.toStdString()});
+    QVERIFY(step == CalibrationStep::spin);
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::spin), StepState::needs_redo);
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), StepState::done);
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::review), StepState::needs_redo);
+    QVERIFY(c->cause(CalibrationStep::spin) && c->cause(CalibrationStep::spin)->code == CalibrationIssueCode::bad_turns);
+    c->setState(CalibrationStep::spin, StepState::done);
+    QVERIFY(!c->markSolveError(QStringLiteral("spin: the number of turns must be finite and non-zero"), std::nullopt));
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::spin), StepState::done);
+    click(w.button(QWizard::CancelButton));
+  }
+
+  // A warning on a good solve marks the page it belongs to by its code: a
+  // 0.55 m push typed as 0.055 m gives resolutions 10x udev's DPI, warned as
+  // dpi_mismatch on the forward push (the message starts with the mouse, not
+  // the step). Retyping the distance there is enough: no new recording.
+  void warning_marks_its_page_by_code() {
+    W w(simulator_options(path("typo.json")));
+    w.show();
+    next(w, W::kForward);
+    record(w, 0.55);
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), 0.055);
+    next(w, W::kSpin);
+    record(w, 1.0);
+    skip_to_results(w);
+    QVERIFY(w.context()->steps().result().has_value());
+    StepPanel* panel = w.stepPanel();
+    QCOMPARE(panel->stateOf(CalibrationStep::review), StepState::done);
+    QCOMPARE(panel->stateOf(CalibrationStep::forward), StepState::needs_redo);
+    QCOMPARE(panel->stateOf(CalibrationStep::spin), StepState::done);
+    QVERIFY2(panel->noteOf(CalibrationStep::forward).contains(QStringLiteral("MOUSE_DPI")),
+             qPrintable(panel->noteOf(CalibrationStep::forward)));
+    QCOMPARE(w.context()->cause(CalibrationStep::forward)->code, CalibrationIssueCode::dpi_mismatch);
+    auto* list = w.currentPage()->findChild<QListWidget*>(QStringLiteral("warnings"));
+    QVERIFY(list);
+    bool listed = false;
+    for (int i = 0; i < list->count(); ++i)
+      listed |= list->item(i)->data(Qt::UserRole).toString() == QStringLiteral("dpi_mismatch");
+    QVERIFY(listed);
+
+    while (w.currentId() > W::kForward) w.back();
+    QCOMPARE(w.context()->steps().step(), CalibrationStep::forward);
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), 0.55);
+    QCOMPARE(panel->stateOf(CalibrationStep::forward), StepState::done);
+    next(w, W::kSpin);
+    skip_to_results(w);
+    QVERIFY(w.context()->steps().result().has_value());
+    QCOMPARE(panel->stateOf(CalibrationStep::forward), StepState::done);
+    for (const CalibrationIssue& issue : w.context()->steps().result()->warnings)
+      QVERIFY2(issue.code != CalibrationIssueCode::dpi_mismatch, issue.message.c_str());
     click(w.button(QWizard::CancelButton));
   }
 

@@ -1,20 +1,26 @@
 // Calibration against the simulator's truth (DESIGN.md §4, issue 3's
 // targets): the paper's Eq. 6–9 and the joint least squares on exact data,
 // on noisy 125 Hz maneuvers of 4 mice at general mount angles, without a
-// lateral push, the warnings, and calibrate-then-track end to end.
+// lateral push, the warnings and solve errors (their codes and maneuvers),
+// and calibrate-then-track end to end.
 #include <QTest>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "odomice/calibration_issue.hpp"
 #include "odomice/calibration_solver.hpp"
 #include "odomice/estimator.hpp"
 #include "odomice/simulator.hpp"
 
 using namespace odomice;
+
+Q_DECLARE_METATYPE(odomice::CalibrationIssueCode)
 
 namespace {
 
@@ -265,8 +271,10 @@ class TestCalibration : public QObject {
     auto paper = solve_calibration(in, CalibrationMethod::paper);
     QVERIFY(joint.ok() && paper.ok());
     QVERIFY(joint->axes_tied);
-    QVERIFY(std::any_of(joint->warnings.begin(), joint->warnings.end(),
-                        [](const std::string& w) { return w.find("c_x = c_y") != std::string::npos; }));
+    QVERIFY(std::any_of(joint->warnings.begin(), joint->warnings.end(), [](const CalibrationIssue& w) {
+      return w.code == CalibrationIssueCode::axes_tied && w.maneuver == ManeuverKind::lateral &&
+             w.message.find("c_x = c_y") != std::string::npos;
+    }));
     const Errors j = errors(joint->calibration, robot), p = errors(paper->calibration, robot);
     qInfo("seed %d no lateral: joint %.4f deg %.3f mm x %.3f %% y %.3f %% | paper %.4f deg %.3f mm x %.3f %% "
           "y %.3f %% | drive residual %.4f mm",
@@ -432,46 +440,175 @@ class TestCalibration : public QObject {
     }
   }
 
-  // Each warning fires on the case it is about, and not on clean data
-  // (joint_exact_per_axis asserts no warning at all).
+  // Each warning fires on the case it is about, with the code and maneuver
+  // a program decides by (the wizard: which step needs a redo) and a text
+  // naming it; and not on clean data (joint_exact_per_axis asserts no
+  // warning at all). A case asserts its warning, not that it is the only one.
   void warnings_data() {
     QTest::addColumn<QString>("what");
+    QTest::addColumn<CalibrationIssueCode>("code");
+    QTest::addColumn<int>("maneuver");  // ManeuverKind, -1 for none
     QTest::addColumn<QString>("expected");
-    QTest::newRow("2 mice") << QStringLiteral("two") << QStringLiteral("indistinguishable from yaw");
-    QTest::newRow("collinear") << QStringLiteral("collinear") << QStringLiteral("on one line");
-    QTest::newRow("silent in lateral") << QStringLiteral("silent") << QStringLiteral("silent during the lateral push");
-    QTest::newRow("crooked push") << QStringLiteral("crooked") << QStringLiteral("was not straight");
-    QTest::newRow("spin 1.1 turns") << QStringLiteral("spin") << QStringLiteral("1.100 turns, not 1");
-    QTest::newRow("wrong units") << QStringLiteral("dpi") << QStringLiteral("MOUSE_DPI");
+    using C = CalibrationIssueCode;
+    const int none = -1, forward = int(ManeuverKind::forward), lateral = int(ManeuverKind::lateral),
+              spin = int(ManeuverKind::spin);
+    QTest::newRow("1 mouse") << QStringLiteral("one") << C::one_mouse << none << QStringLiteral("only 1 mouse");
+    QTest::newRow("2 mice") << QStringLiteral("two") << C::two_mice << none << QStringLiteral("indistinguishable from yaw");
+    QTest::newRow("collinear") << QStringLiteral("collinear") << C::collinear_mice << none << QStringLiteral("on one line");
+    QTest::newRow("silent in lateral") << QStringLiteral("silent") << C::silent_mouse << lateral
+                                       << QStringLiteral("silent during the lateral push");
+    QTest::newRow("still in spin") << QStringLiteral("centre") << C::mouse_at_spin_centre << spin
+                                   << QStringLiteral("mouse 3 (sim-3) barely moved during the spin");
+    QTest::newRow("crooked push") << QStringLiteral("crooked") << C::crooked_push << forward
+                                  << QStringLiteral("was not straight");
+    QTest::newRow("crooked lateral") << QStringLiteral("crooked lateral") << C::crooked_push << lateral
+                                     << QStringLiteral("the lateral push was not straight");
+    QTest::newRow("spin 1.1 turns") << QStringLiteral("spin") << C::spin_turns_mismatch << spin
+                                    << QStringLiteral("1.100 turns, not 1");
+    QTest::newRow("wrong units") << QStringLiteral("dpi") << C::dpi_mismatch << forward << QStringLiteral("MOUSE_DPI");
+    // 5.5 cm typed for a 55 cm push (udev's DPI right): every resolution 10x.
+    QTest::newRow("wrong push distance") << QStringLiteral("distance") << C::dpi_mismatch << forward
+                                         << QStringLiteral("check the measured push distance");
+    QTest::newRow("no lateral push") << QStringLiteral("no lateral") << C::axes_tied << lateral
+                                     << QStringLiteral("record a sideways (lateral) push");
   }
   void warnings() {
     QFETCH(QString, what);
+    QFETCH(CalibrationIssueCode, code);
+    QFETCH(int, maneuver);
     QFETCH(QString, expected);
-    SimulatedRobot robot = general_robot(what == QStringLiteral("two") ? 2 : 4);
+    const std::size_t k = what == QStringLiteral("one") ? 1 : what == QStringLiteral("two") ? 2 : 4;
+    SimulatedRobot robot = general_robot(k);
     if (what == QStringLiteral("collinear"))
       for (std::size_t i = 0; i < 4; ++i) robot.mice[i].truth.position_m = Vec2{0.05 * double(i) - 0.07, 0.1};
     const auto mice = truth_of(robot);
     CalibrationInput in = input_for(robot);
     const double pi = std::numbers::pi;
-    // Crooked: the robot drifted 3 cm left and turned 3° while "pushed straight".
+    // Crooked: the robot drifted 3 cm aside and turned 3° while "pushed straight".
     in.maneuvers.push_back(what == QStringLiteral("crooked")
                                ? exact(mice, ManeuverKind::forward, {0.55, 0.03, 3 * kDeg}, 0.55)
-                               : exact(mice, ManeuverKind::forward, {0.55, 0, 0}, 0.55));
-    Maneuver lateral = exact(mice, ManeuverKind::lateral, {0, 0.55, 0}, 0.55);
+                               : exact(mice, ManeuverKind::forward, {0.55, 0, 0},
+                                       what == QStringLiteral("distance") ? 0.055 : 0.55));
+    Maneuver lateral = what == QStringLiteral("crooked lateral")
+                           ? exact(mice, ManeuverKind::lateral, {0.03, 0.55, 3 * kDeg}, 0.55)
+                           : exact(mice, ManeuverKind::lateral, {0, 0.55, 0}, 0.55);
     if (what == QStringLiteral("silent")) {
       lateral.total[1] = {};
       lateral.path_counts[1] = 0;
       for (auto& st : lateral.steps) st[1] = {};
     }
-    in.maneuvers.push_back(lateral);
-    in.maneuvers.push_back(exact(mice, ManeuverKind::spin, {0, 0, 2 * pi * (what == QStringLiteral("spin") ? 1.1 : 1.0)}, 1.0));
+    if (what != QStringLiteral("no lateral") && what != QStringLiteral("distance")) in.maneuvers.push_back(lateral);
+    Maneuver spin = exact(mice, ManeuverKind::spin, {0, 0, 2 * pi * (what == QStringLiteral("spin") ? 1.1 : 1.0)}, 1.0);
+    if (what == QStringLiteral("centre")) {
+      spin.total[2] = {};
+      spin.path_counts[2] = 0;
+      for (auto& st : spin.steps) st[2] = {};
+    }
+    in.maneuvers.push_back(spin);
     if (what == QStringLiteral("spin")) in.reference = Calibration{"", mice, ""};
     if (what == QStringLiteral("dpi")) in.mouse_dpi.assign(mice.size(), 1000);  // 39370 counts/m, 60 % off
+    if (what == QStringLiteral("distance"))
+      for (const MouseModel& m : mice) in.mouse_dpi.push_back(int(std::lround(m.counts_per_m.x * 0.0254)));
+    QVERIFY(!check_calibration_input(in).has_value());
     auto r = solve_calibration(in, CalibrationMethod::joint);
     QVERIFY2(r.ok(), r.ok() ? "" : r.error().message.c_str());
     QString all;
-    for (const auto& w : r->warnings) all += QString::fromStdString(w) + QLatin1Char('\n');
-    QVERIFY2(all.contains(expected), qPrintable(all));
+    for (const CalibrationIssue& w : r->warnings) {
+      all += QStringLiteral("%1 [%2]: %3\n")
+                 .arg(QString::fromLatin1(to_string(w.code)),
+                      w.maneuver ? QString::fromLatin1(to_string(*w.maneuver)) : QStringLiteral("-"),
+                      QString::fromStdString(w.message));
+      QVERIFY2(!is_solve_error(w.code), to_string(w.code));
+      QVERIFY(!w.message.empty());
+    }
+    const std::optional<ManeuverKind> want =
+        maneuver < 0 ? std::nullopt : std::optional<ManeuverKind>(static_cast<ManeuverKind>(maneuver));
+    const auto hit = std::find_if(r->warnings.begin(), r->warnings.end(), [&](const CalibrationIssue& w) {
+      return w.code == code && w.maneuver == want;
+    });
+    QVERIFY2(hit != r->warnings.end(), qPrintable(QStringLiteral("no %1 in:\n%2").arg(QString::fromLatin1(to_string(code)), all)));
+    QVERIFY2(QString::fromStdString(hit->message).contains(expected), qPrintable(all));
+  }
+
+  // Every input the solver refuses: check_calibration_input() names the
+  // code and the maneuver to redo, and solve_calibration() fails with that
+  // issue's message; a clean input has no issue.
+  void solve_errors_data() {
+    QTest::addColumn<QString>("what");
+    QTest::addColumn<CalibrationIssueCode>("code");
+    QTest::addColumn<int>("maneuver");  // ManeuverKind, -1 for none
+    QTest::addColumn<QString>("expected");
+    using C = CalibrationIssueCode;
+    const int none = -1, forward = int(ManeuverKind::forward), lateral = int(ManeuverKind::lateral),
+              spin = int(ManeuverKind::spin);
+    QTest::newRow("no mice") << QStringLiteral("no mice") << C::no_mice << none << QStringLiteral("no mice");
+    QTest::newRow("dpi list") << QStringLiteral("dpi list") << C::mouse_dpi_count << none
+                              << QStringLiteral("one per mouse");
+    QTest::newRow("lateral of 3 mice") << QStringLiteral("mouse count") << C::wrong_mouse_count << lateral
+                                       << QStringLiteral("counts for 3 mice, expected 4");
+    QTest::newRow("zero push distance") << QStringLiteral("zero distance") << C::bad_distance << forward
+                                        << QStringLiteral("measured distance must be finite and non-zero");
+    QTest::newRow("NaN lateral distance") << QStringLiteral("nan lateral") << C::bad_distance << lateral
+                                          << QStringLiteral("measured distance must be finite and non-zero");
+    QTest::newRow("zero turns") << QStringLiteral("zero turns") << C::bad_turns << spin
+                                << QStringLiteral("number of turns must be finite and non-zero");
+    QTest::newRow("no forward push") << QStringLiteral("no forward") << C::missing_forward << forward
+                                     << QStringLiteral("forward push of measured length is required");
+    QTest::newRow("no spin") << QStringLiteral("no spin") << C::missing_spin << spin
+                             << QStringLiteral("spin of N turns");
+    QTest::newRow("silent in forward push") << QStringLiteral("silent") << C::silent_in_forward << forward
+                                            << QStringLiteral("mouse 3 (sim-3) sent (almost) no counts");
+  }
+  void solve_errors() {
+    QFETCH(QString, what);
+    QFETCH(CalibrationIssueCode, code);
+    QFETCH(int, maneuver);
+    QFETCH(QString, expected);
+    const SimulatedRobot robot = general_robot();
+    const auto mice = truth_of(robot);
+    CalibrationInput in = input_for(robot);
+    Maneuver forward = exact(mice, ManeuverKind::forward, {0.55, 0, 0}, 0.55);
+    Maneuver lateral = exact(mice, ManeuverKind::lateral, {0, 0.55, 0}, 0.55);
+    Maneuver spin = exact(mice, ManeuverKind::spin, {0, 0, 2 * std::numbers::pi}, 1.0);
+    in.maneuvers = {forward, lateral, spin};
+    QVERIFY(!check_calibration_input(in).has_value());  // the clean input, before it is spoilt
+    if (what == QStringLiteral("no mice")) in.mice.clear();
+    if (what == QStringLiteral("dpi list")) in.mouse_dpi.assign(2, 1000);
+    if (what == QStringLiteral("mouse count")) in.maneuvers[1] = exact({mice[0], mice[1], mice[2]}, ManeuverKind::lateral, {0, 0.55, 0}, 0.55);
+    if (what == QStringLiteral("zero distance")) in.maneuvers[0].distance_m = 0.0;
+    if (what == QStringLiteral("nan lateral")) in.maneuvers[1].distance_m = std::nan("");
+    if (what == QStringLiteral("zero turns")) in.maneuvers[2].turns = 0.0;
+    if (what == QStringLiteral("no forward")) in.maneuvers.erase(in.maneuvers.begin());
+    if (what == QStringLiteral("no spin")) in.maneuvers.pop_back();
+    if (what == QStringLiteral("silent")) {
+      in.maneuvers[0].total[2] = {};
+      in.maneuvers[0].path_counts[2] = 0;
+    }
+    const std::optional<CalibrationIssue> issue = check_calibration_input(in);
+    QVERIFY(issue.has_value());
+    QCOMPARE(issue->code, code);
+    QVERIFY(is_solve_error(issue->code));
+    const std::optional<ManeuverKind> want =
+        maneuver < 0 ? std::nullopt : std::optional<ManeuverKind>(static_cast<ManeuverKind>(maneuver));
+    QVERIFY2(issue->maneuver == want, issue->maneuver ? to_string(*issue->maneuver) : "none");
+    QVERIFY2(QString::fromStdString(issue->message).contains(expected), issue->message.c_str());
+    auto r = solve_calibration(in, CalibrationMethod::joint);
+    QVERIFY(!r.ok());
+    QCOMPARE(r.error().code, Errc::invalid_argument);
+    QCOMPARE(r.error().message, issue->message);
+  }
+
+  // The codes' names are distinct, lower-case identifiers: they are what a
+  // log or a tool matches, so two codes must never share one.
+  void issue_code_names() {
+    std::vector<std::string> names;
+    for (int c = 0; c <= int(CalibrationIssueCode::dpi_mismatch); ++c) {
+      const std::string name = to_string(static_cast<CalibrationIssueCode>(c));
+      QVERIFY2(name != "unknown" && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string::npos,
+               name.c_str());
+      QVERIFY2(std::find(names.begin(), names.end(), name) == names.end(), name.c_str());
+      names.push_back(name);
+    }
   }
 
   // A mouse that sent nothing during the forward push has no θ: an error

@@ -1,4 +1,7 @@
 // Calibration files with solve metadata, and the export formats' details.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTest>
 
 #include <cmath>
@@ -56,6 +59,20 @@ class TestCalibrationExport : public QObject {
     QCOMPARE(back->mice[0].theta_rad, 0.25);
     QCOMPARE(back->mice[0].counts_per_m.y, 64500.0);
     QCOMPARE(serialize_calibration(*back), text);
+  }
+
+  // The saved "warnings" stay an array of the messages (strings, in order):
+  // the codes are for the program that solved, not part of the file format.
+  void warnings_are_their_messages() {
+    CalibrationResult r = result_with("usb-1", "m");
+    r.warnings = {CalibrationIssue{CalibrationIssueCode::two_mice, std::nullopt, "2 mice: mount a third"},
+                  CalibrationIssue{CalibrationIssueCode::crooked_push, ManeuverKind::forward, "push.yaml: crooked"}};
+    const Calibration cal = calibration_with_metadata(r, CalibrationInput{}, "2024-01-02T03:04:05Z");
+    const QJsonObject doc = QJsonDocument::fromJson(QByteArray::fromStdString(serialize_calibration(cal))).object();
+    const QJsonArray warnings = doc.value(QStringLiteral("warnings")).toArray();
+    QCOMPARE(warnings.size(), 2);
+    QCOMPARE(warnings[0].toString(), QStringLiteral("2 mice: mount a third"));
+    QCOMPARE(warnings[1].toString(), QStringLiteral("push.yaml: crooked"));
   }
 
   // Strings that would break C or YAML are escaped; doubles look like doubles.

@@ -3,6 +3,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -11,6 +12,8 @@
 #include "odomice/simulator.hpp"
 
 using namespace odomice;
+
+Q_DECLARE_METATYPE(odomice::CalibrationIssueCode)
 
 namespace {
 
@@ -190,6 +193,105 @@ class TestCalibrationSteps : public QObject {
     QVERIFY(saved.ok());
     QCOMPARE(QString::fromStdString(saved->surface), QStringLiteral("venue"));
     QVERIFY(!s.back_to(CalibrationStep::forward).ok());
+  }
+
+  // Each maneuver kind has its one step and back; other steps record none.
+  void steps_and_maneuvers_map_both_ways() {
+    for (ManeuverKind k : {ManeuverKind::forward, ManeuverKind::lateral, ManeuverKind::spin, ManeuverKind::drive})
+      QVERIFY(maneuver_of(step_of(k)) == k);
+    for (CalibrationStep st : {CalibrationStep::choose_mice, CalibrationStep::solve, CalibrationStep::review,
+                               CalibrationStep::saved, CalibrationStep::cancelled})
+      QVERIFY(!maneuver_of(st).has_value());
+  }
+
+  // What the solver says, through the machine, about a known bad input: a
+  // code and the maneuver it concerns (what the wizard decides by), for a
+  // solve that fails (solve_error()) and for warnings on a result. The
+  // simulator performs 0.55 m pushes and 1 turn; `typed` is what the user
+  // entered afterwards (set_measured), the previous calibration the truth.
+  void solve_outcomes_data() {
+    QTest::addColumn<double>("push_typed_m");
+    QTest::addColumn<double>("turns_typed");
+    QTest::addColumn<bool>("lateral");
+    QTest::addColumn<bool>("solves");
+    QTest::addColumn<CalibrationIssueCode>("code");
+    QTest::addColumn<int>("maneuver");  // ManeuverKind
+    using C = CalibrationIssueCode;
+    QTest::newRow("zero push distance") << 0.0 << 1.0 << true << false << C::bad_distance << int(ManeuverKind::forward);
+    QTest::newRow("zero turns") << 0.55 << 0.0 << true << false << C::bad_turns << int(ManeuverKind::spin);
+    QTest::newRow("push typed in cm") << 55.0 << 1.0 << false << true << C::dpi_mismatch << int(ManeuverKind::forward);
+    QTest::newRow("2 turns typed for 1") << 0.55 << 2.0 << true << true << C::spin_turns_mismatch
+                                         << int(ManeuverKind::spin);
+    QTest::newRow("no lateral push") << 0.55 << 1.0 << false << true << C::axes_tied << int(ManeuverKind::lateral);
+  }
+  void solve_outcomes() {
+    QFETCH(double, push_typed_m);
+    QFETCH(double, turns_typed);
+    QFETCH(bool, lateral);
+    QFETCH(bool, solves);
+    QFETCH(CalibrationIssueCode, code);
+    QFETCH(int, maneuver);
+    const SimulatedRobot r = robot();
+    CalibrationSteps s(devices_of(r), calibration_of(r), file());
+    QVERIFY(s.choose_mice(all_mice()).ok());
+    for (auto [scenario, typed] : {std::pair{Scenario::forward, push_typed_m}, {Scenario::spin, turns_typed},
+                                   {Scenario::lateral, 0.55}}) {
+      if (scenario == Scenario::lateral && !lateral) {
+        QVERIFY(s.skip().ok());
+        continue;
+      }
+      QVERIFY(s.start().ok());
+      feed(s, r, scenario);
+      QVERIFY(s.stop(scenario == Scenario::spin ? 1.0 : 0.55).ok());
+      QVERIFY(s.set_measured(typed).ok());
+      QVERIFY(s.next().ok());
+    }
+    QVERIFY(s.skip().ok());  // no free drive
+    const Status st = s.solve();
+    QCOMPARE(st.ok(), solves);
+    const auto want = static_cast<ManeuverKind>(maneuver);
+    if (!solves) {
+      QVERIFY(s.solve_error().has_value());
+      QCOMPARE(s.solve_error()->code, code);
+      QVERIFY(s.solve_error()->maneuver == want);
+      QCOMPARE(st.error().message, s.solve_error()->message);
+      QCOMPARE(s.step(), CalibrationStep::solve);
+      return;
+    }
+    QVERIFY(!s.solve_error().has_value());
+    QString all;
+    for (const CalibrationIssue& w : s.result()->warnings)
+      all += QString::fromLatin1(to_string(w.code)) + QStringLiteral(": ") + QString::fromStdString(w.message) + QLatin1Char('\n');
+    QVERIFY2(std::any_of(s.result()->warnings.begin(), s.result()->warnings.end(),
+                         [&](const CalibrationIssue& w) { return w.code == code && w.maneuver == want; }),
+             qPrintable(all));
+  }
+
+  // A refused solve, then the typed value corrected: the next solve works
+  // and solve_error() is gone.
+  void solve_error_clears_after_a_good_solve() {
+    const SimulatedRobot r = robot();
+    CalibrationSteps s(devices_of(r), std::nullopt, file());
+    QVERIFY(s.choose_mice(all_mice()).ok());
+    for (auto [scenario, value] : {std::pair{Scenario::forward, 0.0}, {Scenario::spin, 1.0}}) {
+      QVERIFY(s.start().ok());
+      feed(s, r, scenario);
+      QVERIFY(s.stop(value).ok());
+      QVERIFY(s.next().ok());
+    }
+    QVERIFY(s.skip().ok());
+    QVERIFY(s.skip().ok());
+    QVERIFY(!s.solve().ok());
+    QVERIFY(s.solve_error() && s.solve_error()->code == CalibrationIssueCode::bad_distance);
+    QVERIFY(s.back_to(CalibrationStep::forward).ok());
+    QVERIFY(s.set_measured(0.55).ok());
+    QVERIFY(s.next().ok());  // the forward push, corrected
+    QVERIFY(s.next().ok());  // the spin, kept
+    QVERIFY(s.skip().ok());
+    QVERIFY(s.skip().ok());
+    QCOMPARE(s.step(), CalibrationStep::solve);
+    QVERIFY(s.solve().ok());
+    QVERIFY(!s.solve_error().has_value());
   }
 
   // Cancelling, even in review, leaves the previous file byte-for-byte.

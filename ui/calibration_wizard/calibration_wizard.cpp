@@ -11,23 +11,39 @@
 #include "step_panel.hpp"
 #include "umbmark_page.hpp"
 
+#include <utility>
+
 namespace odomice::ui {
 namespace {
 
-// The machine's step each page stands for (for Back).
-CalibrationStep step_of(int id) {
-  switch (id) {
-    case CalibrationWizard::kMice: return CalibrationStep::choose_mice;
-    case CalibrationWizard::kForward: return CalibrationStep::forward;
-    case CalibrationWizard::kSpin: return CalibrationStep::spin;
-    case CalibrationWizard::kLateral: return CalibrationStep::lateral;
-    case CalibrationWizard::kDrive: return CalibrationStep::drive;
-    case CalibrationWizard::kResults: return CalibrationStep::review;
-    default: return CalibrationStep::saved;
-  }
-}
+// The machine's step each page stands for: Back moves the machine there,
+// and an issue's step names the page to go back to.
+constexpr std::pair<int, CalibrationStep> kPageSteps[] = {
+    {CalibrationWizard::kMice, CalibrationStep::choose_mice},
+    {CalibrationWizard::kForward, CalibrationStep::forward},
+    {CalibrationWizard::kSpin, CalibrationStep::spin},
+    {CalibrationWizard::kLateral, CalibrationStep::lateral},
+    {CalibrationWizard::kDrive, CalibrationStep::drive},
+    {CalibrationWizard::kResults, CalibrationStep::review},
+    {CalibrationWizard::kSave, CalibrationStep::saved},
+    {CalibrationWizard::kExport, CalibrationStep::saved},
+    {CalibrationWizard::kUmbmark, CalibrationStep::saved},
+};
 
 }  // namespace
+
+CalibrationStep CalibrationWizard::stepOf(int id) {
+  for (const auto& [page, step] : kPageSteps)
+    if (page == id) return step;
+  return CalibrationStep::saved;
+}
+
+int CalibrationWizard::pageOf(CalibrationStep step) {
+  if (step == CalibrationStep::solve) step = CalibrationStep::review;  // Results solves when entered
+  for (const auto& [page, s] : kPageSteps)
+    if (s == step) return page;
+  return -1;
+}
 
 CalibrationWizard::CalibrationWizard(CalibrationOptions options, QWidget* parent)
     : QWizard(parent), context_(new CalibrationContext(std::move(options), this)) {
@@ -67,7 +83,7 @@ void CalibrationWizard::onPageChanged(int id) {
   // kept; a redo there replaces only that maneuver).
   if (id < last_id_ && context_->hasSteps() && id <= kDrive) {
     CalibrationSteps& s = context_->steps();
-    if (s.step() != step_of(id)) (void)s.back_to(step_of(id));
+    if (s.step() != stepOf(id)) (void)s.back_to(stepOf(id));
   }
   last_id_ = id;
   if (auto* m = maneuverPage(id)) m->refresh();  // the machine may have moved (back_to) since it was shown

@@ -27,6 +27,11 @@ class CalibrationWizard : public QWizard {
  public:
   enum PageId { kMice, kForward, kSpin, kLateral, kDrive, kResults, kSave, kExport, kUmbmark };
 
+  // The one page <-> step map: the machine's step a page stands for
+  // (kSave and after: saved), and the page of a step (-1 for cancelled).
+  static CalibrationStep stepOf(int id);
+  static int pageOf(CalibrationStep step);
+
   explicit CalibrationWizard(CalibrationOptions options, QWidget* parent = nullptr);
   ~CalibrationWizard() override;
 

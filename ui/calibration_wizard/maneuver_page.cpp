@@ -12,6 +12,7 @@
 
 #include <cmath>
 
+#include "issue_advice.hpp"
 #include "wizard_context.hpp"
 
 namespace odomice::ui {
@@ -178,12 +179,13 @@ void ManeuverPage::applyMeasured() {
   CalibrationSteps& s = context_->steps();
   if (s.step() != spec_.step || !s.has_recording()) return;
   if (Status st = s.set_measured(value()); !st) return;
-  // A failed solve blamed this step (same note as Results): the corrected
-  // value may be all it needed — Results solves again and says. Problems
-  // the recording itself showed (silent mouse, crooked push) stay.
-  const QString note = context_->note(spec_.step);
-  if (context_->state(spec_.step) == StepState::needs_redo && !note.isEmpty() &&
-      context_->state(CalibrationStep::review) == StepState::needs_redo && note == context_->note(CalibrationStep::review))
+  // The solver blamed this step's typed value (a zero distance, a
+  // resolution far off the DPI): the corrected value may be all it needed —
+  // Results solves again and says. Problems the recording itself showed
+  // (silent mouse, crooked push) stay.
+  const auto cause = context_->cause(spec_.step);
+  if (context_->state(spec_.step) == StepState::needs_redo && cause &&
+      adviceFor(*cause).remedy == IssueRemedy::correct_value)
     context_->setState(spec_.step, StepState::done, tr("measured value corrected: Results will solve again"));
 }
 

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "calibration_wizard.hpp"
+#include "issue_advice.hpp"
 #include "robot_picture.hpp"
 #include "wizard_context.hpp"
 
@@ -26,15 +27,7 @@ constexpr double kDegPerRad = 180.0 / M_PI;
 // leaves 0.07–0.35 mm with the simulator's count noise (results screenshot).
 constexpr double kExactFitM = 5e-6;
 
-// The wizard page of a maneuver and the name the side panel gives it.
-int page_of(CalibrationStep step) {
-  switch (step) {
-    case CalibrationStep::spin: return CalibrationWizard::kSpin;
-    case CalibrationStep::lateral: return CalibrationWizard::kLateral;
-    case CalibrationStep::drive: return CalibrationWizard::kDrive;
-    default: return CalibrationWizard::kForward;
-  }
-}
+// A maneuver's name in the sentences that send the user back to it.
 QString page_title(CalibrationStep step) {
   switch (step) {
     case CalibrationStep::spin: return QObject::tr("spin");
@@ -80,7 +73,7 @@ ResultsPage::ResultsPage(CalibrationContext* context, QWidget* parent) : QWizard
   layout->addWidget(redo_, 0, Qt::AlignLeft);
   connect(redo_, &QPushButton::clicked, this, [this] {
     if (!redo_step_ || !wizard()) return;
-    const int target = page_of(*redo_step_);
+    const int target = CalibrationWizard::pageOf(*redo_step_);
     while (wizard()->currentId() > target) wizard()->back();
   });
 
@@ -134,7 +127,7 @@ void ResultsPage::initializePage() {
   redo_step_.reset();
   if (s.step() == CalibrationStep::solve) {
     if (Status st = s.solve(CalibrationMethod::joint); !st)
-      showSolveError(QString::fromStdString(st.error().message));
+      showSolveError(QString::fromStdString(st.error().message), s.solve_error());
     else
       context_->markFromResult();
   }
@@ -142,13 +135,13 @@ void ResultsPage::initializePage() {
   emit completeChanged();
 }
 
-void ResultsPage::showSolveError(const QString& message) {
-  redo_step_ = context_->markSolveError(message);
+void ResultsPage::showSolveError(const QString& message, const std::optional<CalibrationIssue>& issue) {
+  redo_step_ = context_->markSolveError(message, issue);
   QString what;
   if (redo_step_) {
     const QString name = page_title(*redo_step_);
     // A wrong typed value needs no new recording: correct it on the page.
-    const bool value_only = message.contains(QStringLiteral("must be finite and non-zero"));
+    const bool value_only = issue && adviceFor(*issue).remedy == IssueRemedy::correct_value;
     what = value_only ? tr("<b>Correct the %1's measured value</b>: go back to its page (the button below, or "
                            "Back), type what you measured — no need to record it again — then come back here "
                            "with Next.").arg(name)
@@ -220,7 +213,12 @@ void ResultsPage::showResult() {
     residuals_->addItem(tr("0 mm is no check here: a forward push and a spin give 4 numbers per mouse for its 4 "
                            "unknowns, so they fit exactly whatever happened. A free drive or a lateral push "
                            "adds the redundancy that makes this residual meaningful."));
-  for (const std::string& w : result->warnings) warnings_->addItem(QString::fromStdString(w));
+  for (const CalibrationIssue& w : result->warnings) {
+    auto* item = new QListWidgetItem(QString::fromStdString(w.message), warnings_);
+    // The code rides along unseen: whoever reads the list (a test) can tell
+    // the warnings apart without parsing what a person reads.
+    item->setData(Qt::UserRole, QString::fromLatin1(to_string(w.code)));
+  }
   if (result->warnings.empty()) warnings_->addItem(tr("none"));
 
   std::vector<MouseModel> previous;

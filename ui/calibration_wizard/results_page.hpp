@@ -5,7 +5,8 @@
 // the per-parameter difference to the previous calibration. When the solve
 // fails it says so, names the maneuver to redo (with a button that goes
 // back to it) and the side panel marks Results and that maneuver "needs
-// redo" with the solver's error.
+// redo" with the solver's error; which maneuver, and whether retyping its
+// value is enough, come from the error's code (adviceFor), not its text.
 #pragma once
 
 #include <QWizardPage>
@@ -33,7 +34,7 @@ class ResultsPage : public QWizardPage {
 
  private:
   void showResult();
-  void showSolveError(const QString& message);  // and what to redo
+  void showSolveError(const QString& message, const std::optional<CalibrationIssue>& issue);  // and what to redo
 
   CalibrationContext* context_;
   QLabel* error_;

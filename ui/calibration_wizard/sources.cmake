@@ -3,6 +3,7 @@
 target_sources(odomice_ui PRIVATE
   calibration_wizard/frame_feed.cpp calibration_wizard/frame_feed.hpp
   calibration_wizard/wizard_context.cpp calibration_wizard/wizard_context.hpp
+  calibration_wizard/issue_advice.cpp calibration_wizard/issue_advice.hpp
   calibration_wizard/surface_store.cpp calibration_wizard/surface_store.hpp
   calibration_wizard/step_panel.cpp calibration_wizard/step_panel.hpp
   calibration_wizard/robot_picture.cpp calibration_wizard/robot_picture.hpp

@@ -1,6 +1,7 @@
 #include "wizard_context.hpp"
 
 #include "frame_feed.hpp"
+#include "issue_advice.hpp"
 #include "odomice/live_source.hpp"
 #include "odomice/recording.hpp"
 
@@ -239,45 +240,47 @@ void CalibrationContext::abortRun() {
 
 StepState CalibrationContext::state(CalibrationStep step) const {
   auto it = states_.find(step);
-  return it == states_.end() ? StepState::todo : it->second.first;
+  return it == states_.end() ? StepState::todo : it->second.state;
 }
 
 QString CalibrationContext::note(CalibrationStep step) const {
   auto it = states_.find(step);
-  return it == states_.end() ? QString() : it->second.second;
+  return it == states_.end() ? QString() : it->second.note;
+}
+
+std::optional<CalibrationIssue> CalibrationContext::cause(CalibrationStep step) const {
+  auto it = states_.find(step);
+  return it == states_.end() ? std::nullopt : it->second.cause;
 }
 
 void CalibrationContext::setState(CalibrationStep step, StepState state, const QString& note) {
-  states_[step] = {state, note};
+  states_[step] = {state, note, std::nullopt};
   emit changed();
 }
 
 void CalibrationContext::markFromResult() {
   if (!steps_ || !steps_->result()) return;
-  states_[CalibrationStep::review] = {StepState::done, {}};
-  for (CalibrationStep s : {CalibrationStep::forward, CalibrationStep::spin, CalibrationStep::lateral,
-                            CalibrationStep::drive}) {
-    const std::string prefix = std::string(odomice::to_string(s)) + ":";
-    for (const std::string& w : steps_->result()->warnings)
-      if (w.rfind(prefix, 0) == 0 && state(s) == StepState::done)
-        states_[s] = {StepState::needs_redo, QString::fromStdString(w)};
+  states_[CalibrationStep::review] = {StepState::done, {}, std::nullopt};
+  for (const CalibrationIssue& w : steps_->result()->warnings) {
+    const IssueAdvice advice = adviceFor(w);
+    // Only a step accepted as done is re-marked: a skipped or already
+    // flagged one keeps what it says.
+    if (advice.needsRedo() && state(*advice.step) == StepState::done)
+      states_[*advice.step] = {StepState::needs_redo, QString::fromStdString(w.message), w};
   }
   emit changed();
 }
 
-std::optional<CalibrationStep> CalibrationContext::markSolveError(const QString& message) {
+std::optional<CalibrationStep> CalibrationContext::markSolveError(const QString& message,
+                                                                  const std::optional<CalibrationIssue>& issue) {
   std::optional<CalibrationStep> named;
-  const std::string text = message.toStdString();
-  for (CalibrationStep s : {CalibrationStep::forward, CalibrationStep::spin, CalibrationStep::lateral,
-                            CalibrationStep::drive}) {
-    const std::string name = odomice::to_string(s);
-    // The solver prefixes the maneuver's origin: "forward push: …" or "forward push (forward): …".
-    if (text.rfind(name + ":", 0) == 0 || text.rfind(name + " (", 0) == 0) named = s;
+  if (issue) {
+    if (const IssueAdvice advice = adviceFor(*issue); advice.needsRedo()) named = advice.step;
   }
   // A maneuver already marked by its recording (silent mouse, crooked push)
   // keeps that note: it says what the recording showed.
-  if (named && state(*named) != StepState::needs_redo) states_[*named] = {StepState::needs_redo, message};
-  states_[CalibrationStep::review] = {StepState::needs_redo, message};
+  if (named && state(*named) != StepState::needs_redo) states_[*named] = {StepState::needs_redo, message, issue};
+  states_[CalibrationStep::review] = {StepState::needs_redo, message, issue};
   emit changed();
   return named;
 }

@@ -85,14 +85,19 @@ class CalibrationContext : public QObject {
 
   StepState state(CalibrationStep step) const;
   QString note(CalibrationStep step) const;  // why it needs a redo, what it holds
+  // The solver's issue that marked the step "needs redo" (none when the
+  // recording itself did, or the state was set by setState()).
+  std::optional<CalibrationIssue> cause(CalibrationStep step) const;
   void setState(CalibrationStep step, StepState state, const QString& note = {});
-  // After a solve: maneuvers named in the solver's warnings need a redo.
+  // After a solve: each maneuver step that a warning asks to redo
+  // (adviceFor(), from its code and maneuver) needs a redo, with the first
+  // such warning as its note and cause.
   void markFromResult();
-  // A solve that failed: Results needs a redo with the solver's error as
-  // its note, and so does the maneuver the error names (its message starts
-  // with the step's name, e.g. "forward push: mouse 3 ..."). Returns that
-  // maneuver, or nothing when the error names none.
-  std::optional<CalibrationStep> markSolveError(const QString& message);
+  // A solve that failed: Results needs a redo with `message` (the solver's
+  // error) as its note, and so does the step `issue` (CalibrationSteps::
+  // solve_error()) asks to redo. Returns that step, or nothing when the
+  // issue asks for none.
+  std::optional<CalibrationStep> markSolveError(const QString& message, const std::optional<CalibrationIssue>& issue);
 
   // Live mice: true when the device moved within the last half second
   // (wiggle a mouse on the Mice page to find it).
@@ -130,7 +135,12 @@ class CalibrationContext : public QObject {
   bool busy_ = false;
   CalibrationStep recording_step_ = CalibrationStep::forward;
   double recording_value_ = 0.0;
-  std::map<CalibrationStep, std::pair<StepState, QString>> states_;
+  struct Mark {
+    StepState state = StepState::todo;
+    QString note;
+    std::optional<CalibrationIssue> cause;
+  };
+  std::map<CalibrationStep, Mark> states_;
   std::map<CalibrationStep, LiveManeuver> last_live_;
   std::vector<qint64> last_motion_ms_;
   QElapsedTimer clock_;

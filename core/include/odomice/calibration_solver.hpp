@@ -24,9 +24,11 @@
 // Both report a 1σ uncertainty per parameter (the noise model's (JᵀWJ)⁻¹,
 // scaled by the residual variance when the residuals' χ² exceeds its 99 %
 // quantile; with c_x = c_y enforced it includes the unknown axis ratio,
-// taken to be within 2 %) and the residual of each maneuver, and warn (CalibrationResult::warnings, also log_warning())
-// about 2 mice, a collinear layout, silent mice, crooked pushes and a spin
-// that disagrees with the reference calibration.
+// taken to be within 2 %) and the residual of each maneuver, and warn
+// (CalibrationResult::warnings, typed as odomice/calibration_issue.hpp; each
+// message also goes to log_warning()) about 2 mice, a collinear layout,
+// silent mice, crooked pushes and a spin that disagrees with the reference
+// calibration.
 #pragma once
 
 #include <cstddef>
@@ -34,15 +36,14 @@
 #include <string>
 #include <vector>
 
+#include "odomice/calibration_issue.hpp"
 #include "odomice/error.hpp"
 #include "odomice/frame.hpp"
+#include "odomice/maneuver_kind.hpp"
 #include "odomice/mouse_model.hpp"
 #include "odomice/source.hpp"
 
 namespace odomice {
-
-enum class ManeuverKind { forward, lateral, spin, drive };
-const char* to_string(ManeuverKind kind) noexcept;
 
 enum class CalibrationMethod { joint, paper };
 const char* to_string(CalibrationMethod method) noexcept;
@@ -131,14 +132,18 @@ struct CalibrationResult {
   CalibrationMethod method = CalibrationMethod::joint;
   std::vector<MouseSigma> sigma;
   std::vector<ManeuverResidual> residuals;
-  std::vector<std::string> warnings;
+  std::vector<CalibrationIssue> warnings;  // codes of the warning group, in the order found
   bool axes_tied = false;  // c_x = c_y was enforced
   int iterations = 0;      // Levenberg–Marquardt iterations (0 for paper)
 };
 
-// Errors: Errc::invalid_argument naming the maneuver (missing forward or
-// spin, zero distance / turns, a mouse silent during the forward push, count
-// vectors of the wrong size).
+// The first reason solve_calibration refuses `input` (a code of the solve
+// error group: missing forward or spin, zero distance / turns, a mouse
+// silent during the forward push, count vectors of the wrong size), or none.
+std::optional<CalibrationIssue> check_calibration_input(const CalibrationInput& input);
+
+// Fails exactly when check_calibration_input() names an issue: then with
+// Errc::invalid_argument and that issue's message.
 Result<CalibrationResult> solve_calibration(const CalibrationInput& input,
                                             CalibrationMethod method = CalibrationMethod::joint);
 

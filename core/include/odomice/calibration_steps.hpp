@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "odomice/calibration_issue.hpp"
 #include "odomice/calibration_solver.hpp"
 #include "odomice/error.hpp"
 #include "odomice/frame.hpp"
@@ -27,6 +28,11 @@ namespace odomice {
 
 enum class CalibrationStep { choose_mice, forward, spin, lateral, drive, solve, review, saved, cancelled };
 const char* to_string(CalibrationStep step) noexcept;
+
+// The one step <-> maneuver map: each maneuver kind is recorded in one
+// step; steps that record nothing have no maneuver.
+std::optional<ManeuverKind> maneuver_of(CalibrationStep step) noexcept;
+CalibrationStep step_of(ManeuverKind kind) noexcept;
 
 struct LiveManeuver {
   bool recording = false;
@@ -69,6 +75,9 @@ class CalibrationSteps {
 
   Status solve(CalibrationMethod method = CalibrationMethod::joint);  // solve → review
   const std::optional<CalibrationResult>& result() const noexcept { return result_; }
+  // Why the last solve() that ran refused the maneuvers (a solve error code
+  // and the maneuver concerned); none after a successful one.
+  const std::optional<CalibrationIssue>& solve_error() const noexcept { return solve_error_; }
   std::vector<MouseDifference> differences() const;  // vs the previous calibration
   Status save(const std::string& surface = "unnamed surface");  // review → saved
   void cancel();  // → cancelled, nothing written
@@ -90,7 +99,6 @@ class CalibrationSteps {
   bool is_maneuver(CalibrationStep s) const noexcept;
   Status wrong_step(const char* what) const;
   double seed_counts_per_m(std::size_t mouse) const;
-  ManeuverKind kind_of(CalibrationStep s) const noexcept;
 
   std::vector<DeviceInfo> devices_;
   std::optional<Calibration> previous_;
@@ -101,6 +109,7 @@ class CalibrationSteps {
   std::optional<ManeuverRecorder> recorder_;
   std::optional<Maneuver> forward_, spin_, lateral_, drive_;
   std::optional<CalibrationResult> result_;
+  std::optional<CalibrationIssue> solve_error_;
   CalibrationInput input_;
 };
 

@@ -177,7 +177,10 @@ Calibration calibration_with_metadata(const CalibrationResult& result, const Cal
     maneuvers.push_back(std::move(jm));
   }
   doc["maneuvers"] = std::move(maneuvers);
-  doc["warnings"] = result.warnings;
+  // The file keeps the messages only: codes are for the program that solved.
+  json warnings = json::array();
+  for (const CalibrationIssue& w : result.warnings) warnings.push_back(w.message);
+  doc["warnings"] = std::move(warnings);
   json mice = json::array();
   for (std::size_t i = 0; i < cal.mice.size(); ++i) {
     json jm = json::object();

@@ -75,33 +75,10 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-Status validate(const CalibrationInput& in) {
-  const std::size_t k = in.mice.size();
-  if (k == 0) return Error{Errc::invalid_argument, "calibration: no mice to calibrate"};
-  if (!in.mouse_dpi.empty() && in.mouse_dpi.size() != k)
-    return Error{Errc::invalid_argument, "calibration: mouse_dpi must be empty or one per mouse"};
-  for (const Maneuver& m : in.maneuvers) {
-    const std::string where = m.origin + " (" + to_string(m.kind) + ")";
-    if (m.total.size() != k || m.path_counts.size() != k)
-      return Error{Errc::invalid_argument, where + ": counts for " + std::to_string(m.total.size()) +
-                                               " mice, expected " + std::to_string(k)};
-    for (const auto& s : m.steps)
-      if (s.size() != k) return Error{Errc::invalid_argument, where + ": a step has the wrong mouse count"};
-    if ((m.kind == ManeuverKind::forward || m.kind == ManeuverKind::lateral) &&
-        !(std::isfinite(m.distance_m) && m.distance_m != 0.0))
-      return Error{Errc::invalid_argument, where + ": the measured distance must be finite and non-zero"};
-    if (m.kind == ManeuverKind::spin && !(std::isfinite(m.turns) && m.turns != 0.0))
-      return Error{Errc::invalid_argument, where + ": the number of turns must be finite and non-zero"};
-  }
-  auto has = [&](ManeuverKind kind) {
-    return std::any_of(in.maneuvers.begin(), in.maneuvers.end(),
-                       [kind](const Maneuver& m) { return m.kind == kind; });
-  };
-  if (!has(ManeuverKind::forward))
-    return Error{Errc::invalid_argument, "calibration: a forward push of measured length is required"};
-  if (!has(ManeuverKind::spin))
-    return Error{Errc::invalid_argument, "calibration: a spin of N turns about the robot origin is required"};
-  return {};
+using Code = CalibrationIssueCode;
+
+CalibrationIssue make_issue(Code code, std::optional<ManeuverKind> maneuver, std::string message) {
+  return CalibrationIssue{code, maneuver, std::move(message)};
 }
 
 const Maneuver& first(const CalibrationInput& in, ManeuverKind kind) {
@@ -109,16 +86,68 @@ const Maneuver& first(const CalibrationInput& in, ManeuverKind kind) {
                        [kind](const Maneuver& m) { return m.kind == kind; });
 }
 
+// The shape of the input: mice, vector sizes, values, the maneuvers needed.
+std::optional<CalibrationIssue> check_shape(const CalibrationInput& in) {
+  const std::size_t k = in.mice.size();
+  if (k == 0) return make_issue(Code::no_mice, std::nullopt, "calibration: no mice to calibrate");
+  if (!in.mouse_dpi.empty() && in.mouse_dpi.size() != k)
+    return make_issue(Code::mouse_dpi_count, std::nullopt, "calibration: mouse_dpi must be empty or one per mouse");
+  for (const Maneuver& m : in.maneuvers) {
+    const std::string where = m.origin + " (" + to_string(m.kind) + ")";
+    if (m.total.size() != k || m.path_counts.size() != k)
+      return make_issue(Code::wrong_mouse_count, m.kind,
+                   where + ": counts for " + std::to_string(m.total.size()) + " mice, expected " + std::to_string(k));
+    for (const auto& s : m.steps)
+      if (s.size() != k) return make_issue(Code::wrong_mouse_count, m.kind, where + ": a step has the wrong mouse count");
+    if ((m.kind == ManeuverKind::forward || m.kind == ManeuverKind::lateral) &&
+        !(std::isfinite(m.distance_m) && m.distance_m != 0.0))
+      return make_issue(Code::bad_distance, m.kind, where + ": the measured distance must be finite and non-zero");
+    if (m.kind == ManeuverKind::spin && !(std::isfinite(m.turns) && m.turns != 0.0))
+      return make_issue(Code::bad_turns, m.kind, where + ": the number of turns must be finite and non-zero");
+  }
+  auto has = [&](ManeuverKind kind) {
+    return std::any_of(in.maneuvers.begin(), in.maneuvers.end(),
+                       [kind](const Maneuver& m) { return m.kind == kind; });
+  };
+  if (!has(ManeuverKind::forward))
+    return make_issue(Code::missing_forward, ManeuverKind::forward,
+                 "calibration: a forward push of measured length is required");
+  if (!has(ManeuverKind::spin))
+    return make_issue(Code::missing_spin, ManeuverKind::spin,
+                 "calibration: a spin of N turns about the robot origin is required");
+  return std::nullopt;
+}
+
+// A mouse silent in the forward push has no θ: nothing to calibrate.
+std::optional<CalibrationIssue> check_forward_counts(const CalibrationInput& in) {
+  const std::size_t k = in.mice.size();
+  const Maneuver& forward = first(in, ManeuverKind::forward);
+  for (std::size_t i = 0; i < k; ++i) {
+    std::vector<double> others;
+    for (std::size_t o = 0; o < k; ++o)
+      if (o != i) others.push_back(forward.path_counts[o]);
+    const double typical = others.empty() ? 1e300 : median(others);
+    if (std::hypot(forward.total[i].dx, forward.total[i].dy) < 1.0 ||
+        (!others.empty() && forward.path_counts[i] < kSilentForwardFraction * typical))
+      return make_issue(Code::silent_in_forward, ManeuverKind::forward,
+                   forward.origin + ": " + mouse_name(in, i) +
+                       " sent (almost) no counts during the forward push (lifted? unplugged?); record it again");
+  }
+  return std::nullopt;
+}
+
+// Collects the warnings of one solve; each message also goes to the log
+// (the CLI prints them from there).
 class Warnings {
  public:
-  explicit Warnings(std::vector<std::string>& out) : out_(out) {}
-  void operator()(std::string message) {
+  explicit Warnings(std::vector<CalibrationIssue>& out) : out_(out) {}
+  void operator()(Code code, std::optional<ManeuverKind> maneuver, std::string message) {
     log_warning(message);
-    out_.push_back(std::move(message));
+    out_.push_back(make_issue(code, maneuver, std::move(message)));
   }
 
  private:
-  std::vector<std::string>& out_;
+  std::vector<CalibrationIssue>& out_;
 };
 
 // Levenberg–Marquardt on the weighted residuals; returns the iterations.
@@ -224,7 +253,8 @@ void check_straight(const CalibrationInput& in, const Maneuver& m, const std::ve
   (void)in;
   const double offset_limit = std::max(kCrookedOffsetM, kCrookedOffsetFraction * std::abs(m.distance_m));
   if (max_heading > kCrookedHeadingRad || max_offset > offset_limit)
-    warn(m.origin + ": the " + to_string(m.kind) + " was not straight: the robot turned up to " +
+    warn(Code::crooked_push, m.kind,
+         m.origin + ": the " + to_string(m.kind) + " was not straight: the robot turned up to " +
          fmt("%.2f", max_heading / kDeg) + " deg and left the line by up to " +
          fmt("%.1f", max_offset * 1e3) + " mm; the calibration assumes a straight push, so push it again along a ruler");
 }
@@ -248,7 +278,8 @@ void check_spin(const CalibrationInput& in, const Maneuver& m, Warnings& warn) {
   if (den <= 0.0) return;
   const double measured = num / den, given = 2.0 * std::numbers::pi * m.turns;
   if (std::abs(measured - given) > std::max(kSpinMismatchFraction * std::abs(given), kSpinMismatchMinRad))
-    warn(m.origin + ": the previous calibration measures this spin as " +
+    warn(Code::spin_turns_mismatch, ManeuverKind::spin,
+         m.origin + ": the previous calibration measures this spin as " +
          fmt("%.3f", measured / (2.0 * std::numbers::pi)) + " turns, not " + fmt("%g", m.turns) +
          "; positions scale with the turns given, so check the number of turns and the laser mark");
 }
@@ -265,27 +296,19 @@ Result<CalibrationMethod> parse_calibration_method(const std::string& name) {
   return Error{Errc::invalid_argument, "unknown calibration method '" + name + "' (joint or paper)"};
 }
 
+std::optional<CalibrationIssue> check_calibration_input(const CalibrationInput& in) {
+  if (auto shape = check_shape(in)) return shape;
+  return check_forward_counts(in);
+}
+
 Result<CalibrationResult> solve_calibration(const CalibrationInput& in, CalibrationMethod method) {
-  if (auto s = validate(in); !s) return s.error();
+  if (auto refused = check_calibration_input(in)) return Error{Errc::invalid_argument, std::move(refused->message)};
   const std::size_t k = in.mice.size();
   CalibrationResult result;
   result.method = method;
   Warnings warn(result.warnings);
   const Maneuver& forward = first(in, ManeuverKind::forward);
   const Maneuver& spin = first(in, ManeuverKind::spin);
-
-  // A mouse silent in the forward push has no θ: nothing to calibrate.
-  for (std::size_t i = 0; i < k; ++i) {
-    std::vector<double> others;
-    for (std::size_t o = 0; o < k; ++o)
-      if (o != i) others.push_back(forward.path_counts[o]);
-    const double typical = others.empty() ? 1e300 : median(others);
-    if (std::hypot(forward.total[i].dx, forward.total[i].dy) < 1.0 ||
-        (!others.empty() && forward.path_counts[i] < kSilentForwardFraction * typical))
-      return Error{Errc::invalid_argument,
-                   forward.origin + ": " + mouse_name(in, i) +
-                       " sent (almost) no counts during the forward push (lifted? unplugged?); record it again"};
-  }
 
   const std::vector<MouseModel> start = calib::paper_solution(forward, spin);
 
@@ -303,11 +326,13 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
         if (o != i) others.push_back(path[o]);
       if (others.empty() || path[i] >= kSilentFraction * median(others) || median(others) < 0.01) continue;
       if (m.kind == ManeuverKind::spin) {
-        warn(m.origin + ": " + mouse_name(in, i) + " barely moved during the spin (" +
+        warn(Code::mouse_at_spin_centre, m.kind,
+             m.origin + ": " + mouse_name(in, i) + " barely moved during the spin (" +
              fmt("%.1f", path[i] * 1e3) + " mm): it is at the centre of rotation, or it was lifted");
       } else {
         active[j][i] = false;
-        warn(m.origin + ": " + mouse_name(in, i) + " was silent during the " + to_string(m.kind) +
+        warn(Code::silent_mouse, m.kind,
+             m.origin + ": " + mouse_name(in, i) + " was silent during the " + to_string(m.kind) +
              " (lifted? unplugged?); its counts there are not used");
       }
     }
@@ -330,7 +355,8 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
   } else {
     result.axes_tied = !has_lateral;
     if (result.axes_tied)
-      warn("no lateral push: c_x = c_y is enforced for every mouse, because a common stretch of the robot's "
+      warn(Code::axes_tied, ManeuverKind::lateral,
+           "no lateral push: c_x = c_y is enforced for every mouse, because a common stretch of the robot's "
            "lateral axis is (nearly) invisible to a robot that never moves sideways (DESIGN.md §4); "
            "record a sideways (lateral) push to fit both axes");
     const Problem problem(in.maneuvers, active, start, result.axes_tied);
@@ -346,7 +372,9 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
     result.residuals = problem.maneuver_residuals(mice);
   }
   for (MouseModel& m : mice) m.theta_rad = wrap_angle(m.theta_rad);
-  if (singular) warn("some parameters are not determined by these maneuvers; their uncertainty is unknown (NaN)");
+  if (singular)
+    warn(Code::undetermined, std::nullopt,
+         "some parameters are not determined by these maneuvers; their uncertainty is unknown (NaN)");
 
   for (std::size_t i = 0; i < k; ++i) mice[i].device = in.mice[i];
   result.calibration.surface = in.surface;
@@ -354,9 +382,11 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
 
   // Layout and geometry warnings.
   if (k == 1)
-    warn("only 1 mouse: the robot's rotation cannot be measured while tracking; mount at least 2 (3 to detect faults)");
+    warn(Code::one_mouse, std::nullopt,
+         "only 1 mouse: the robot's rotation cannot be measured while tracking; mount at least 2 (3 to detect faults)");
   if (k == 2)
-    warn("2 mice: a scale error of one mouse is indistinguishable from yaw, so a faulty mouse cannot be "
+    warn(Code::two_mice, std::nullopt,
+         "2 mice: a scale error of one mouse is indistinguishable from yaw, so a faulty mouse cannot be "
          "detected; mount a third mouse");
   if (k >= 3) {
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
@@ -369,7 +399,8 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
     }
     const Eigen::Vector2d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvalues();
     if (ev[1] > 0 && std::sqrt(std::max(0.0, ev[0]) / ev[1]) < kCollinearRatio)
-      warn("the mice are (nearly) on one line: outliers along that line cannot be told from rotation; "
+      warn(Code::collinear_mice, std::nullopt,
+           "the mice are (nearly) on one line: outliers along that line cannot be told from rotation; "
            "spread the mice over the robot's underside");
   }
   for (std::size_t j = 0; j < in.maneuvers.size(); ++j) {
@@ -383,7 +414,10 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
     const double nominal = *in.mouse_dpi[i] / 0.0254;  // counts per metre
     const double fitted = 0.5 * (mice[i].counts_per_m.x + mice[i].counts_per_m.y);
     if (std::abs(fitted / nominal - 1.0) > kDpiMismatchFraction)
-      warn(mouse_name(in, i) + ": fitted resolution " + fmt("%.0f", fitted) + " counts/m is " +
+      // The resolution is the forward push's counts over its measured length,
+      // so that length (a wrong unit, a typo) is the first thing to check.
+      warn(Code::dpi_mismatch, ManeuverKind::forward,
+           mouse_name(in, i) + ": fitted resolution " + fmt("%.0f", fitted) + " counts/m is " +
            fmt("%.0f", 100.0 * (fitted / nominal - 1.0)) + " % off udev's MOUSE_DPI (" +
            std::to_string(*in.mouse_dpi[i]) + " dpi = " + fmt("%.0f", nominal) +
            " counts/m); check the measured push distance (in metres) and the push");

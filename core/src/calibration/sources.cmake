@@ -1,5 +1,6 @@
 # Calibration area: maneuvers, the paper's and the joint solver, export, steps.
 target_sources(odomice_core PRIVATE
+  src/calibration/issue.cpp
   src/calibration/maneuver.cpp
   src/calibration/problem.cpp
   src/calibration/paper_method.cpp

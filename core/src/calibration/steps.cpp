@@ -39,18 +39,26 @@ Status CalibrationSteps::wrong_step(const char* what) const {
                                            to_string(step_) + "'"};
 }
 
-bool CalibrationSteps::is_maneuver(CalibrationStep s) const noexcept {
-  return s == CalibrationStep::forward || s == CalibrationStep::spin || s == CalibrationStep::lateral ||
-         s == CalibrationStep::drive;
-}
+bool CalibrationSteps::is_maneuver(CalibrationStep s) const noexcept { return maneuver_of(s).has_value(); }
 
-ManeuverKind CalibrationSteps::kind_of(CalibrationStep s) const noexcept {
-  switch (s) {
+std::optional<ManeuverKind> maneuver_of(CalibrationStep step) noexcept {
+  switch (step) {
+    case CalibrationStep::forward: return ManeuverKind::forward;
     case CalibrationStep::spin: return ManeuverKind::spin;
     case CalibrationStep::lateral: return ManeuverKind::lateral;
     case CalibrationStep::drive: return ManeuverKind::drive;
-    default: return ManeuverKind::forward;
+    default: return std::nullopt;
   }
+}
+
+CalibrationStep step_of(ManeuverKind kind) noexcept {
+  switch (kind) {
+    case ManeuverKind::forward: return CalibrationStep::forward;
+    case ManeuverKind::spin: return CalibrationStep::spin;
+    case ManeuverKind::lateral: return CalibrationStep::lateral;
+    case ManeuverKind::drive: return CalibrationStep::drive;
+  }
+  return CalibrationStep::forward;
 }
 
 std::optional<Maneuver>& CalibrationSteps::slot(CalibrationStep s) {
@@ -91,7 +99,7 @@ void CalibrationSteps::push(const Frame& frame) {
 
 Status CalibrationSteps::stop(double value) {
   if (!recorder_) return wrong_step("stop recording");
-  auto m = recorder_->finish(kind_of(step_), value, to_string(step_));
+  auto m = recorder_->finish(*maneuver_of(step_), value, to_string(step_));
   recorder_.reset();
   if (!m) return m.error();
   slot(step_) = std::move(*m);
@@ -217,6 +225,8 @@ Status CalibrationSteps::solve(CalibrationMethod method) {
   for (const auto* m : {&forward_, &spin_, &lateral_, &drive_})
     if (*m) input_.maneuvers.push_back(**m);
   input_.reference = previous_;
+  solve_error_ = check_calibration_input(input_);
+  if (solve_error_) return Error{Errc::invalid_argument, solve_error_->message};
   auto r = solve_calibration(input_, method);
   if (!r) return r.error();
   result_ = std::move(*r);
