@@ -57,11 +57,12 @@ void AbRunner::ask() {
                                    settings_->lastDirectory(), SourceChooser::calibrationFilter());
   if (!calibration.isEmpty()) b.calibration_path = calibration.toStdString();
   bool ok = false;
-  const QStringList methods{QStringLiteral("twist"), QStringLiteral("paper")};
+  const QStringList methods{QString::fromLatin1(to_string(Method::twist)),
+                            QString::fromLatin1(to_string(Method::paper))};
   const QString method = QInputDialog::getItem(dialog_parent_, tr("A/B"), tr("B: method"), methods,
                                                b.estimator.method == Method::paper ? 0 : 1, false, &ok);
   if (!ok) return;
-  b.estimator.method = method == QStringLiteral("paper") ? Method::paper : Method::twist;
+  if (auto parsed = parse_method(method.toStdString())) b.estimator.method = *parsed;
   const QString label =
       tr("B: %1, %2").arg(calibration.isEmpty() ? session_->calibrationLabel() : QFileInfo(calibration).fileName(), method);
   runWith(b, label);

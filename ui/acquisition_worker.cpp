@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "odomice/paced_reader.hpp"
-#include "odomice/stream_clock.hpp"
 
 namespace odomice::ui {
 
@@ -23,8 +22,11 @@ constexpr std::int64_t kUnpacedChunkUs = 50'000;
 // Wall time between paced rounds: well below a 30 Hz repaint.
 constexpr std::chrono::milliseconds kPacedSleep{4};
 
-EstimatorOptions for_source(EstimatorOptions options, bool real_time) {
-  if (real_time) options.reorder_window_s = std::max(options.reorder_window_s, kLiveReorderWindowS);
+TrackerOptions for_source(const EstimatorOptions& estimator, const OpenedSource& opened) {
+  TrackerOptions options;
+  options.estimator = estimator;
+  options.live = opened.real_time;
+  options.delivery_latency_us = opened.source->delivery_latency_us();
   return options;
 }
 
@@ -32,10 +34,8 @@ EstimatorOptions for_source(EstimatorOptions options, bool real_time) {
 
 AcquisitionWorker::AcquisitionWorker(OpenedSource opened, EstimatorOptions estimator,
                                      AcquisitionOptions options)
-    : source_(std::move(opened.source)),
-      device_to_mouse_(opened.device_to_mouse),
-      devices_(source_->devices()),
-      estimator_(opened.mice, opened.device_to_mouse, for_source(estimator, opened.real_time)),
+    : device_to_mouse_(opened.device_to_mouse),
+      tracker_(opened.mice, opened.device_to_mouse, for_source(estimator, opened)),
       mouse_count_(opened.mice.size()),
       real_time_(opened.real_time),
       buffer_(opened.mice.size()),
@@ -44,7 +44,16 @@ AcquisitionWorker::AcquisitionWorker(OpenedSource opened, EstimatorOptions estim
                                  : std::int64_t(std::llround(options.fast_forward_until_s * 1e6))),
       live_counters_(std::move(opened.live_counters)),
       paused_(options.start_paused),
-      speed_(options.speed) {}
+      speed_(options.speed) {
+  source_ = std::move(opened.source);
+  devices_ = source_->devices();
+  tracker_.add_sink(*this);
+}
+
+void AcquisitionWorker::on_step(const Step& step) {
+  batch_->append(step);
+  ++emitted_;
+}
 
 AcquisitionWorker::~AcquisitionWorker() {
   stop();
@@ -122,10 +131,11 @@ bool AcquisitionWorker::wait_for(std::chrono::milliseconds ms) {
   return !stop_;
 }
 
-void AcquisitionWorker::process(const Frame* frames, std::size_t n, StepBatch& local) {
+void AcquisitionWorker::process(const Frame* frames, std::size_t n, StepBatch& local,
+                                Tracker::WallClock::time_point read_at) {
   if (n == 0) return;
   if (reset_pose_.exchange(false)) {
-    estimator_.reset_pose();
+    tracker_.reset_pose();
     local.reset_at = long(local.steps.size());
     ++resets_;
     // Checkpoints from here on were taken before a seek back, by a run that
@@ -150,14 +160,11 @@ void AcquisitionWorker::process(const Frame* frames, std::size_t n, StepBatch& l
       if (recorder_) (void)recorder_->flush();
     }
   }
-  const StepCallback on_step = [&local, this](const Step& step) {
-    local.append(step);
-    ++emitted_;
-  };
+  batch_ = &local;
+  tracker_.push(std::span<const Frame>(frames, n), read_at);
+  if (first_us_ < 0) first_us_ = frames[0].t_us;
   for (std::size_t i = 0; i < n; ++i) {
     const Frame& f = frames[i];
-    if (first_us_ < 0) first_us_ = f.t_us;
-    estimator_.push(f, on_step);
     const int mouse = f.device < device_to_mouse_.size() ? device_to_mouse_[f.device] : -1;
     if (mouse >= 0 && std::size_t(mouse) < mouse_count_ && f.kind == FrameKind::motion) {
       ++local.frames[std::size_t(mouse)];
@@ -223,7 +230,7 @@ void AcquisitionWorker::run_paced() {
   auto take_checkpoint = [&] {
     if (log_.full()) return;
     if (!checkpoints_.empty() && done_us < checkpoints_.back().done_us + checkpoint_us) return;
-    checkpoints_.push_back({done_us, log_pos, emitted_, resets_, first_us_, estimator_});
+    checkpoints_.push_back({done_us, log_pos, emitted_, resets_, first_us_, tracker_.checkpoint()});
     checkpoint_count_ = checkpoints_.size();
   };
   auto seek_back = [&](std::int64_t target_us) {
@@ -232,7 +239,7 @@ void AcquisitionWorker::run_paced() {
                                [](std::int64_t t, const Checkpoint& c) { return t < c.done_us; });
     if (it != checkpoints_.begin()) --it;
     const Checkpoint& cp = *it;
-    estimator_ = cp.estimator;
+    tracker_.restore(cp.tracker);
     log_pos = cp.log_pos;
     done_us = cp.done_us;
     emitted_ = cp.steps;
@@ -296,14 +303,11 @@ void AcquisitionWorker::run_paced() {
     frames.clear();
     if (auto st = read_until(until_us); !st) return fail(st.error());
     if (until_us > done_us) done_us = until_us;
-    process(frames.data(), frames.size(), local);
+    process(frames.data(), frames.size(), local, Tracker::WallClock::now());
     take_checkpoint();
     if (at_end()) {
-      const StepCallback on_step = [&local, this](const Step& step) {
-        local.append(step);
-        ++emitted_;
-      };
-      estimator_.finish(on_step);
+      batch_ = &local;
+      tracker_.finish();
       local.finished = true;
       publish(local);
       ended = true;
@@ -317,8 +321,6 @@ void AcquisitionWorker::run_paced() {
 void AcquisitionWorker::run_real_time() {
   StepBatch local(mouse_count_);
   std::vector<Frame> frames(4096);
-  const StepCallback on_step = [&local](const Step& step) { local.append(step); };
-  StreamClock clock;
   while (!stop_) {
     auto n = source_->read(frames);
     if (!n) {
@@ -326,29 +328,17 @@ void AcquisitionWorker::run_real_time() {
       publish(local);
       return;
     }
-    process(frames.data(), *n, local);
     // One wall-clock read per read(): its frames were all read at that moment.
-    const auto read_at = StreamClock::WallClock::now();
-    for (std::size_t i = 0; i < *n; ++i)
-      if (frames[i].kind == FrameKind::motion) clock.saw(frames[i].t_us, read_at);
-    if (*n == 0) {
-      if (source_->at_end()) {
-        estimator_.finish(on_step);
-        local.finished = true;
-        publish(local);
-        return;
-      }
-      // Still mice: the clock goes on, so do the steps (they show zero motion).
-      // "Now" is the earlier of the frames' own clock (StreamClock, as live
-      // `odomice track`: whatever clock the kernel stamps with) and
-      // CLOCK_MONOTONIC, onto which RemoteSource re-times frames 100 ms
-      // ahead and relies on (remote_source.hpp): no step closes before both
-      // say it is due.
-      if (first_us_ >= 0) {
-        const std::int64_t mono_us = monotonic_now_us();
-        estimator_.advance(clock.known() ? std::min(clock.now_us(), mono_us) : mono_us, on_step);
-      }
+    process(frames.data(), *n, local, Tracker::WallClock::now());
+    batch_ = &local;
+    if (*n == 0 && source_->at_end()) {
+      tracker_.finish();
+      local.finished = true;
+      publish(local);
+      return;
     }
+    // Still mice: the clock goes on, so do the steps (the live idle rule).
+    tracker_.advance_idle();
     publish(local);
   }
 }

@@ -13,12 +13,9 @@
 // its FrameLog from there (every frame read so far, in memory) and reads
 // unpaced up to t; the batch tells the owner to truncate its history to the
 // checkpoint's steps. At the end of the stream the thread waits for a seek
-// (or stop) instead of exiting. Live sources are read as they come (speed/pause ignored);
-// when no frame arrives the estimator is advanced on the frames' StreamClock
-// (never beyond CLOCK_MONOTONIC), and
-// they are tracked with a reorder window of at least kLiveReorderWindowS
-// (a live reader may hand a mouse's frame over after a later one of another
-// mouse), as `odomice track` does live. Their loss counters
+// (or stop) instead of exiting. Live sources are read as they come
+// (speed/pause ignored) into a live Tracker, as `odomice track` does live:
+// the live reorder window and the live idle rule (odomice/tracker.hpp). Their loss counters
 // (OpenedSource::live_counters) travel with every batch.
 //
 // Thread-safety: every public member may be called from the owner's thread
@@ -34,8 +31,8 @@
 #include <thread>
 
 #include "odomice/error.hpp"
-#include "odomice/estimator.hpp"
 #include "odomice/recording.hpp"
+#include "odomice/tracker.hpp"
 #include "frame_log.hpp"
 #include "source_factory.hpp"
 #include "step_buffer.hpp"
@@ -48,7 +45,7 @@ struct AcquisitionOptions {
   double fast_forward_until_s = -1.0; // read unpaced up to this stream time first
 };
 
-class AcquisitionWorker {
+class AcquisitionWorker final : private StepSink {
  public:
   AcquisitionWorker(OpenedSource opened, EstimatorOptions estimator, AcquisitionOptions options);
   ~AcquisitionWorker();
@@ -93,16 +90,19 @@ class AcquisitionWorker {
     std::size_t steps = 0;      // steps emitted so far
     std::size_t resets = 0;     // pose resets applied so far
     std::int64_t first_us = -1;
-    Estimator estimator;
+    Tracker::Checkpoint tracker;
   };
-  void process(const Frame* frames, std::size_t n, StepBatch& local);
+  void on_step(const Step& step) override;  // into batch_
+  // Records, applies a pending pose reset and pushes `frames` (read at `read_at`).
+  void process(const Frame* frames, std::size_t n, StepBatch& local, Tracker::WallClock::time_point read_at);
   void publish(StepBatch& local);
   bool wait_for(std::chrono::milliseconds ms);  // false when stopping
 
   std::unique_ptr<Source> source_;
   std::vector<int> device_to_mouse_;
   std::vector<DeviceInfo> devices_;
-  Estimator estimator_;
+  Tracker tracker_;
+  StepBatch* batch_ = nullptr;  // the batch the thread fills (its own)
   std::size_t mouse_count_;
   bool real_time_;
   StepBuffer buffer_;

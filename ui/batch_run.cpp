@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "odomice/estimator.hpp"
+#include "odomice/tracking_run.hpp"
 
 namespace odomice::ui {
 
@@ -11,23 +11,23 @@ Result<std::vector<TimedPose>> run_batch(const SourceSpec& spec, double until_s,
   if (spec.kind == SourceKind::live) return Error{Errc::unsupported, "live mice cannot be re-run: record them first"};
   auto opened = open_source(spec);
   if (!opened) return std::move(opened).error();
-  Estimator estimator(opened->mice, opened->device_to_mouse, spec.estimator);
+  Tracker tracker(opened->mice, opened->device_to_mouse, TrackerOptions{spec.estimator});
   std::vector<TimedPose> path{{0.0, Pose2{}}};
-  const StepCallback on_step = [&path](const Step& s) { path.push_back({s.t_s, s.pose}); };
-  const std::int64_t until_us = until_s < 0 ? INT64_MAX : std::int64_t(std::llround(until_s * 1e6));
-  // cmd_track's loop (for_each_frame, push, finish), stopped early at until_s.
-  bool reached_until = false;
-  Status read = for_each_frame(*opened->source, [&](const Frame& f) -> Status {
-    if (f.t_us > until_us) {
-      reached_until = true;
-      return Error{Errc::invalid_argument, "stop"};  // not an error: the end asked for
-    }
-    if (cancel && cancel->load(std::memory_order_relaxed)) return Error{Errc::invalid_argument, "cancelled"};
-    estimator.push(f, on_step);
-    return {};
+  auto on_step = [&path](const Step& s) { path.push_back({s.t_s, s.pose}); };
+  StepFunctionSink<decltype(on_step)> sink(on_step);
+  tracker.add_sink(sink);
+  // As `odomice track` does, stopped early at until_s; `cancel` is polled
+  // between reads.
+  TrackingRunOptions run_options;
+  if (until_s >= 0) run_options.stop_after_us = std::int64_t(std::llround(until_s * 1e6));
+  TrackingRun run(*opened->source, tracker, run_options);
+  bool cancelled = false;
+  Status read = run.run([&](std::chrono::microseconds) {
+    cancelled = cancel && cancel->load(std::memory_order_relaxed);
+    return !cancelled;
   });
-  if (!read && !reached_until) return std::move(read).error();
-  estimator.finish(on_step);
+  if (!read) return std::move(read).error();
+  if (cancelled) return Error{Errc::invalid_argument, "cancelled"};
   if (path.size() > 1) path.front().t_s = path[1].t_s;
   return path;
 }

@@ -335,6 +335,8 @@ bool RemoteSource::at_end() const {
   return impl_->status.ended && impl_->queue.empty();
 }
 
+std::int64_t RemoteSource::delivery_latency_us() const { return kMarginUs; }
+
 std::string RemoteSource::description() const { return "robot " + impl_->address; }
 
 std::optional<RemoteStatus> RemoteSource::latest_status() {

@@ -59,6 +59,8 @@ class RemoteSource : public Source {
   Result<std::size_t> read(std::span<Frame> out) override;
   bool at_end() const override;  // the replay finished and every frame was read
   std::string description() const override;
+  // The re-timing lead (kMarginUs): the idle clock stays that far behind.
+  std::int64_t delivery_latency_us() const override;
 
   RemoteStatus status() const;  // thread-safe
   // The status of the most recently connected RemoteSource that is still

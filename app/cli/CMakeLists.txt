@@ -12,7 +12,8 @@ add_executable(odomice
   cmd_record.cpp
   cmd_udev_rule.cpp
   cmd_serve.cpp
-  live_cli.cpp)
+  live_cli.cpp
+  track_sinks.cpp)
 target_link_libraries(odomice PRIVATE odomice::core odomice::remote odomice_warnings CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 # No precompiled header: CLI11 is only in command_line.cpp (commands.hpp says

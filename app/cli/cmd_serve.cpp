@@ -20,12 +20,12 @@
 #include "commands.hpp"
 #include "live_cli.hpp"
 #include "odomice/calibration_file.hpp"
-#include "odomice/estimator.hpp"
 #include "odomice/live_source.hpp"
 #include "odomice/recording.hpp"
 #include "odomice/remote/channels.hpp"
 #include "odomice/remote/foxglove_server.hpp"
-#include "odomice/stream_clock.hpp"
+#include "odomice/tracking_run.hpp"
+#include "track_sinks.hpp"
 
 namespace odomice::cli {
 namespace {
@@ -46,9 +46,6 @@ constexpr auto kStatsPeriod = std::chrono::seconds(1);
 // How long an ending replay (--exit-at-end) lets readers receive their queues.
 constexpr auto kDrainAtEnd = std::chrono::milliseconds(2000);
 constexpr auto kDrainOnSignal = std::chrono::milliseconds(200);
-// Live mice still this long (wall time) before the estimator is told the
-// stream's clock moved on without them.
-constexpr std::int64_t kIdleMarginUs = 200'000;
 
 // "ADDR:PORT", "[v6]:PORT" or ":PORT" (loopback).
 Result<remote::ServerOptions> parse_listen(const std::string& text) {
@@ -69,8 +66,9 @@ Result<remote::ServerOptions> parse_listen(const std::string& text) {
   return options;
 }
 
-// Everything the estimator's thread publishes, and its bookkeeping.
-class Publisher {
+// Everything the estimator's thread publishes, and its bookkeeping: a
+// StepSink of the run's Tracker.
+class Publisher final : public StepSink {
  public:
   Publisher(remote::FoxgloveServer& server, const Calibration& calibration,
             std::vector<DeviceInfo> devices, std::vector<int> device_to_mouse)
@@ -79,7 +77,7 @@ class Publisher {
     for (const MouseModel& m : calibration.mice) mice_.push_back({m.device.name, m.device.port});
   }
 
-  void on_frame(const Frame& f) {
+  void on_frame(const Frame& f) override {
     if (f.kind == FrameKind::dropped && f.device < device_to_mouse_.size() &&
         device_to_mouse_[f.device] >= 0)
       ++dropped_[static_cast<std::size_t>(device_to_mouse_[f.device])];
@@ -88,7 +86,7 @@ class Publisher {
     last_t_us_ = std::max(last_t_us_, f.t_us);
   }
 
-  void on_step(const Step& step) {
+  void on_step(const Step& step) override {
     ++steps_;
     const std::uint64_t t_ns = remote::log_time_ns_from_s(step.t_s);
     last_log_ns_ = std::max(last_log_ns_, t_ns);
@@ -207,13 +205,13 @@ int run_serve(const ServeArgs& args) {
                         (args.recording.empty() ? std::string("live mice") : args.recording) + ": " +
                             device_to_mouse.error().message + " in " + args.params});
 
-  EstimatorOptions est_options;
-  est_options.period_s = args.period_ms * 1e-3;
-  est_options.method = args.method == "paper" ? Method::paper : Method::twist;
-  est_options.reject_outliers = !args.no_outliers;
-  if (args.recording.empty())
-    est_options.reorder_window_s = std::max(est_options.reorder_window_s, kLiveReorderWindowS);
-  Estimator estimator(calibration->mice, *device_to_mouse, est_options);
+  auto est_options = estimator_options(args.period_ms, args.method, args.no_outliers);
+  if (!est_options) return report(est_options.error());
+  TrackerOptions tracker_options;
+  tracker_options.estimator = *est_options;
+  tracker_options.live = args.recording.empty();
+  tracker_options.delivery_latency_us = source->delivery_latency_us();
+  Tracker tracker(calibration->mice, *device_to_mouse, tracker_options);
 
   options->metadata = {{"version", ODOMICE_VERSION}, {"source", origin}};
   auto server = remote::FoxgloveServer::start(*options, remote::channel_specs());
@@ -226,67 +224,39 @@ int run_serve(const ServeArgs& args) {
   std::fflush(stdout);
 
   Publisher pub(**server, *calibration, devices, *device_to_mouse);
-  const StepCallback on_step = [&pub](const Step& step) { pub.on_step(step); };
+  tracker.add_sink(pub);
 
   while (args.wait_subscribers > 0 && (*server)->subscribed_clients() < args.wait_subscribers &&
          !stop_requested())
     sleep_until(Clock::now() + std::chrono::milliseconds(10), pub);
 
   const auto wall_start = Clock::now();
-  std::optional<std::int64_t> t0_us;
-  std::optional<std::int64_t> last_frame_us;  // newest stamp seen (live: for advance())
-  // Stamped with the newest stamp after every batch read (so its wall time
-  // is that of the last batch), kIdleMarginUs behind.
-  StreamClock idle_clock(kIdleMarginUs);
-  double max_lag_s = 0.0;
-  std::vector<Frame> frames(4096);
+  // A recording replays at --speed (0: as fast as possible); live mice come
+  // as they come, and the live idle rule closes steps while they are still
+  // (odomice/tracker.hpp), so a viewer sees the robot stop.
+  TrackingRunOptions run_options;
+  run_options.speed = args.recording.empty() ? 0.0 : args.speed;
+  TrackingRun run(*source, tracker, run_options);
   int exit_code = kExitOk;
   while (!stop_requested()) {
-    auto n = source->read(frames);
-    if (!n) {
-      exit_code = report(n.error());
+    auto r = run.round();
+    if (!r) {
+      exit_code = report(r.error());
       break;
     }
-    if (*n == 0) {
-      if (source->at_end()) break;
-      // Live mice all still for a read timeout: the stream's clock went on
-      // without frames. Advance the estimator by the wall time since the last
-      // frame so the viewer sees the robot stop (the last steps close) rather
-      // than one step short. Extrapolated from the last stamp, not read from
-      // a clock, so it holds whatever clock the stamps use; kIdleMarginUs
-      // behind it, so frames a loaded system delivers late still find their
-      // step open (closing it early would split one mouse's counts from the
-      // others' and fit a false rotation).
-      if (idle_clock.known()) {
-        const std::int64_t now_us = idle_clock.now_us();
-        if (now_us > *last_frame_us) estimator.advance(now_us, on_step);
-      }
-      pub.idle_frames();  // the last batch must not wait for the next motion
-      pub.maybe_stats();
-      continue;
-    }
-    for (std::size_t i = 0; i < *n && !stop_requested(); ++i) {
-      const Frame& f = frames[i];
-      if (!args.recording.empty() && args.speed > 0) {
-        if (!t0_us) t0_us = f.t_us;
-        const auto due = wall_start + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double>((f.t_us - *t0_us) * 1e-6 / args.speed));
-        if (due > Clock::now() + std::chrono::milliseconds(1)) sleep_until(due, pub);
-        max_lag_s = std::max(max_lag_s, std::chrono::duration<double>(Clock::now() - due).count());
-      }
-      pub.on_frame(f);
-      if (f.device < device_to_mouse->size()) estimator.push(f, on_step);
-      if (!last_frame_us || f.t_us > *last_frame_us) last_frame_us = f.t_us;
-    }
-    if (last_frame_us) idle_clock.saw(*last_frame_us, Clock::now());
+    if (r->ended) break;
+    // Live mice still for a read timeout: the last batch must not wait for
+    // the next motion (a paced replay waiting for its next frame is not idle).
+    if (r->frames == 0 && r->wait.count() == 0) pub.idle_frames();
     pub.maybe_stats();
+    if (r->wait.count() > 0) sleep_until(Clock::now() + r->wait, pub);
   }
-  estimator.finish(on_step);
+  tracker.finish();
   pub.flush_frames();
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   if (!args.recording.empty() && exit_code == kExitOk && !stop_requested()) {
     std::fprintf(stderr, "odomice: replay: %zu steps in %.3f s (speed %g), max lag %.1f ms\n",
-                 pub.steps(), wall_s, args.speed, max_lag_s * 1e3);
+                 pub.steps(), wall_s, args.speed, run.max_lag_s() * 1e3);
     if (!args.exit_at_end) {
       std::fprintf(stderr, "odomice: replay finished; still serving until SIGINT/SIGTERM\n");
       while (!stop_requested()) sleep_until(Clock::now() + std::chrono::milliseconds(200), pub);

@@ -1,4 +1,5 @@
-// odomice track: the robot's path from a recording (or, later, live mice).
+// odomice track: the robot's path from a recording, or from the live mice
+// (live_cli.cpp). A Tracker with one sink: the pose CSV or the MCAP run.
 #include <memory>
 #include <string>
 #include <vector>
@@ -7,10 +8,10 @@
 #include "commands.hpp"
 #include "live_cli.hpp"
 #include "odomice/calibration_file.hpp"
-#include "odomice/estimator.hpp"
-#include "odomice/pose_csv.hpp"
 #include "odomice/recording.hpp"
 #include "odomice/run_mcap.hpp"
+#include "odomice/tracking_run.hpp"
+#include "track_sinks.hpp"
 
 namespace odomice::cli {
 namespace {
@@ -21,60 +22,50 @@ bool wants_mcap(const std::string& output) {
   return output.size() > 5 && output.compare(output.size() - 5, 5, ".mcap") == 0;
 }
 
+// The whole recording, as fast as possible.
+Status track_to_end(Source& source, Tracker& tracker) {
+  TrackingRun run(source, tracker);
+  return run.run([](std::chrono::microseconds) { return true; });
+}
+
 }  // namespace
 
 int run_track(const TrackArgs& args) {
   auto calibration = load_calibration(args.params);
   if (!calibration) return report(calibration.error());
+  auto options = estimator_options(args.period_ms, args.method, args.no_outliers);
+  if (!options) return report(options.error());
   if (args.recording.empty()) {
     if (wants_mcap(args.output))
       return report(Error{Errc::unsupported, args.output +
                                                  ": MCAP export of live tracking is not supported; "
                                                  "record the mice, then track the recording"});
-    EstimatorOptions live_options;
-    live_options.period_s = args.period_ms * 1e-3;
-    live_options.method = args.method == "paper" ? Method::paper : Method::twist;
-    live_options.reject_outliers = !args.no_outliers;
-    return run_track_live(*calibration, args.params, live_options, args.output);
+    return run_track_live(*calibration, args.params, *options, args.output);
   }
   auto source = open_recording(args.recording);
   if (!source) return report(source.error());
-  auto device_to_mouse = match_devices(*calibration, (*source)->devices());
-  if (!device_to_mouse)
-    return report(Error{device_to_mouse.error().code,
-                        args.recording + ": " + device_to_mouse.error().message + " in " + args.params});
-
-  EstimatorOptions options;
-  options.period_s = args.period_ms * 1e-3;
-  options.method = args.method == "paper" ? Method::paper : Method::twist;
-  options.reject_outliers = !args.no_outliers;
-  Estimator estimator(calibration->mice, *device_to_mouse, options);
+  TrackerOptions tracker_options;
+  tracker_options.estimator = *options;
+  auto tracker = Tracker::create(*calibration, (*source)->devices(), tracker_options);
+  if (!tracker)
+    return report(Error{tracker.error().code,
+                        args.recording + ": " + tracker.error().message + " in " + args.params});
 
   if (wants_mcap(args.output)) {
     auto exporter = RunMcapExporter::create(args.output, (*source)->devices(), calibration->mice,
-                                            *device_to_mouse);
+                                            tracker->device_to_mouse());
     if (!exporter) return report(exporter.error());
-    const StepCallback on_step = [&exporter](const Step& step) { exporter->add_step(step); };
-    if (Status st = for_each_frame(**source, [&](const Frame& f) {
-          exporter->add_frame(f);
-          estimator.push(f, on_step);
-        });
-        !st)
-      return report(st.error());
-    estimator.finish(on_step);
+    tracker->add_sink(*exporter);
+    if (Status st = track_to_end(**source, *tracker); !st) return report(st.error());
     if (Status st = exporter->finish(); !st) return report(st.error());
     return kExitOk;
   }
 
   OutputFile out(args.output);
   if (!out.ok()) return report(Error{Errc::io_error, args.output + ": cannot open for writing"});
-  PoseCsvWriter csv(out.get(), calibration->mice.size());
-  csv.write_header();
-  const StepCallback on_step = [&csv](const Step& step) { csv.write(step); };
-
-  if (Status st = for_each_frame(**source, [&](const Frame& f) { estimator.push(f, on_step); }); !st)
-    return report(st.error());
-  estimator.finish(on_step);
+  PoseCsvSink csv(out.get(), calibration->mice.size(), false);
+  tracker->add_sink(csv);
+  if (Status st = track_to_end(**source, *tracker); !st) return report(st.error());
   if (!out.close())
     return report(Error{Errc::io_error, (args.output.empty() ? std::string("stdout") : args.output) +
                                             ": write failed"});

@@ -9,8 +9,8 @@
 #include "cli_support.hpp"
 #include "live_trace.hpp"
 #include "odomice/live_source.hpp"
-#include "odomice/pose_csv.hpp"
-#include "odomice/stream_clock.hpp"
+#include "odomice/tracking_run.hpp"
+#include "track_sinks.hpp"
 
 namespace odomice::cli {
 namespace {
@@ -42,53 +42,34 @@ int run_track_live(const Calibration& calibration, const std::string& params_pat
   auto source = LiveSource::open({}, live);
   if (!source) return report(source.error());
   const auto devices = (*source)->devices();
-  auto device_to_mouse = match_devices(calibration, devices);
-  if (!device_to_mouse)
-    return report(Error{device_to_mouse.error().code,
-                        "live mice: " + device_to_mouse.error().message + " in " + params_path});
-  EstimatorOptions live_options = options;
-  live_options.reorder_window_s = std::max(live_options.reorder_window_s, kLiveReorderWindowS);
-  Estimator estimator(calibration.mice, *device_to_mouse, live_options);
+  TrackerOptions tracker_options;
+  tracker_options.estimator = options;
+  tracker_options.live = true;
+  tracker_options.delivery_latency_us = (*source)->delivery_latency_us();
+  auto tracker = Tracker::create(calibration, devices, tracker_options);
+  if (!tracker)
+    return report(Error{tracker.error().code, "live mice: " + tracker.error().message + " in " + params_path});
 
   LiveTrace trace;  // $ODOMICE_LIVE_TRACE: the estimator's input, to redo the run offline
   if (!trace.open_from_env(devices))
     return report(Error{Errc::io_error, trace.path() + ": cannot open for writing (" + kLiveTraceEnv + ")"});
+  tracker->add_sink(trace);
 
   OutputFile out(output);
   if (!out.ok()) return report(Error{Errc::io_error, output + ": cannot open for writing"});
-  PoseCsvWriter csv(out.get(), calibration.mice.size());
-  csv.write_header();
-  std::fflush(out.get());
-  // One row per step, flushed: a robot's runtime reads this through a pipe.
-  const StepCallback on_step = [&](const Step& step) {
-    csv.write(step);
-    std::fflush(out.get());
-  };
+  PoseCsvSink csv(out.get(), calibration.mice.size(), true);
+  tracker->add_sink(csv);
 
-  // Steps close on wall-clock time too: a robot's runtime must still see
-  // rows saying it stands still (odomice/stream_clock.hpp).
-  StreamClock clock;
-  std::vector<Frame> frames(4096);
+  // Steps close on the wall clock too (the live idle rule, tracker.hpp): a
+  // robot's runtime must still see rows saying it stands still.
+  TrackingRun run(**source, *tracker);
   while (!stop_requested()) {
-    auto n = (*source)->read(frames);
-    if (!n) return report(n.error());
-    // One wall-clock read per read(): its frames were all read at that moment.
-    const auto read_at = StreamClock::WallClock::now();
-    for (std::size_t i = 0; i < *n; ++i) {
-      if (frames[i].device >= device_to_mouse->size()) continue;
-      if (frames[i].kind == FrameKind::motion) clock.saw(frames[i].t_us, read_at);
-      trace.push(frames[i]);
-      estimator.push(frames[i], on_step);
-    }
-    if (clock.known()) {
-      const std::int64_t now_us = clock.now_us();
-      trace.advance(now_us);
-      estimator.advance(now_us, on_step);
-    }
-    if (csv.failed()) break;  // the reader of the pipe went away
+    auto r = run.round();
+    if (!r) return report(r.error());
+    if (r->ended || csv.failed()) break;  // csv: the reader of the pipe went away
   }
   (*source)->stop();
-  estimator.finish(on_step);
+  tracker->finish();
   if (!trace.finish()) return report(Error{Errc::io_error, trace.path() + ": write failed (" + kLiveTraceEnv + ")"});
   if (!out.close())
     return report(Error{Errc::io_error, (output.empty() ? std::string("stdout") : output) + ": write failed"});

@@ -3,7 +3,8 @@
 // track`; not part of the command line).
 //
 // Live tracking depends on more than the frames: on the order the reader
-// handed them over and on when the wall clock closed steps (advance()). This
+// handed them over and on when the wall clock closed steps (the live idle
+// rule's advances, odomice/tracker.hpp). This
 // is all of it, so the run can be redone offline exactly: the device tests
 // compare the live rows with it, and a bug report of a live run that went
 // wrong can carry it. Text, one call per line, in call order:
@@ -26,12 +27,14 @@
 #include <vector>
 
 #include "odomice/frame.hpp"
+#include "odomice/tracker.hpp"
 
 namespace odomice::cli {
 
 inline constexpr const char* kLiveTraceEnv = "ODOMICE_LIVE_TRACE";
 
-class LiveTrace {
+// A StepSink of the live Tracker: its frames and idle advances, in order.
+class LiveTrace final : public StepSink {
  public:
   LiveTrace() = default;
   ~LiveTrace() {
@@ -48,18 +51,21 @@ class LiveTrace {
     path_ = path;
     file_ = std::fopen(path, "w");
     if (!file_) return false;
+    device_count_ = devices.size();
     std::fprintf(file_, "# odomice live trace 1\n");
     for (std::size_t i = 0; i < devices.size(); ++i)
       std::fprintf(file_, "device %zu %s %s\n", i, or_dash(devices[i].port), or_dash(devices[i].node));
     return true;
   }
 
-  void push(const Frame& f) {
-    if (file_)
+  void on_frame(const Frame& f) override {
+    // A device a live source appended after open is not the estimator's.
+    if (file_ && f.device < device_count_)
       std::fprintf(file_, "push %" PRId64 " %u %s %" PRId32 " %" PRId32 "\n", f.t_us, static_cast<unsigned>(f.device),
                    to_string(f.kind), f.dx, f.dy);
   }
-  void advance(std::int64_t t_us) {
+  void on_step(const Step&) override {}
+  void on_advance(std::int64_t t_us) override {
     if (file_) std::fprintf(file_, "advance %" PRId64 "\n", t_us);
   }
   // Writes the last line and closes; false on any write error.
@@ -77,6 +83,7 @@ class LiveTrace {
   static const char* or_dash(const std::string& s) { return s.empty() ? "-" : s.c_str(); }
 
   std::FILE* file_ = nullptr;
+  std::size_t device_count_ = 0;
   std::string path_;
 };
 

@@ -39,8 +39,10 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string_view>
 #include <vector>
 
+#include "odomice/error.hpp"
 #include "odomice/frame.hpp"
 #include "odomice/mouse_model.hpp"
 #include "odomice/pose.hpp"
@@ -49,6 +51,9 @@ namespace odomice {
 
 enum class Method { twist, paper };
 const char* to_string(Method method) noexcept;
+// "twist" or "paper" (the inverse of to_string); anything else is
+// invalid_argument naming the accepted words.
+Result<Method> parse_method(std::string_view text);
 
 inline constexpr double kDefaultPeriodS = 0.010;
 inline constexpr double kMinPeriodS = 0.001;

@@ -32,7 +32,9 @@
 // their end — live: ~15 ms (the mice's report period plus
 // kLiveReorderWindowS), so the pose a 50 Hz loop reads is at most one step
 // plus that latency old. While the robot stands still, live steps keep
-// coming (zero motion); recordings give steps only while the file has frames.
+// coming (zero motion), kLiveIdleMarginUs (200 ms) behind the wall clock
+// (the live idle rule, odomice/tracker.hpp); recordings give steps only
+// while the file has frames.
 //
 // Errors never throw: open_*() return them, and a failure while running (a
 // read error) ends the worker; running() becomes false and wait() / status()

@@ -27,6 +27,7 @@
 #include "odomice/mcap_writer.hpp"
 #include "odomice/mouse_model.hpp"
 #include "odomice/source.hpp"
+#include "odomice/tracker.hpp"
 
 namespace odomice {
 
@@ -45,7 +46,8 @@ struct RunMcapCounts {
   std::uint64_t frames = 0;          // frames inside them
 };
 
-class RunMcapExporter {
+// A StepSink: add it to a Tracker and it gets every frame and step.
+class RunMcapExporter final : public StepSink {
  public:
   // `devices` are the source's (RawFrames' device list; a live source may
   // append: call set_devices()), `mice` the calibration, `device_to_mouse`
@@ -65,6 +67,8 @@ class RunMcapExporter {
   void set_devices(std::vector<DeviceInfo> devices, std::vector<int> device_to_mouse);
   void add_frame(const Frame& frame);  // every frame of the source, in stream order
   void add_step(const Step& step);     // every step the estimator emitted
+  void on_frame(const Frame& frame) override { add_frame(frame); }
+  void on_step(const Step& step) override { add_step(step); }
   // Writes the last frame batch, the MCAP summary; renames a file into place.
   Status finish();
 

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -47,6 +48,12 @@ class Source {
   // The robot's true trajectory when the source knows it (the simulator);
   // empty otherwise. Poses are in time order, t_s on the stream's clock.
   virtual std::vector<TimedPose> truth() const { return {}; }
+
+  // A live source: how much later than its stamp a frame may be handed
+  // over, beyond the reader's own scheduling (a robot's stream over the
+  // network: its batching and jitter). The live idle rule holds its clock
+  // back by at least this much (tracker.hpp). 0 for local devices.
+  virtual std::int64_t delivery_latency_us() const { return 0; }
 };
 
 // Reads a finite source to its end, calling `on_frame(const Frame&)` for each

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "odomice/estimator.hpp"
+#include "odomice/tracking_run.hpp"
 
 namespace odomice {
 namespace {
@@ -67,8 +67,7 @@ Result<UmbmarkResult> evaluate_umbmark(const std::vector<UmbmarkRun>& runs, doub
 }
 
 struct UmbmarkRunTracker::Impl {
-  Estimator estimator;
-  Pose2 pose;
+  Tracker tracker;
 };
 
 UmbmarkRunTracker::UmbmarkRunTracker(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -78,28 +77,26 @@ UmbmarkRunTracker::~UmbmarkRunTracker() = default;
 
 Result<UmbmarkRunTracker> UmbmarkRunTracker::create(const Calibration& calibration,
                                                     const std::vector<DeviceInfo>& devices) {
-  auto map = match_devices(calibration, devices);
-  if (!map) return std::move(map).error();
-  return UmbmarkRunTracker(std::make_unique<Impl>(Impl{Estimator(calibration.mice, *map), Pose2{}}));
+  auto tracker = Tracker::create(calibration, devices);
+  if (!tracker) return std::move(tracker).error();
+  return UmbmarkRunTracker(std::make_unique<Impl>(Impl{std::move(*tracker)}));
 }
 
-void UmbmarkRunTracker::push(const Frame& frame) {
-  impl_->estimator.push(frame, [this](const Step& s) { impl_->pose = s.pose; });
-}
+void UmbmarkRunTracker::push(const Frame& frame) { impl_->tracker.push(frame); }
 
-Pose2 UmbmarkRunTracker::pose() const noexcept { return impl_->pose; }
+Pose2 UmbmarkRunTracker::pose() const noexcept { return impl_->tracker.pose(); }
 
 Pose2 UmbmarkRunTracker::finish() {
-  impl_->estimator.finish([this](const Step& s) { impl_->pose = s.pose; });
-  return impl_->pose;
+  impl_->tracker.finish();
+  return impl_->tracker.pose();
 }
 
 Result<Pose2> track_end_pose(Source& source, const Calibration& calibration) {
-  auto tracker = UmbmarkRunTracker::create(calibration, source.devices());
+  auto tracker = Tracker::create(calibration, source.devices());
   if (!tracker) return std::move(tracker).error();
-  if (Status st = for_each_frame(source, [&](const Frame& f) { tracker->push(f); }); !st)
-    return std::move(st).error();
-  return tracker->finish();
+  TrackingRun run(source, *tracker);  // as fast as possible, to the end
+  if (Status st = run.run([](std::chrono::microseconds) { return true; }); !st) return std::move(st).error();
+  return tracker->pose();
 }
 
 Calibration with_umbmark(const Calibration& calibration, const UmbmarkResult& r) {

@@ -1,6 +1,7 @@
 // The two per-step fits (DESIGN.md §3): the linear twist fit and the paper's
 // Lu–Milios point-pair fit. Both closed form, O(k), no allocation.
 #include <cmath>
+#include <string>
 
 #include "odomice/estimator.hpp"
 
@@ -12,6 +13,13 @@ const char* to_string(Method method) noexcept {
     case Method::paper: return "paper";
   }
   return "unknown";
+}
+
+Result<Method> parse_method(std::string_view text) {
+  for (Method m : {Method::twist, Method::paper})
+    if (text == to_string(m)) return m;
+  return Error{Errc::invalid_argument,
+               "method '" + std::string(text) + "': expected twist or paper"};
 }
 
 const char* to_string(MouseHealth health) noexcept {

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "foxglove_json.hpp"
+#include "odomice/tracking_run.hpp"
 
 namespace odomice {
 
@@ -165,25 +166,15 @@ Status export_run_mcap(const std::string& path, Source& source, const std::vecto
   auto exporter = RunMcapExporter::create(path, source.devices(), mice, device_to_mouse,
                                           std::move(options));
   if (!exporter) return std::move(exporter).error();
-  Estimator estimator(mice, device_to_mouse, estimator_options);
-  const StepCallback on_step = [&](const Step& s) { exporter->add_step(s); };
-  const std::int64_t until_us =
-      until_s < 0 ? INT64_MAX : std::int64_t(std::llround(until_s * 1e6));
-  std::vector<Frame> frames(8192);
-  for (bool past = false; !past;) {
-    auto n = source.read(frames);
-    if (!n) return std::move(n).error();  // the temporary file is removed with the exporter
-    if (*n == 0) break;
-    for (std::size_t i = 0; i < *n && !past; ++i) {
-      if (frames[i].t_us > until_us) {
-        past = true;
-        break;
-      }
-      exporter->add_frame(frames[i]);
-      estimator.push(frames[i], on_step);
-    }
-  }
-  estimator.finish(on_step);
+  TrackerOptions tracker_options;
+  tracker_options.estimator = estimator_options;
+  Tracker tracker(mice, device_to_mouse, tracker_options);
+  tracker.add_sink(*exporter);
+  TrackingRunOptions run_options;  // as fast as possible
+  if (until_s >= 0) run_options.stop_after_us = std::int64_t(std::llround(until_s * 1e6));
+  TrackingRun run(source, tracker, run_options);
+  // On an error the temporary file is removed with the exporter.
+  if (Status st = run.run([](std::chrono::microseconds) { return true; }); !st) return st;
   return exporter->finish();
 }
 

@@ -1,27 +1,20 @@
-// Odometer: the worker thread that reads a Source into an Estimator and
-// publishes each step (odometer.hpp). The factories are in open_odometer.cpp.
+// Odometer: the worker thread around a TrackingRun of the Odometer's
+// Tracker, publishing each step (odometer.hpp). The factories are in open_odometer.cpp.
 #include "odometer_impl.hpp"
 
 #include <algorithm>
 
-#include "odomice/paced_reader.hpp"
-#include "odomice/stream_clock.hpp"
+#include "odomice/tracking_run.hpp"
 
 namespace odomice {
 namespace {
 
-using Clock = StreamClock::WallClock;
-
-// A paced replay sleeps until its next frame is due, but never longer than
-// this, so stop() and a late wall clock are answered quickly.
-constexpr std::chrono::microseconds kMaxPacedSleep{20'000};
-constexpr std::size_t kReadFrames = 4096;
-
-EstimatorOptions estimator_options(EstimatorOptions options, bool live) {
-  // Live mice are read in rounds: a frame may come after a later one of
-  // another mouse (live_source.hpp); the estimator waits that long for it.
-  if (live) options.reorder_window_s = std::max(options.reorder_window_s, kLiveReorderWindowS);
-  return options;
+TrackerOptions tracker_options(const OdometerOptions& options, const Source& source, bool live) {
+  TrackerOptions o;
+  o.estimator = options.estimator;
+  o.live = live;
+  o.delivery_latency_us = source.delivery_latency_us();
+  return o;
 }
 
 }  // namespace
@@ -35,20 +28,16 @@ Odometer::Impl::Impl(Calibration cal, std::unique_ptr<Source> src, std::vector<i
       live(live_clock),
       device_list(source->devices()),
       source_description(source->description()),
-      estimator(calibration.mice, device_to_mouse, estimator_options(options.estimator, live)) {
+      tracker(calibration.mice, device_to_mouse, tracker_options(options, *source, live)) {
   current.mice.resize(calibration.mice.size());
   latest = current;
-  step_callback = [this](const Step& step) { on_step(step); };
+  tracker.add_sink(*this);
 }
 
-void Odometer::Impl::push(const Frame* frames, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const Frame& f = frames[i];
-    if (f.device >= device_to_mouse.size()) continue;  // a device the source appended later
-    const int mouse = device_to_mouse[f.device];
-    if (mouse >= 0 && f.kind == FrameKind::motion) ++current.mice[std::size_t(mouse)].frames;
-    estimator.push(f, step_callback);
-  }
+void Odometer::Impl::on_frame(const Frame& f) {
+  if (f.kind != FrameKind::motion || f.device >= device_to_mouse.size()) return;
+  const int mouse = device_to_mouse[f.device];
+  if (mouse >= 0) ++current.mice[std::size_t(mouse)].frames;
 }
 
 void Odometer::Impl::on_step(const Step& step) {
@@ -71,90 +60,18 @@ void Odometer::Impl::on_step(const Step& step) {
   if (on_update) on_update(current);
 }
 
-bool Odometer::Impl::sleep_for(std::chrono::microseconds duration) {
-  std::unique_lock lock(control_mutex);
-  control_cv.wait_for(lock, duration, [this] { return stop_requested; });
-  return !stop_requested;
-}
-
 void Odometer::Impl::run() {
-  if (live) {
-    run_live();
-  } else if (options.real_time) {
-    run_paced();
-  } else {
-    run_flat_out();
-  }
-}
-
-void Odometer::Impl::run_live() {
-  std::vector<Frame> frames(kReadFrames);
-  bool any_frame = false;
-  while (sleep_for(std::chrono::microseconds(0))) {
-    auto n = source->read(frames);
-    if (!n) return finish(std::move(n).error());
-    std::lock_guard lock(engine_mutex);
-    if (*n > 0) {
-      push(frames.data(), *n);
-      any_frame = true;
-    } else if (source->at_end()) {
-      estimator.finish(step_callback);
-      return finish({});
-    } else if (any_frame) {
-      // Still mice send nothing, but the clock goes on: close the due steps
-      // (they show zero motion), so the pose's time keeps up.
-      estimator.advance(monotonic_now_us(), step_callback);
-    }
-  }
-  finish({});
-}
-
-void Odometer::Impl::run_paced() {
-  PacedReader reader(*source);
-  std::vector<Frame> frames;
-  std::int64_t stream0_us = 0;
-  Clock::time_point wall0;
-  bool anchored = false;
-  while (sleep_for(std::chrono::microseconds(0))) {
-    auto next = reader.peek_time_us();
-    if (!next) return finish(std::move(next).error());
-    if (!next->has_value()) {
-      std::lock_guard lock(engine_mutex);
-      estimator.finish(step_callback);
-      return finish({});
-    }
-    if (!anchored) {  // the replay starts at the first frame, now
-      stream0_us = **next;
-      wall0 = Clock::now();
-      anchored = true;
-    }
-    const std::int64_t now_us =
-        stream0_us + std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - wall0).count();
-    if (**next > now_us) {
-      sleep_for(std::min(std::chrono::microseconds(**next - now_us), kMaxPacedSleep));
-      continue;
-    }
-    frames.clear();
-    if (Status st = reader.read_until(now_us, frames); !st) return finish(std::move(st));
-    std::lock_guard lock(engine_mutex);
-    push(frames.data(), frames.size());
-  }
-  finish({});
-}
-
-void Odometer::Impl::run_flat_out() {
-  std::vector<Frame> frames(kReadFrames);
-  while (sleep_for(std::chrono::microseconds(0))) {
-    auto n = source->read(frames);
-    if (!n) return finish(std::move(n).error());
-    std::lock_guard lock(engine_mutex);
-    if (*n == 0) {
-      estimator.finish(step_callback);
-      return finish({});
-    }
-    push(frames.data(), *n);
-  }
-  finish({});
+  TrackingRunOptions run_options;
+  run_options.speed = options.real_time ? 1.0 : 0.0;  // live ignores it
+  run_options.tracker_mutex = &engine_mutex;          // reset_pose() from other threads
+  TrackingRun tracking(*source, tracker, run_options);
+  // A stopped run does not flush its last steps (odometer.hpp: stop()).
+  Status st = tracking.run([this](std::chrono::microseconds wait) {
+    std::unique_lock lock(control_mutex);
+    control_cv.wait_for(lock, wait, [this] { return stop_requested; });
+    return !stop_requested;
+  });
+  finish(std::move(st));
 }
 
 void Odometer::Impl::finish(Status status) {
@@ -229,7 +146,7 @@ void Odometer::latest(OdometryUpdate& out) const {
 
 void Odometer::reset_pose(const Pose2& pose) {
   auto apply = [&] {
-    impl_->estimator.reset_pose(pose);
+    impl_->tracker.reset_pose(pose);
     impl_->current.pose = pose;
     ++impl_->current.resets;
     std::lock_guard lock(impl_->latest_mutex);

@@ -11,20 +11,18 @@
 #include <vector>
 
 #include "odomice/odometer.hpp"
+#include "odomice/tracker.hpp"
 
 namespace odomice {
 
-struct Odometer::Impl {
+struct Odometer::Impl final : StepSink {
   Impl(Calibration cal, std::unique_ptr<Source> src, std::vector<int> map, OdometerOptions opts, bool live_clock);
 
-  void run();          // the worker thread's body
-  void run_live();     // frames arrive in real time by themselves
-  void run_paced();    // a finite source replayed at its own pace
-  void run_flat_out(); // a finite source read as fast as possible
-  void push(const Frame* frames, std::size_t n);  // engine_mutex held
-  void on_step(const Step& step);                 // engine_mutex held
+  void run();  // the worker thread's body: a TrackingRun of `tracker`
+  // StepSink, called by the tracker with engine_mutex held.
+  void on_frame(const Frame& frame) override;
+  void on_step(const Step& step) override;
   void finish(Status status);
-  bool sleep_for(std::chrono::microseconds duration);  // false when asked to stop
 
   const Calibration calibration;
   const std::unique_ptr<Source> source;
@@ -36,10 +34,9 @@ struct Odometer::Impl {
 
   // The engine: touched by the worker under engine_mutex (and by reset_pose).
   mutable std::mutex engine_mutex;
-  Estimator estimator;
+  Tracker tracker;
   OdometryUpdate current;  // the worker's copy, built per step
   UpdateCallback on_update;
-  StepCallback step_callback;
 
   // What latest() copies; its own lock, so polling never waits for a fit.
   mutable std::mutex latest_mutex;

@@ -1,0 +1,31 @@
+// The CLI's StepSinks (odomice/tracker.hpp) and the estimator options its
+// tracking subcommands share.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "odomice/estimator.hpp"
+#include "odomice/pose_csv.hpp"
+#include "odomice/tracker.hpp"
+
+namespace odomice::cli {
+
+// --period-ms, --method, --no-outliers (the method was checked by CLI11).
+Result<EstimatorOptions> estimator_options(double period_ms, const std::string& method, bool no_outliers);
+
+// One pose CSV row per step. `flush_rows`: each row flushed (a robot's
+// runtime reads live rows through a pipe).
+class PoseCsvSink final : public StepSink {
+ public:
+  PoseCsvSink(std::FILE* out, std::size_t mouse_count, bool flush_rows);
+  void on_step(const Step& step) override;
+  bool failed() const { return csv_.failed(); }
+
+ private:
+  std::FILE* out_;
+  PoseCsvWriter csv_;
+  bool flush_rows_;
+};
+
+}  // namespace odomice::cli
