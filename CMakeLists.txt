@@ -41,6 +41,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEVDEV REQUIRED IMPORTED_TARGET libevdev)
 pkg_check_modules(LIBUDEV REQUIRED IMPORTED_TARGET libudev)
+# MCAP chunk compression (core/src/interop); also the MCAP test decompresses with it.
+pkg_check_modules(LIBZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 add_subdirectory(core)
 add_subdirectory(remote)  # odomice serve: Foxglove WebSocket server (websocketpp)

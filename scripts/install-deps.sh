@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache git
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev qt6-websockets-dev
   libqcustomplot-dev
-  libeigen3-dev nlohmann-json3-dev libcli11-dev
+  libeigen3-dev nlohmann-json3-dev libcli11-dev libzstd-dev
   libevdev-dev libudev-dev
   libwebsocketpp-dev libasio-dev
   umockdev libumockdev-dev

@@ -2,7 +2,9 @@
 # (unit); tst_mcap_interop reads `odomice track -o RUN.mcap` back with the
 # npm package @mcap/core under Node.js (tests/interop/node, `npm ci` in
 # scripts/install-deps.sh) and compares it with the CSV of the same run.
-odomice_add_qtest(tst_mcap_writer SOURCES unit/tst_mcap_writer.cpp LABELS unit TIMEOUT 60)
+# libzstd: the test decompresses the writer's chunks itself (mcap_layout.hpp).
+odomice_add_qtest(tst_mcap_writer SOURCES unit/tst_mcap_writer.cpp LABELS unit TIMEOUT 60
+  LIBS PkgConfig::LIBZSTD)
 target_compile_definitions(tst_mcap_writer PRIVATE
   ODOMICE_INTEROP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/interop/data"
   ODOMICE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

@@ -1,10 +1,12 @@
 // `odomice track -o RUN.mcap` read back with an independent MCAP reader: the
 // npm package @mcap/core (McapIndexedReader with every CRC checked, and
-// McapStreamReader) under Node.js, through tests/interop/node/read_mcap.js.
+// McapStreamReader) under Node.js, through tests/interop/node/read_mcap.js,
+// with the npm package fzstd decompressing the zstd chunks.
 // The truth is the same run as CSV (`odomice track -o POSES.csv`) and the
 // recording itself (`odomice info --json`).
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QFileInfo>
 #include <QJsonObject>
 #include <QProcess>
 #include <QStandardPaths>
@@ -101,6 +103,29 @@ class TestMcapInterop : public QObject {
     for (int i = 0; i < mouse_count; ++i)
       QCOMPARE(count(QStringLiteral("/odomice/mice/%1/pose").arg(i)), steps);
     QCOMPARE(topics.size(), 4 + mouse_count);
+
+    // Each of those messages at its step's time (the CSV's t, µs-rounded ns):
+    // the indexed read of zstd chunks through their message indexes put
+    // every message on the right channel at the right log time.
+    for (const QString& topic : topics.keys()) {
+      if (topic == QStringLiteral("/odomice/frames")) continue;
+      const QJsonArray times = topics[topic][QStringLiteral("logTimesNs")].toArray();
+      QCOMPARE(times.size(), steps);
+      for (qint64 k = 0; k < steps; ++k)
+        QVERIFY2(times[k].toString().toLongLong() == std::llround((*poses)[std::size_t(k)].t_s * 1e6) * 1000,
+                 qPrintable(QStringLiteral("%1 message %2 at %3 ns").arg(topic).arg(k).arg(times[k].toString())));
+    }
+
+    // zstd chunks (the default), several of them, that shrank the records
+    // well; the indexed read of one topic over a time window found messages.
+    const QJsonObject chunks = got[QStringLiteral("chunkIndexes")].toObject();
+    QCOMPARE(chunks[QStringLiteral("compressions")].toArray(), QJsonArray{QStringLiteral("zstd")});
+    QVERIFY2(got[QStringLiteral("chunks")].toInteger() >= 2, "one chunk: the size threshold did not split");
+    const qint64 compressed = chunks[QStringLiteral("compressedBytes")].toInteger();
+    const qint64 uncompressed = chunks[QStringLiteral("uncompressedBytes")].toInteger();
+    QVERIFY2(compressed * 4 < uncompressed, qPrintable(QStringLiteral("%1 of %2 bytes").arg(compressed).arg(uncompressed)));
+    QVERIFY2(QFileInfo(mcap).size() * 3 < uncompressed, qPrintable(QString::number(QFileInfo(mcap).size())));
+    QVERIFY(got[QStringLiteral("windowed")][QStringLiteral("count")].toInteger() > steps / 4);
 
     // Schemas and encodings as Foxglove expects them.
     QCOMPARE(topics[QStringLiteral("/odomice/pose")][QStringLiteral("schema")].toString(),

@@ -1,18 +1,24 @@
 // The MCAP writer's bytes (core/src/interop/mcap_writer.cpp) against a file
 // laid out by hand from the spec (tests/interop/make_tiny_mcap.py, zlib's
-// CRC-32), the CRC against its published check value, the channel schemas
-// against docs/remote-protocol.md, and the run export's message counts.
-// Reading real exports with an independent reader is tst_mcap_interop.
+// CRC-32), a zstd-compressed file taken apart record by record
+// (mcap_layout.hpp: chunks, message indexes, chunk indexes, statistics,
+// summary offsets, CRCs), the CRC against its published check value, the
+// channel schemas against docs/remote-protocol.md, and the run export's
+// message counts. Reading real exports with an independent reader is
+// tst_mcap_interop.
 #include <QFile>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <string>
 
 #include "../../core/src/interop/foxglove_json.hpp"
+#include "mcap_layout.hpp"
 #include "odomice/mcap_writer.hpp"
 #include "odomice/run_mcap.hpp"
 
@@ -67,8 +73,12 @@ class TestMcapWriter : public QObject {
   }
 
   void tiny_file_matches_the_hand_laid_golden_bytes() {
+    // The golden file has an uncompressed chunk (zstd's bytes depend on the
+    // library's version; the zstd layout is checked field by field below).
     std::string bytes;
-    McapWriter w(memory_sink(bytes), QStringLiteral("memory").toStdString());
+    McapWriterOptions o;
+    o.compression = McapCompression::none;
+    McapWriter w(memory_sink(bytes), QStringLiteral("memory").toStdString(), o);
     const auto schema = w.add_schema("S", "E", "{}");
     const auto channel = w.add_channel(schema, "/t", "json");
     QCOMPARE(schema, std::uint16_t{1});
@@ -118,6 +128,156 @@ class TestMcapWriter : public QObject {
       at += 9 + le64(bytes, at + 1);
     }
     QCOMPARE(chunks, std::size_t{13});
+  }
+
+  void chunks_and_indexes_are_laid_out_as_the_spec_says_data() {
+    QTest::addColumn<bool>("zstd");
+    QTest::newRow("zstd (the default)") << true;
+    QTest::newRow("uncompressed") << false;
+  }
+  void chunks_and_indexes_are_laid_out_as_the_spec_says() {
+    // 3 channels, 4 KiB chunks, 600 JSON-like messages; channel 3 stops
+    // half way, so later chunks have no message index for it. Every field
+    // the indexed readers use is read back independently and compared with
+    // what was written and with where the records really are.
+    QFETCH(bool, zstd);
+    std::string bytes;
+    McapWriterOptions o;
+    o.chunk_size_bytes = 4096;
+    if (!zstd) o.compression = McapCompression::none;
+    McapWriter w(memory_sink(bytes), "memory", o);
+    const auto schema = w.add_schema("S", "jsonschema", "{}");
+    const std::uint16_t channels[] = {w.add_channel(schema, "/a", "json"), w.add_channel(schema, "/b", "json"),
+                                      w.add_channel(schema, "/c", "json")};
+    std::vector<mcap_layout::Message> written;
+    std::map<std::uint16_t, std::uint32_t> sequence;
+    for (int i = 0; i < 600; ++i) {
+      const std::uint16_t ch = channels[i % 3];
+      if (ch == channels[2] && i >= 300) continue;
+      mcap_layout::Message m{ch, sequence[ch]++, 1'000'000'000 + std::uint64_t(i) * 1'000'000,
+                             std::uint64_t(i), "{\"i\":" + std::to_string(i) + R"(,"x":0.5,"status":"ok"})"};
+      w.write_message(m.channel, m.log_time, m.publish_time, m.data);
+      written.push_back(m);
+    }
+    QVERIFY(w.finish().ok());
+    const mcap_layout::File f = mcap_layout::parse(bytes);
+    QVERIFY2(f.error.empty(), f.error.c_str());
+
+    // Every message back, in order, on its channel with its times and payload.
+    QCOMPARE(f.messages.size(), written.size());
+    for (std::size_t i = 0; i < written.size(); ++i) {
+      QCOMPARE(f.messages[i].channel, written[i].channel);
+      QCOMPARE(f.messages[i].sequence, written[i].sequence);
+      QCOMPARE(f.messages[i].log_time, written[i].log_time);
+      QCOMPARE(f.messages[i].publish_time, written[i].publish_time);
+      QCOMPARE(f.messages[i].data, written[i].data);
+    }
+
+    // Chunks: the compression asked for; closed at the size threshold (all
+    // but the last reach it, none by more than one message); CRC of the
+    // uncompressed records; time range = their messages' log times.
+    QVERIFY2(f.chunks.size() >= 5, qPrintable(QString::number(f.chunks.size())));
+    std::uint64_t stored = 0, uncompressed = 0;
+    for (std::size_t k = 0; k < f.chunks.size(); ++k) {
+      const auto& c = f.chunks[k];
+      QCOMPARE(c.compression, std::string(zstd ? "zstd" : ""));
+      QCOMPARE(c.records.size(), c.uncompressed_size);
+      QCOMPARE(c.uncompressed_crc, mcap_crc32(c.records.data(), c.records.size()));
+      QVERIFY(c.uncompressed_size < o.chunk_size_bytes + 128);
+      if (k + 1 < f.chunks.size()) QVERIFY(c.uncompressed_size >= o.chunk_size_bytes);
+      std::uint64_t lo = UINT64_MAX, hi = 0;
+      for (const auto& [ch, list] : c.messages)
+        for (const auto& [t, off] : list) lo = std::min(lo, t), hi = std::max(hi, t);
+      QCOMPARE(c.start_time, lo);
+      QCOMPARE(c.end_time, hi);
+      // One message index per channel in the chunk, no more: the same
+      // (log time, offset) pairs as the Message records really have.
+      QCOMPARE(c.index_entries, c.messages);
+      stored += c.records_size;
+      uncompressed += c.uncompressed_size;
+    }
+    QVERIFY(f.chunks.front().messages.count(channels[2]) == 1);
+    QVERIFY(f.chunks.back().messages.count(channels[2]) == 0);
+    if (zstd)
+      QVERIFY2(stored * 3 < uncompressed, qPrintable(QStringLiteral("%1 of %2").arg(stored).arg(uncompressed)));
+    else
+      QCOMPARE(stored, uncompressed);
+
+    // Summary: one chunk index per chunk, pointing at it and at its message
+    // indexes, with its compression and both sizes.
+    QCOMPARE(f.chunk_indexes.size(), f.chunks.size());
+    for (std::size_t k = 0; k < f.chunks.size(); ++k) {
+      const auto& c = f.chunks[k];
+      const auto& ci = f.chunk_indexes[k];
+      QCOMPARE(ci.chunk_offset, c.offset);
+      QCOMPARE(int(static_cast<unsigned char>(bytes[std::size_t(ci.chunk_offset)])), 0x06);
+      QCOMPARE(ci.chunk_length, c.length);
+      QCOMPARE(ci.start_time, c.start_time);
+      QCOMPARE(ci.end_time, c.end_time);
+      QCOMPARE(ci.message_index_offsets, c.index_offsets);
+      QCOMPARE(ci.message_index_length, c.index_length);
+      QCOMPARE(ci.message_index_offsets.begin()->second, c.offset + c.length);  // right after the chunk
+      QCOMPARE(ci.compression, c.compression);
+      QCOMPARE(ci.compressed_size, c.records_size);
+      QCOMPARE(ci.uncompressed_size, c.uncompressed_size);
+    }
+    QCOMPARE(f.statistics.size(), std::size_t{1});
+    const auto& st = f.statistics.front();
+    QCOMPARE(st.message_count, std::uint64_t(written.size()));
+    QCOMPARE(st.chunk_count, std::uint32_t(f.chunks.size()));
+    QCOMPARE(st.schema_count, std::uint16_t{1});
+    QCOMPARE(st.channel_count, std::uint32_t{3});
+    QCOMPARE(st.start_time, written.front().log_time);
+    QCOMPARE(st.end_time, written.back().log_time);
+    QCOMPARE(st.channel_counts.at(channels[0]), std::uint64_t(sequence[channels[0]]));
+    QCOMPARE(st.channel_counts.at(channels[2]), std::uint64_t{100});
+
+    // Summary offsets: one per group of summary records, each exactly
+    // covering the records of its opcode.
+    std::set<int> groups;
+    for (const auto& g : f.summary_offsets) {
+      groups.insert(g.opcode);
+      std::uint64_t covered = 0;
+      for (const auto& r : f.summary)
+        if (r.offset >= g.start && r.offset < g.start + g.length) {
+          QCOMPARE(int(r.opcode), int(g.opcode));
+          covered += r.length;
+        } else {
+          QVERIFY(r.opcode != g.opcode);
+        }
+      QCOMPARE(covered, g.length);
+    }
+    QCOMPARE(groups, (std::set<int>{0x03, 0x04, 0x08, 0x0B}));
+
+    // CRCs of the data section (everything before DataEnd) and the summary
+    // (from its start through the footer's offsets).
+    QCOMPARE(f.data_crc, mcap_crc32(bytes.data(), std::size_t(f.data_end_offset)));
+    QCOMPARE(f.summary_crc, mcap_crc32(bytes.data() + f.summary_start,
+                                       std::size_t(f.footer_offset + 1 + 8 + 16 - f.summary_start)));
+  }
+
+  void a_failing_sink_fails_the_writer() {
+    // 2 MB of distinct payloads: zstd chunks that still fill the writer's
+    // 256 KiB output buffer, so the refused write comes mid-stream, and
+    // every call after it is a no-op.
+    int calls = 0;
+    McapWriter w([&](const std::uint8_t*, std::size_t) { return ++calls > 1000; }, "out.mcap");
+    const auto ch = w.add_channel(w.add_schema("S", "E", "{}"), "/t", "json");
+    std::uint64_t x = 88172645463325252ull;  // xorshift64: payloads zstd cannot shrink much
+    std::string payload(1000, ' ');
+    for (int i = 0; i < 2000; ++i) {
+      for (char& c : payload) {
+        x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+        c = char('a' + x % 26);
+      }
+      w.write_message(ch, std::uint64_t(i), std::uint64_t(i), payload);
+    }
+    QVERIFY(w.failed());
+    const Status st = w.finish();
+    QCOMPARE(calls, 1);
+    QVERIFY(!st.ok());
+    QCOMPARE(st.error().code, Errc::io_error);
+    QVERIFY2(st.error().message.starts_with("out.mcap: write failed"), st.error().message.c_str());
   }
 
   void a_message_on_an_unknown_channel_is_an_error() {
@@ -227,9 +387,15 @@ class TestMcapWriter : public QObject {
     QCOMPARE(x.counts().mouse_poses, std::uint64_t{6});
     QCOMPARE(x.counts().frame_batches, std::uint64_t{2});
     QCOMPARE(x.counts().frames, std::uint64_t{5});
-    // The dropped marker of device 1 (mouse 1) shows in the health messages.
-    QVERIFY(bytes.find(R"("index":1,"name":"B","port":"","status":"ok","residual_m":0,"outlier":false,"dropped_count":1)") !=
-            std::string::npos);
+    // The dropped marker of device 1 (mouse 1) shows in the health messages
+    // (read from the decompressed chunks).
+    const mcap_layout::File f = mcap_layout::parse(bytes);
+    QVERIFY2(f.error.empty(), f.error.c_str());
+    QCOMPARE(f.messages.size(), std::size_t{3 + 3 + 3 + 6 + 2});
+    const std::string marked =
+        R"("index":1,"name":"B","port":"","status":"ok","residual_m":0,"outlier":false,"dropped_count":1)";
+    QVERIFY(std::any_of(f.messages.begin(), f.messages.end(),
+                        [&](const auto& m) { return m.data.find(marked) != std::string::npos; }));
   }
 };
 

@@ -9,11 +9,15 @@
 //   Magic Header  Schema* Channel*  (Chunk MessageIndex*)*  DataEnd
 //   Summary: Schema* Channel* Statistics ChunkIndex*
 //   SummaryOffset*  Footer  Magic
-// Chunks are uncompressed (compression ""), closed once their records exceed
-// chunk_size_bytes. Schema and Channel records go to the data section when
-// added (before any message on them) and are repeated in the summary. CRC-32
-// (IEEE, as zlib's) is filled in where the spec has one: each chunk's
-// uncompressed records, the data section (DataEnd) and the summary (Footer).
+// Chunks are zstd-compressed (compression "zstd", the mcap C++ writer's
+// default; McapCompression::none writes "" for debugging), closed once
+// their uncompressed records reach chunk_size_bytes, so memory stays bounded
+// by about two chunks whatever the run's length. Message indexes and the
+// summary stay uncompressed, as the spec has them. Schema and Channel records
+// go to the data section when added (before any message on them) and are
+// repeated in the summary. CRC-32 (IEEE, as zlib's) is filled in where the
+// spec has one: each chunk's uncompressed records, the data section (DataEnd)
+// and the summary (Footer).
 //
 // Messages on one channel must come in non-decreasing log time (the message
 // index of a chunk is then sorted, as readers expect); channels may
@@ -40,8 +44,21 @@ namespace odomice {
 // Where the bytes go. Returns false when the write failed.
 using McapSink = std::function<bool(const std::uint8_t* data, std::size_t size)>;
 
+enum class McapCompression {
+  zstd,  // Chunk.compression "zstd": our JSON chunks shrink ~8x
+  none,  // "": the records readable in a hex dump
+};
+
 struct McapWriterOptions {
+  // 1 MiB of uncompressed records per chunk, @mcap/core's McapWriter default
+  // (the C++ writer's is 768 KiB): a reader seeking by time decompresses
+  // about this much to reach a message, and the writer holds about this much.
   std::size_t chunk_size_bytes = 1024 * 1024;
+  McapCompression compression = McapCompression::zstd;
+  // zstd's level. 1, its fastest regular one, is also the smallest on our
+  // JSON: a 26 s run of 4 mice is 1.57 MB at 1 and 1.69 MB at 3 (zstd's and
+  // the mcap C++ writer's default).
+  int zstd_level = 1;
   std::string profile;              // Header.profile: "" (no well-known profile)
   std::string library = "odomice";  // Header.library
 };

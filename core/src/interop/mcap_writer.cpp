@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "zstd_compressor.hpp"
+
 namespace odomice {
 namespace {
 
@@ -79,8 +81,15 @@ struct SchemaRec {
 struct ChunkIndexRec {
   std::uint64_t start_ns, end_ns, chunk_offset, chunk_length;
   std::vector<std::pair<std::uint16_t, std::uint64_t>> message_index_offsets;
-  std::uint64_t message_index_length, size;
+  std::uint64_t message_index_length;
+  std::string_view compression;  // a literal: "" or "zstd"
+  std::uint64_t compressed_size, uncompressed_size;
 };
+
+// Chunk.compression as the spec names it.
+std::string_view compression_name(McapCompression c) {
+  return c == McapCompression::zstd ? "zstd" : "";
+}
 
 struct FileTarget {
   std::string path, tmp;
@@ -116,8 +125,11 @@ struct McapWriter::Impl {
   std::vector<std::uint64_t> channel_counts;
   std::vector<ChunkIndexRec> chunk_indexes;
 
-  // The open chunk.
+  // The open chunk: its records uncompressed, and the buffer they are
+  // compressed into when it closes (both keep their capacity, ~1 chunk each).
   std::string chunk;
+  std::string compressed;
+  std::unique_ptr<ZstdCompressor> zstd;  // made on the first zstd chunk
   std::uint64_t chunk_start_ns = 0, chunk_end_ns = 0;
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index;
 
@@ -157,29 +169,41 @@ struct McapWriter::Impl {
   }
 
   void close_chunk() {
-    if (chunk.empty()) return;
+    if (chunk.empty() || failed) return;
     const std::uint64_t chunk_offset = position;
+    // The records as stored: compressed as a whole (one zstd frame per
+    // chunk, what readers decompress in one call), or as they are.
+    std::string_view records = chunk;
+    if (options.compression == McapCompression::zstd) {
+      if (!zstd) zstd = std::make_unique<ZstdCompressor>(options.zstd_level);
+      if (std::string why = zstd->compress(chunk, compressed); !why.empty())
+        return fail(Errc::internal, name + ": zstd compression failed: " + why);
+      records = compressed;
+    }
+    const std::string_view compression = compression_name(options.compression);
     // Chunk: message_start_time, message_end_time, uncompressed_size,
-    // uncompressed_crc, compression String, records (uint64 length + bytes).
+    // uncompressed_crc (of the records before compression), compression
+    // String, records (uint64 length + the stored bytes).
     Bytes c;
     c.u64(chunk_start_ns);
     c.u64(chunk_end_ns);
     c.u64(chunk.size());
     c.u32(mcap_crc32(chunk.data(), chunk.size()));
-    c.str("");
-    c.u64(chunk.size());
+    c.str(compression);
+    c.u64(records.size());
     std::string rec;
     Bytes head;
     head.u8(kChunk);
-    head.u64(c.b.size() + chunk.size());
+    head.u64(c.b.size() + records.size());
     emit(head.b);
     emit(c.b);
-    emit(chunk);
+    emit(records);
     const std::uint64_t chunk_length = position - chunk_offset;
 
     // One MessageIndex per channel of the chunk: channel_id, Array of
     // (log_time, offset of the Message record in the chunk's records).
-    ChunkIndexRec index{chunk_start_ns, chunk_end_ns, chunk_offset, chunk_length, {}, 0, chunk.size()};
+    ChunkIndexRec index{chunk_start_ns, chunk_end_ns, chunk_offset,   chunk_length, {}, 0,
+                        compression,    records.size(), chunk.size()};
     const std::uint64_t index_start = position;
     for (auto& [channel, entries] : chunk_index) {
       std::stable_sort(entries.begin(), entries.end(),
@@ -445,9 +469,9 @@ Status McapWriter::finish() {
         c.u64(offset);
       }
       c.u64(ci.message_index_length);
-      c.str("");
-      c.u64(ci.size);
-      c.u64(ci.size);
+      c.str(ci.compression);
+      c.u64(ci.compressed_size);
+      c.u64(ci.uncompressed_size);
       rec.clear();
       append_record(rec, kChunkIndex, c.b);
       w.emit(rec);
