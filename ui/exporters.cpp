@@ -8,6 +8,7 @@
 
 #include <qcustomplot.h>
 
+#include "odomice/atomic_file.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/run_mcap.hpp"
 #include "source_factory.hpp"

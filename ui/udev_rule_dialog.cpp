@@ -11,6 +11,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "odomice/atomic_file.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/udev_rule.hpp"
 

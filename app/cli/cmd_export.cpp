@@ -8,6 +8,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "odomice/atomic_file.hpp"
 #include "odomice/calibration_export.hpp"
 #include "odomice/calibration_file.hpp"
 

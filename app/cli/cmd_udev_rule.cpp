@@ -6,6 +6,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "odomice/atomic_file.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/udev_rule.hpp"
 

@@ -6,6 +6,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "odomice/atomic_file.hpp"
 #include "odomice/calibration_file.hpp"
 #include "save_page.hpp"
 

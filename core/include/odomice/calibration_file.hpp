@@ -43,7 +43,4 @@ Result<Calibration> parse_calibration(const std::string& json_text, const std::s
 std::string serialize_calibration(const Calibration& calibration);
 Status save_calibration(const Calibration& calibration, const std::string& path);
 
-// Writes `contents` to `path` atomically (temp file + fsync + rename).
-Status write_file_atomically(const std::string& path, const std::string& contents);
-
 }  // namespace odomice

@@ -12,10 +12,11 @@
 #include <vector>
 
 #include "odomice/error.hpp"
-#include "odomice/estimator.hpp"
 #include "odomice/pose.hpp"
 
 namespace odomice {
+
+struct Step;  // odomice/estimator.hpp
 
 // Streams estimator steps as CSV rows to an open FILE* (not owned).
 class PoseCsvWriter {

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "odomice/calibration_file.hpp"
+#include "odomice/atomic_file.hpp"
 
 namespace odomice {
 

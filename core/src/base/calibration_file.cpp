@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "json_fields.hpp"
+#include "odomice/atomic_file.hpp"
 
 namespace odomice {
 namespace {

@@ -4,7 +4,8 @@
 #include <fstream>
 #include <string_view>
 
-#include "odomice/calibration_file.hpp"
+#include "odomice/atomic_file.hpp"
+#include "odomice/estimator.hpp"
 
 namespace odomice {
 

@@ -4,4 +4,5 @@ target_sources(odomice_core PRIVATE
   src/live/evdev_mouse.cpp
   src/live/live_source.cpp
   src/live/ps2_mouse.cpp
-  src/live/stream_clock.cpp)
+  src/live/stream_clock.cpp
+  src/live/udev_rule.cpp)  # the rule hiding the calibrated mice from the desktop
