@@ -35,11 +35,13 @@
 #include "gui_test_support.hpp"
 #include "main_window.hpp"
 #include "path_view.hpp"
+#include "pose_algebra.hpp"
 #include "process_run.hpp"
 #include "remote_source.hpp"
 #include "tracking_session.hpp"
 
 using namespace odomice;
+using odomice::test::compose;
 using namespace odomice::ui;
 using namespace odomice::gui_test;
 
@@ -132,12 +134,6 @@ struct Serve {
     }
   }
 };
-
-// The pose `b` (relative to the start) continued from `a`.
-Pose2 compose(const Pose2& a, const Pose2& b) {
-  const double c = std::cos(a.phi_rad), s = std::sin(a.phi_rad);
-  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m, a.phi_rad + b.phi_rad};
-}
 
 RemoteStatus remote_status() { return RemoteSource::latest_status().value_or(RemoteStatus{}); }
 

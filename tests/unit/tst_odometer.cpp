@@ -13,8 +13,11 @@
 
 #include "odomice/odometer.hpp"
 #include "odomice/recording.hpp"
+#include "pose_algebra.hpp"
 
 using namespace odomice;
+using odomice::test::compose;
+using odomice::test::inverse;
 
 namespace {
 
@@ -67,16 +70,6 @@ std::vector<Step> estimate(Source& source, const Calibration& calibration) {
     qFatal("%s", st.error().message.c_str());
   estimator.finish(keep);
   return steps;
-}
-
-Pose2 compose(const Pose2& a, const Pose2& b) {
-  const double c = std::cos(a.phi_rad), s = std::sin(a.phi_rad);
-  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m, a.phi_rad + b.phi_rad};
-}
-
-Pose2 inverse(const Pose2& a) {
-  const double c = std::cos(a.phi_rad), s = std::sin(a.phi_rad);
-  return {-c * a.x_m - s * a.y_m, s * a.x_m - c * a.y_m, -a.phi_rad};
 }
 
 double distance_m(const Pose2& a, const Pose2& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }

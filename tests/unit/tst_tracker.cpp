@@ -12,8 +12,11 @@
 
 #include "odomice/simulator.hpp"
 #include "odomice/tracking_run.hpp"
+#include "pose_algebra.hpp"
 
 using namespace odomice;
+using odomice::test::compose;
+using odomice::test::inverse;
 using namespace std::chrono_literals;
 
 namespace {
@@ -82,16 +85,6 @@ void compare_steps(const std::vector<Step>& got, const std::vector<Step>& want) 
              describe(got[i].pose) + " vs " + describe(want[i].pose) + " at step " + QByteArray::number(qulonglong(i)));
     QCOMPARE(got[i].health, want[i].health);
   }
-}
-
-Pose2 compose(const Pose2& a, const Pose2& b) {
-  const double c = std::cos(a.phi_rad), s = std::sin(a.phi_rad);
-  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m, a.phi_rad + b.phi_rad};
-}
-
-Pose2 inverse(const Pose2& a) {
-  const double c = std::cos(a.phi_rad), s = std::sin(a.phi_rad);
-  return {-c * a.x_m - s * a.y_m, s * a.x_m - c * a.y_m, -a.phi_rad};
 }
 
 // A Source over frames held in memory (finite; optionally a live one that

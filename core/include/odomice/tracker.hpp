@@ -108,7 +108,11 @@ class Tracker {
   // Frames in stream order (a live source: in order per device), read at
   // `read_at` (the idle clock learns the stream's time from them).
   void push(std::span<const Frame> frames, WallClock::time_point read_at);
-  void push(std::span<const Frame> frames) { push(frames, WallClock::now()); }
+  // Without the read moment: a finite source's frames (the idle clock is
+  // only kept live; this saves a clock read per call when not live).
+  void push(std::span<const Frame> frames) {
+    push(frames, options_.live ? WallClock::now() : WallClock::time_point{});
+  }
   void push(const Frame& frame) { push(std::span<const Frame>(&frame, 1)); }
 
   // Live runs: applies the idle rule at wall time `now` (after every read
@@ -165,11 +169,13 @@ class Tracker {
 
  private:
   void deliver(const Step& step);
+  void bind_callback();
 
   std::vector<int> device_to_mouse_;
   TrackerOptions options_;
   Estimator estimator_;
   std::vector<StepSink*> sinks_;
+  StepCallback on_step_;  // deliver() on this Tracker: rebound when moved
   StreamClock clock_;
   std::uint64_t steps_ = 0, frames_ = 0, resets_ = 0;
   std::int64_t first_frame_us_ = -1, last_frame_us_ = -1;

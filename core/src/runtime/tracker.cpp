@@ -19,7 +19,13 @@ Tracker::Tracker(std::vector<MouseModel> mice, std::vector<int> device_to_mouse,
     : device_to_mouse_(std::move(device_to_mouse)),
       options_(options),
       estimator_(std::move(mice), device_to_mouse_, for_stream(options.estimator, options.live)),
-      clock_(std::max(kLiveIdleMarginUs, options.delivery_latency_us)) {}
+      clock_(std::max(kLiveIdleMarginUs, options.delivery_latency_us)) {
+  bind_callback();
+}
+
+void Tracker::bind_callback() {
+  on_step_ = [this](const Step& step) { deliver(step); };
+}
 
 Result<Tracker> Tracker::create(const Calibration& calibration, const std::vector<DeviceInfo>& devices,
                                 TrackerOptions options) {
@@ -28,8 +34,33 @@ Result<Tracker> Tracker::create(const Calibration& calibration, const std::vecto
   return Tracker(calibration.mice, std::move(*map), options);
 }
 
-Tracker::Tracker(Tracker&&) noexcept = default;
-Tracker& Tracker::operator=(Tracker&&) noexcept = default;
+Tracker::Tracker(Tracker&& other) noexcept
+    : device_to_mouse_(std::move(other.device_to_mouse_)),
+      options_(other.options_),
+      estimator_(std::move(other.estimator_)),
+      sinks_(std::move(other.sinks_)),
+      clock_(other.clock_),
+      steps_(other.steps_), frames_(other.frames_), resets_(other.resets_),
+      first_frame_us_(other.first_frame_us_), last_frame_us_(other.last_frame_us_),
+      finished_(other.finished_) {
+  bind_callback();
+}
+
+Tracker& Tracker::operator=(Tracker&& other) noexcept {
+  device_to_mouse_ = std::move(other.device_to_mouse_);
+  options_ = other.options_;
+  estimator_ = std::move(other.estimator_);
+  sinks_ = std::move(other.sinks_);
+  clock_ = other.clock_;
+  steps_ = other.steps_;
+  frames_ = other.frames_;
+  resets_ = other.resets_;
+  first_frame_us_ = other.first_frame_us_;
+  last_frame_us_ = other.last_frame_us_;
+  finished_ = other.finished_;
+  bind_callback();
+  return *this;
+}
 Tracker::~Tracker() = default;
 
 void Tracker::add_sink(StepSink& sink) {
@@ -45,7 +76,6 @@ void Tracker::deliver(const Step& step) {
 
 void Tracker::push(std::span<const Frame> frames, WallClock::time_point read_at) {
   if (finished_) return;
-  const StepCallback on_step = [this](const Step& step) { deliver(step); };
   for (const Frame& f : frames) {
     for (StepSink* s : sinks_) s->on_frame(f);
     ++frames_;
@@ -54,7 +84,7 @@ void Tracker::push(std::span<const Frame> frames, WallClock::time_point read_at)
     // A device a live source appended after the mapping was made: no mouse.
     if (f.device >= device_to_mouse_.size()) continue;
     if (options_.live && f.kind == FrameKind::motion) clock_.saw(f.t_us, read_at);
-    estimator_.push(f, on_step);
+    estimator_.push(f, on_step_);
   }
 }
 
@@ -67,15 +97,13 @@ void Tracker::advance_idle(WallClock::time_point now) {
   if (finished_) return;
   const auto now_us = idle_now_us(now);
   if (!now_us) return;
-  const StepCallback on_step = [this](const Step& step) { deliver(step); };
-  estimator_.advance(*now_us, on_step);
+  estimator_.advance(*now_us, on_step_);
   for (StepSink* s : sinks_) s->on_advance(*now_us);
 }
 
 void Tracker::finish() {
   if (finished_) return;
-  const StepCallback on_step = [this](const Step& step) { deliver(step); };
-  estimator_.finish(on_step);
+  estimator_.finish(on_step_);
   finished_ = true;
   for (StepSink* s : sinks_) s->on_finish();
 }
