@@ -30,8 +30,8 @@ add_library(odomice_remote STATIC
 add_library(odomice::remote ALIAS odomice_remote)
 set_target_properties(odomice_remote PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(odomice_remote PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# odomice_foxglove_json: the core's message builders (channels.hpp names
-# their MouseLabel, so PUBLIC); nlohmann for the stats channel and parsing.
+# The core holds the protocol's names and messages (odomice/foxglove_*.hpp);
+# nlohmann for parsing the clients' messages.
 target_link_libraries(odomice_remote
-  PUBLIC odomice::core odomice_foxglove_json Threads::Threads
+  PUBLIC odomice::core Threads::Threads
   PRIVATE odomice_warnings nlohmann_json::nlohmann_json)

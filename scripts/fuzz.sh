@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_libinput_record fuzz_evemu fuzz_calibration fuzz_remote_message)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_libinput_record fuzz_evemu fuzz_calibration fuzz_raw_frames fuzz_remote_message)
 
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)

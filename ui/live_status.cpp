@@ -42,10 +42,14 @@ void LiveStatus::refresh() {
       gap_marks_.push_back(Vec2{p.x_m, p.y_m});
       path_view_->setGapMarks(gap_marks_);
     }
-    label_->setText(tr("%1   gaps: %2   frames lost: %3")
-                        .arg(QString::fromStdString(st->state))
-                        .arg(st->gaps)
-                        .arg(st->dropped_frames));
+    QString text = tr("%1   gaps: %2   frames lost: %3")
+                       .arg(QString::fromStdString(st->state))
+                       .arg(st->gaps)
+                       .arg(st->dropped_frames);
+    // A server that breaks docs/remote-protocol.md: say so, with the decoder's reason.
+    if (st->bad_messages > 0) text += tr("   bad messages: %1").arg(st->bad_messages);
+    label_->setText(text);
+    label_->setToolTip(QString::fromStdString(st->last_bad_message));
     // Streaming, or a replay that finished: news, not trouble.
     label_->setStyleSheet(st->state.rfind("streaming", 0) == 0 || st->ended
                               ? QString()

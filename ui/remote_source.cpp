@@ -1,8 +1,5 @@
 #include "remote_source.hpp"
 
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QThread>
 #include <QTimer>
 #include <QWebSocket>
@@ -14,6 +11,9 @@
 #include <map>
 #include <mutex>
 
+#include "odomice/foxglove_decode.hpp"
+#include "odomice/foxglove_json.hpp"
+#include "odomice/foxglove_protocol.hpp"
 #include "odomice/stream_clock.hpp"
 
 namespace odomice::ui {
@@ -40,17 +40,9 @@ constexpr std::int64_t kMarginUs = 100'000;
 // speed plot dropping to 0) and the last poll before the cut split between
 // steps for one mouse and not the others.
 constexpr std::int64_t kRetimePauseUs = 50'000;
-// The close reason `odomice serve` gives when its replay ended (--exit-at-end,
-// docs/remote-protocol.md): not a drop, nothing to reconnect to.
-constexpr const char* kReplayFinishedReason = "replay finished";
 
-std::optional<FrameKind> frame_kind(const QString& s) {
-  if (s == QLatin1String("motion")) return FrameKind::motion;
-  if (s == QLatin1String("dropped")) return FrameKind::dropped;
-  if (s == QLatin1String("added")) return FrameKind::device_added;
-  if (s == QLatin1String("removed")) return FrameKind::device_removed;
-  return std::nullopt;
-}
+QString qstring(std::string_view s) { return QString::fromUtf8(s.data(), qsizetype(s.size())); }
+std::string_view view(const QByteArray& b) { return {b.constData(), std::size_t(b.size())}; }
 
 // A device's identity across messages and reconnections: its USB port, else
 // node and name (simulated or file devices may have no port).
@@ -123,7 +115,7 @@ class Client : public QObject {
  private:
   void open() {
     QWebSocketHandshakeOptions options;
-    options.setSubprotocols({QStringLiteral("foxglove.websocket.v1")});
+    options.setSubprotocols({qstring(foxglove::kSubprotocol)});
     setState(false, "connecting to " + shared_->address + "…");
     socket_->open(shared_->url, options);
   }
@@ -135,14 +127,13 @@ class Client : public QObject {
   }
 
   void onConnected() {
-    frames_channel_ = -1;
     setState(true, "connected to " + shared_->address);
   }
 
   void onLost(const QString& why) {
     if (stopping_ || ended_ || retry_->isActive() || in_lost_) return;
     if (socket_->closeCode() == QWebSocketProtocol::CloseCodeGoingAway &&
-        socket_->closeReason() == QLatin1String(kReplayFinishedReason)) {
+        socket_->closeReason() == qstring(foxglove::kReplayFinishedReason)) {
       // The served recording ended: its last frames are in the queue; read()
       // hands them over, then at_end() says so (the estimator finishes).
       ended_ = true;
@@ -170,61 +161,45 @@ class Client : public QObject {
   }
 
   void onText(const QString& text) {
-    const QJsonObject msg = QJsonDocument::fromJson(text.toUtf8()).object();
-    if (msg.value(QLatin1String("op")).toString() != QLatin1String("advertise")) return;
-    for (const auto& ch : msg.value(QLatin1String("channels")).toArray()) {
-      const QJsonObject c = ch.toObject();
-      if (c.value(QLatin1String("topic")).toString() != QLatin1String("/odomice/frames")) continue;
-      frames_channel_ = c.value(QLatin1String("id")).toInteger(-1);
-      const QJsonObject sub{{QStringLiteral("id"), kSubscriptionId},
-                            {QStringLiteral("channelId"), frames_channel_}};
-      const QJsonObject subscribe{{QStringLiteral("op"), QStringLiteral("subscribe")},
-                                  {QStringLiteral("subscriptions"), QJsonArray{sub}}};
-      socket_->sendTextMessage(QString::fromUtf8(QJsonDocument(subscribe).toJson(QJsonDocument::Compact)));
-    }
+    const QByteArray utf8 = text.toUtf8();
+    const auto channel = foxglove::advertised_channel_id(view(utf8), foxglove::kFramesTopic);
+    if (!channel) return;
+    socket_->sendTextMessage(qstring(foxglove::subscribe_message(kSubscriptionId, *channel)));
   }
 
-  // Message data: opcode 0x01, u32 subscription id, u64 log time, JSON.
   void onBinary(const QByteArray& data) {
-    if (data.size() < 13 || static_cast<unsigned char>(data[0]) != 0x01) return;
-    std::uint32_t sub = 0;
-    for (int i = 4; i >= 1; --i) sub = (sub << 8) | static_cast<unsigned char>(data[i]);
-    if (sub != kSubscriptionId) return;
-    const QJsonObject msg = QJsonDocument::fromJson(data.mid(13)).object();
+    const auto message = foxglove::decode_message_data(view(data));
+    if (!message || message->subscription_id != kSubscriptionId) return;
+    auto batch = foxglove::decode_raw_frames(message->payload);
+    if (!batch) {
+      // Nothing of a malformed message is used (its frames are not counted:
+      // it does not say how many it had).
+      std::lock_guard lock(shared_->mutex);
+      ++shared_->status.bad_messages;
+      shared_->status.last_bad_message = batch.error().message;
+      return;
+    }
 
     // The message's device list → our device indices.
     std::vector<int> local;
-    std::vector<DeviceInfo> listed;
-    for (const auto& d : msg.value(QLatin1String("devices")).toArray()) {
-      const QJsonObject o = d.toObject();
-      DeviceInfo info;
-      info.name = o.value(QLatin1String("name")).toString().toStdString();
-      info.port = o.value(QLatin1String("port")).toString().toStdString();
-      info.node = o.value(QLatin1String("node")).toString().toStdString();
-      info.phys = info.port;
-      listed.push_back(std::move(info));
-    }
     std::lock_guard lock(shared_->mutex);
     if (!shared_->have_devices) {
-      shared_->devices = listed;
-      for (std::size_t i = 0; i < listed.size(); ++i) index_of_[device_key(listed[i])] = int(i);
+      shared_->devices = batch->devices;
+      for (std::size_t i = 0; i < batch->devices.size(); ++i) index_of_[device_key(batch->devices[i])] = int(i);
       shared_->have_devices = true;
     }
-    for (const auto& info : listed) {
+    for (const auto& info : batch->devices) {
       const auto it = index_of_.find(device_key(info));
       local.push_back(it == index_of_.end() ? -1 : it->second);
     }
 
     bool delivered = false;
-    for (const auto& f : msg.value(QLatin1String("frames")).toArray()) {
-      const QJsonObject o = f.toObject();
-      const auto kind = frame_kind(o.value(QLatin1String("kind")).toString());
-      const qint64 device = o.value(QLatin1String("device")).toInteger(-1);
-      if (!kind || device < 0 || device >= qint64(local.size()) || local[std::size_t(device)] < 0) {
+    for (const Frame& f : batch->frames) {
+      if (local[f.device] < 0) {
         ++shared_->status.dropped_frames;
         continue;
       }
-      const std::int64_t remote_us = o.value(QLatin1String("t_us")).toInteger();
+      const std::int64_t remote_us = f.t_us;
       std::int64_t t_us = remote_us + offset_us_;
       // The offset stays constant (the robot's time steps are kept). It only
       // grows, for the first frame, after a reconnection when a frame would
@@ -245,9 +220,7 @@ class Client : public QObject {
       after_reconnect_ = false;
       last_t_us_ = std::max(last_t_us_, t_us);
       last_remote_us_ = remote_us;
-      Frame frame{t_us, DeviceIndex(local[std::size_t(device)]), *kind,
-                  std::int32_t(o.value(QLatin1String("dx")).toInteger()),
-                  std::int32_t(o.value(QLatin1String("dy")).toInteger())};
+      const Frame frame{t_us, DeviceIndex(local[f.device]), f.kind, f.dx, f.dy};
       if (shared_->queue.size() >= kMaxQueuedFrames) {
         shared_->queue.pop_front();
         ++shared_->status.dropped_frames;
@@ -269,7 +242,6 @@ class Client : public QObject {
   QWebSocket* socket_ = nullptr;
   QTimer* retry_ = nullptr;
   int retry_ms_ = kFirstRetryMs;
-  qint64 frames_channel_ = -1;
   bool streaming_ = false;
   bool after_reconnect_ = false;
   bool stopping_ = false;

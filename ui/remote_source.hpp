@@ -3,6 +3,12 @@
 // so the GUI's own estimator, mice table and plots run unchanged on a remote
 // robot (`odomice serve` on it).
 //
+// The protocol's names, framing and message decoding are the core's
+// (odomice/foxglove_decode.hpp, the inverse of what `odomice serve` and the
+// MCAP export encode); this class holds only the socket, the reconnection
+// and the re-timing. A RawFrames message that does not decode is skipped
+// whole and counted (status().bad_messages).
+//
 // The client runs on its own thread (Qt WebSockets needs an event loop);
 // read() takes the frames it queued, waiting up to 50 ms like a live source.
 // devices() is the device list of the first RawFrames message (connect()
@@ -44,6 +50,8 @@ struct RemoteStatus {
   std::uint64_t gaps = 0;            // connections lost after frames had come
   std::uint64_t frames = 0;          // frames delivered
   std::uint64_t dropped_frames = 0;  // frames of devices unknown when the source opened
+  std::uint64_t bad_messages = 0;    // frames messages that did not decode (none of them used)
+  std::string last_bad_message;      // the decoder's error for the latest of those
   bool ended = false;                // the server's replay finished (no reconnecting)
 };
 

@@ -1,33 +1,10 @@
-// The served channels: JSON Schema texts and the message encoders.
-// docs/remote-protocol.md quotes these schema texts verbatim (a unit test
-// checks that it still does).
+// The served channels: the core's topics, schemas and encoders
+// (odomice/foxglove_json.hpp) under the server's channel ids.
 #include "odomice/remote/channels.hpp"
 
 #include <span>
 
-#include <nlohmann/json.hpp>
-
 namespace odomice::remote {
-namespace {
-
-using ojson = nlohmann::ordered_json;
-
-// The stream's own channel (the others' schemas are the core's, shared
-// with the MCAP export).
-constexpr std::string_view kStatsSchema =
-    R"json({"title":"odomice.ServerStats","description":"Per-client queue state of the server, 1 Hz","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"clients":{"type":"array","items":{"type":"object","properties":{"id":{"type":"integer"},"queued":{"type":"integer","description":"messages waiting in its queue"},"dropped_messages":{"type":"integer","description":"messages dropped (queue full, oldest first) since it connected"}},"required":["id","queued","dropped_messages"]}}},"required":["timestamp","clients"]})json";
-
-ojson time_json(std::uint64_t t_ns) {
-  ojson t = ojson::object();
-  t["sec"] = t_ns / 1000000000u;
-  t["nsec"] = t_ns % 1000000000u;
-  return t;
-}
-
-// Names come from devices and files: never let invalid UTF-8 throw.
-std::string dump(const ojson& j) { return j.dump(-1, ' ', false, ojson::error_handler_t::replace); }
-
-}  // namespace
 
 const std::vector<ServerChannel>& channel_specs() {
   static const std::vector<ServerChannel> specs{
@@ -39,7 +16,8 @@ const std::vector<ServerChannel>& channel_specs() {
        foxglove::mouse_health_schema()},
       {static_cast<std::uint32_t>(Channel::frames), foxglove::kFramesTopic, foxglove::kRawFrames,
        foxglove::raw_frames_schema()},
-      {static_cast<std::uint32_t>(Channel::stats), "/odomice/stats", "odomice.ServerStats", kStatsSchema},
+      {static_cast<std::uint32_t>(Channel::stats), foxglove::kStatsTopic, foxglove::kServerStats,
+       foxglove::server_stats_schema()},
   };
   return specs;
 }
@@ -77,19 +55,14 @@ std::string encode_frames(std::int64_t t_us, const std::vector<DeviceInfo>& devi
 }
 
 std::string encode_stats(std::uint64_t t_ns, const std::vector<ClientStats>& clients) {
-  ojson j = ojson::object();
-  j["timestamp"] = time_json(t_ns);
-  ojson list = ojson::array();
-  for (const ClientStats& c : clients) {
-    if (!c.connected) continue;
-    ojson o = ojson::object();
-    o["id"] = c.id;
-    o["queued"] = c.queued;
-    o["dropped_messages"] = c.dropped_messages;
-    list.push_back(std::move(o));
-  }
-  j["clients"] = std::move(list);
-  return dump(j);
+  std::vector<foxglove::ClientQueueStats> connected;
+  connected.reserve(clients.size());
+  for (const ClientStats& c : clients)
+    if (c.connected) connected.push_back({c.id, c.queued, c.dropped_messages});
+  std::string out;
+  out.reserve(64 + 64 * connected.size());
+  foxglove::append_server_stats(out, t_ns, connected);
+  return out;
 }
 
 }  // namespace odomice::remote

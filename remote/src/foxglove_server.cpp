@@ -30,7 +30,8 @@ using WsServer = websocketpp::server<websocketpp::config::asio>;
 using Hdl = websocketpp::connection_hdl;
 using json = nlohmann::ordered_json;
 
-constexpr const char* kSubprotocol = "foxglove.websocket.v1";
+// A string literal's view: NUL-terminated.
+constexpr const char* kSubprotocol = foxglove::kSubprotocol.data();
 // websocketpp's own cap: a client message beyond it closes the connection
 // (1009). Below it, messages over ServerOptions::max_client_message_bytes
 // get a status reply and the connection stays.
@@ -292,8 +293,8 @@ struct FoxgloveServer::Impl {
           Queued q = std::move(c.queue.front());
           c.queue.pop_front();
           std::string frame;
-          frame.reserve(13 + q.payload->size());
-          frame.push_back('\x01');  // message data
+          frame.reserve(foxglove::kMessageDataHeaderBytes + q.payload->size());
+          frame.push_back(static_cast<char>(foxglove::kMessageDataOpcode));
           put_le(frame, q.subscription_id, 4);
           put_le(frame, q.log_time_ns, 8);
           frame += *q.payload;

@@ -13,7 +13,7 @@ target_compile_options(odomice_core PRIVATE -fsanitize=fuzzer-no-link)
 
 set(ODOMICE_FUZZ_SECONDS 20 CACHE STRING "Seconds per target in the `fuzz` CTest label")
 set(ODOMICE_FUZZ_DIR ${CMAKE_CURRENT_LIST_DIR})
-foreach(target fuzz_libinput_record fuzz_evemu fuzz_calibration)
+foreach(target fuzz_libinput_record fuzz_evemu fuzz_calibration fuzz_raw_frames)
   add_executable(${target} ${ODOMICE_FUZZ_DIR}/${target}.cpp)
   target_link_libraries(${target} PRIVATE odomice_fuzz_harness odomice_warnings)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -31,7 +31,8 @@ endforeach()
 add_test(NAME fuzz_corpus_dirs COMMAND ${CMAKE_COMMAND} -E make_directory
   ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_libinput_record
   ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_evemu
-  ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_calibration)
+  ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_calibration
+  ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/fuzz_raw_frames)
 set_tests_properties(fuzz_corpus_dirs PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_corpus_dirs)
 
 # The remote stream's client-message parser (odomice_remote, H3): its own

@@ -12,7 +12,11 @@
 //    goes backwards, a failed read() keeps failing, an error message is one
 //    line naming the file;
 //  - calibrations: an accepted file holds only finite values within the
-//    documented limits, and serialize → parse gives the same calibration.
+//    documented limits, and serialize → parse gives the same calibration;
+//  - RawFrames messages (odomice/foxglove_decode.hpp; fuzz_harness_raw_frames.cpp):
+//    an accepted message is within the limits, its frames name listed
+//    devices, and encode → decode gives it back (the same bytes again); an
+//    error is one line of at most 200 printable ASCII characters.
 #pragma once
 
 #include <cstddef>
@@ -31,5 +35,6 @@ struct Outcome {
 Outcome run_libinput_record(const std::uint8_t* data, std::size_t size);
 Outcome run_evemu(const std::uint8_t* data, std::size_t size);
 Outcome run_calibration(const std::uint8_t* data, std::size_t size);
+Outcome run_raw_frames(const std::uint8_t* data, std::size_t size);  // frames = decoded frames
 
 }  // namespace odomice::fuzz

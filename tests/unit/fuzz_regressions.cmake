@@ -4,7 +4,8 @@
 # with ODOMICE_BUILD_FUZZERS=ON (clang) the fuzz targets themselves.
 option(ODOMICE_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs CMAKE_CXX_COMPILER=clang++)" OFF)
 
-add_library(odomice_fuzz_harness STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_harness.cpp)
+add_library(odomice_fuzz_harness STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_harness.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_harness_raw_frames.cpp)
 target_link_libraries(odomice_fuzz_harness PUBLIC odomice::core PRIVATE odomice_warnings)
 target_include_directories(odomice_fuzz_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 

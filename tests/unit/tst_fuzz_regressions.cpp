@@ -11,6 +11,7 @@
 #include <QTest>
 
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
@@ -33,7 +34,9 @@ const Target kTargets[] = {
     {"fuzz_libinput_record", run_libinput_record, true},
     {"fuzz_evemu", run_evemu, true},
     {"fuzz_calibration", run_calibration, false},
+    {"fuzz_raw_frames", run_raw_frames, false},
 };
+constexpr int kTargetCount = int(std::size(kTargets));
 
 // What each reproducer must give now: "" = accepted, else a substring of the
 // error message. Keyed by "<target>/<file>".
@@ -58,7 +61,7 @@ class TestFuzzRegressions : public QObject {
     QTest::addColumn<int>("target");
     QTest::addColumn<QString>("path");
     int rows = 0;
-    for (int t = 0; t < 3; ++t) {
+    for (int t = 0; t < kTargetCount; ++t) {
       const QDir dir(QStringLiteral(ODOMICE_FUZZ_DIR "/corpus/") + QLatin1String(kTargets[t].name));
       for (const QString& f : dir.entryList(QDir::Files, QDir::Name)) {
         QTest::newRow(qPrintable(QLatin1String(kTargets[t].name) + QLatin1Char('/') + f)) << t << dir.filePath(f);
@@ -83,7 +86,7 @@ class TestFuzzRegressions : public QObject {
     QTest::addColumn<int>("target");
     QTest::addColumn<QString>("path");
     QTest::addColumn<QString>("key");
-    for (int t = 0; t < 3; ++t) {
+    for (int t = 0; t < kTargetCount; ++t) {
       const QDir dir(QStringLiteral(ODOMICE_FUZZ_DIR "/regressions/") + QLatin1String(kTargets[t].name));
       for (const QString& f : dir.entryList(QDir::Files, QDir::Name)) {
         const QString key = QLatin1String(kTargets[t].name) + QLatin1Char('/') + f;

@@ -1,4 +1,6 @@
-#include "foxglove_json.hpp"
+// The channel messages' builders (odomice/foxglove_json.hpp); the schema
+// texts are in foxglove_schemas.cpp.
+#include "odomice/foxglove_json.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -6,24 +8,14 @@
 namespace odomice::foxglove {
 namespace {
 
-// The schema texts of docs/remote-protocol.md, verbatim (tst_mcap_writer
-// checks that they still are), so a file and the live stream look the same.
-constexpr std::string_view kPoseInFrameSchema =
-    R"json({"title":"foxglove.PoseInFrame","description":"The robot's pose in the world frame, one per estimator step","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"frame_id":{"type":"string"},"pose":{"type":"object","properties":{"position":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}},"required":["x","y","z"]},"orientation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"},"w":{"type":"number"}},"required":["x","y","z","w"]}},"required":["position","orientation"]}},"required":["timestamp","frame_id","pose"]})json";
-
-constexpr std::string_view kMousePoseSchema =
-    R"json({"title":"foxglove.PoseInFrame","description":"A mouse sensor's pose in the world frame (its position, heading along its nose), one per estimator step","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"frame_id":{"type":"string"},"pose":{"type":"object","properties":{"position":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}},"required":["x","y","z"]},"orientation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"},"w":{"type":"number"}},"required":["x","y","z","w"]}},"required":["position","orientation"]}},"required":["timestamp","frame_id","pose"]})json";
-
-constexpr std::string_view kFrameTransformSchema =
-    R"json({"title":"foxglove.FrameTransform","description":"world -> robot, one per estimator step","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"parent_frame_id":{"type":"string"},"child_frame_id":{"type":"string"},"translation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}},"required":["x","y","z"]},"rotation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"},"w":{"type":"number"}},"required":["x","y","z","w"]}},"required":["timestamp","parent_frame_id","child_frame_id","translation","rotation"]})json";
-
-constexpr std::string_view kMouseHealthSchema =
-    R"json({"title":"odomice.MouseHealth","description":"Per-mouse health of the latest estimator step, at most 10 Hz","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"mice":{"type":"array","items":{"type":"object","properties":{"index":{"type":"integer","description":"calibrated mouse index"},"name":{"type":"string"},"port":{"type":"string"},"status":{"type":"string","enum":["ok","outlier","silent","dropped","removed"]},"residual_m":{"type":"number","description":"|d_i - (V + Omega J m_i)| of the step, metres"},"outlier":{"type":"boolean"},"dropped_count":{"type":"integer","description":"dropped-event markers seen so far"}},"required":["index","name","port","status","residual_m","outlier","dropped_count"]}}},"required":["timestamp","mice"]})json";
-
-constexpr std::string_view kRawFramesSchema =
-    R"json({"title":"odomice.RawFrames","description":"A batch of raw mouse frames (REL_X/REL_Y sums between SYN_REPORTs) with the source's device list","type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer","minimum":0},"nsec":{"type":"integer","minimum":0,"maximum":999999999}},"required":["sec","nsec"]},"devices":{"type":"array","items":{"type":"object","properties":{"index":{"type":"integer","description":"Frame.device refers to it"},"name":{"type":"string"},"port":{"type":"string"},"node":{"type":"string"}},"required":["index","name","port","node"]}},"frames":{"type":"array","items":{"type":"object","properties":{"t_us":{"type":"integer","description":"kernel timestamp, microseconds (CLOCK_MONOTONIC)"},"device":{"type":"integer"},"kind":{"type":"string","enum":["motion","dropped","added","removed"]},"dx":{"type":"integer"},"dy":{"type":"integer"}},"required":["t_us","device","kind","dx","dy"]}}},"required":["timestamp","devices","frames"]})json";
-
 void append_int(std::string& out, std::int64_t v) {
+  char buf[24];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  (void)ec;
+  out.append(buf, end);
+}
+
+void append_uint(std::string& out, std::uint64_t v) {
   char buf[24];
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   (void)ec;
@@ -68,27 +60,29 @@ void append_entry_head(std::string& out, std::size_t index, std::string_view nam
   append_json_string(out, port);
 }
 
-const char* frame_kind_name(FrameKind kind) {
+}  // namespace
+
+std::string_view frame_kind_name(FrameKind kind) noexcept {
   switch (kind) {
-    case FrameKind::motion: return "motion";
-    case FrameKind::dropped: return "dropped";
-    case FrameKind::device_added: return "added";
-    case FrameKind::device_removed: return "removed";
+    case FrameKind::motion: return kKindMotion;
+    case FrameKind::dropped: return kKindDropped;
+    case FrameKind::device_added: return kKindAdded;
+    case FrameKind::device_removed: return kKindRemoved;
   }
-  return "motion";
+  return kKindMotion;
 }
 
-}  // namespace
+std::optional<FrameKind> frame_kind_from_name(std::string_view name) noexcept {
+  if (name == kKindMotion) return FrameKind::motion;
+  if (name == kKindDropped) return FrameKind::dropped;
+  if (name == kKindAdded) return FrameKind::device_added;
+  if (name == kKindRemoved) return FrameKind::device_removed;
+  return std::nullopt;
+}
 
 std::string mouse_pose_topic(std::size_t mouse_index) {
   return "/odomice/mice/" + std::to_string(mouse_index) + "/pose";
 }
-
-std::string_view pose_in_frame_schema() { return kPoseInFrameSchema; }
-std::string_view mouse_pose_schema() { return kMousePoseSchema; }
-std::string_view frame_transform_schema() { return kFrameTransformSchema; }
-std::string_view mouse_health_schema() { return kMouseHealthSchema; }
-std::string_view raw_frames_schema() { return kRawFramesSchema; }
 
 std::uint64_t to_ns(double t_s) noexcept {
   if (!(t_s > 0.0)) return 0;
@@ -241,6 +235,34 @@ void append_raw_frames(std::string& out, std::uint64_t t_ns, std::span<const Dev
     out += '}';
   }
   out += "]}";
+}
+
+void append_server_stats(std::string& out, std::uint64_t t_ns,
+                         std::span<const ClientQueueStats> clients) {
+  out += '{';
+  append_timestamp(out, t_ns);
+  out += R"(,"clients":[)";
+  for (std::size_t i = 0; i < clients.size(); ++i) {
+    if (i) out += ',';
+    out += R"({"id":)";
+    append_uint(out, clients[i].id);
+    out += R"(,"queued":)";
+    append_uint(out, clients[i].queued);
+    out += R"(,"dropped_messages":)";
+    append_uint(out, clients[i].dropped_messages);
+    out += '}';
+  }
+  out += "]}";
+}
+
+std::string subscribe_message(std::uint32_t subscription_id, std::uint32_t channel_id) {
+  // Keys in the order odomice-gui has always sent them (Qt's sorted keys).
+  std::string out = R"({"op":"subscribe","subscriptions":[{"channelId":)";
+  append_uint(out, channel_id);
+  out += R"(,"id":)";
+  append_uint(out, subscription_id);
+  out += "}]}";
+  return out;
 }
 
 }  // namespace odomice::foxglove

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <utility>
 
-#include "foxglove_json.hpp"
+#include "odomice/foxglove_json.hpp"
 #include "odomice/tracking_run.hpp"
 
 namespace odomice {

@@ -6,9 +6,10 @@
 // times are the stream's clock (CLOCK_MONOTONIC of the frames) in ns.
 //
 // The encoders are pure functions (no server, no network) so tests can check
-// them and the replay loop can skip them when nobody subscribed. Pose, tf,
-// health and frames are the core's builders (foxglove_json.hpp, also the
-// MCAP export's): one encoding, the same bytes in a file and on the wire.
+// them and the replay loop can skip them when nobody subscribed. Topics,
+// schemas and encodings are the core's (odomice/foxglove_json.hpp, also the
+// MCAP export's and odomice-gui's): one encoding, the same bytes in a file
+// and on the wire.
 #pragma once
 
 #include <cstdint>
@@ -17,10 +18,10 @@
 #include <vector>
 
 #include "odomice/estimator.hpp"
+#include "odomice/foxglove_json.hpp"
 #include "odomice/frame.hpp"
 #include "odomice/mouse_model.hpp"
 #include "odomice/remote/foxglove_server.hpp"
-#include "foxglove_json.hpp"  // core-internal (odomice_foxglove_json)
 
 namespace odomice::remote {
 

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "odomice/error.hpp"
+#include "odomice/foxglove_protocol.hpp"
 
 namespace odomice::remote {
 
@@ -38,8 +39,8 @@ struct ServerChannel {
 };
 
 // Close reasons (code 1001, going away) of stop(): docs/remote-protocol.md.
-inline constexpr std::string_view kServerStoppingReason = "server stopping";
-inline constexpr std::string_view kReplayFinishedReason = "replay finished";
+inline constexpr std::string_view kServerStoppingReason = foxglove::kServerStoppingReason;
+inline constexpr std::string_view kReplayFinishedReason = foxglove::kReplayFinishedReason;
 
 struct ServerOptions {
   std::string host = "127.0.0.1";  // loopback unless asked
