@@ -7,7 +7,6 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS WebSockets)
 add_library(odomice_ui STATIC
   source_factory.cpp source_factory.hpp
   step_batch.hpp step_buffer.hpp
-  frame_log.cpp frame_log.hpp
   acquisition_worker.cpp acquisition_worker.hpp
   path_decimator.cpp path_decimator.hpp
   cached_curve.cpp cached_curve.hpp

@@ -1,22 +1,21 @@
-// AcquisitionWorker: the acquisition thread. It owns the Source, the
-// Estimator and (while recording) the RecordingWriter; every frame read is
-// pushed to the estimator and the recorder on this thread, in order, so no
-// frame is ever dropped between reader and estimator. Results go into the
-// StepBuffer, which the GUI drains on its own timer (PulseView's acquisition
-// thread feeding one callback; PlotJuggler's producer filling its buffer).
+// AcquisitionWorker: the acquisition thread. It owns the Source, a Tracker
+// and the TrackingRun that reads one into the other (odomice/tracker.hpp,
+// tracking_run.hpp: the same run as every other program's), and while
+// recording the RecordingWriter; every frame read is recorded and pushed on
+// this thread, in order, so no frame is ever dropped between reader and
+// estimator. The worker is the Tracker's sink: steps and per-mouse activity
+// go into a StepBatch, handed to the StepBuffer the GUI drains on its own
+// timer (PulseView's acquisition thread feeding one callback; PlotJuggler's
+// producer filling its buffer).
 //
-// Pacing (sources that are not real-time): the stream is read with a
-// PacedReader up to "now" in stream time = anchor + wall time × speed;
-// speed <= 0 reads as fast as possible. seek(t): forward, it reads unpaced
-// up to t; backward, it restores the newest estimator checkpoint at or
-// before t (one every kCheckpointS of stream time), takes the frames from
-// its FrameLog from there (every frame read so far, in memory) and reads
-// unpaced up to t; the batch tells the owner to truncate its history to the
-// checkpoint's steps. At the end of the stream the thread waits for a seek
-// (or stop) instead of exiting. Live sources are read as they come
-// (speed/pause ignored) into a live Tracker, as `odomice track` does live:
-// the live reorder window and the live idle rule (odomice/tracker.hpp). Their loss counters
-// (OpenedSource::live_counters) travel with every batch.
+// Finite sources run seekable: paced at speed (<= 0: as fast as possible),
+// paused, seek(t) forward or back through the run's checkpoints (one every
+// kCheckpointS of stream time) and frame log; a backward seek's batch tells
+// the owner to truncate its history to the checkpoint's steps. At the end
+// of the stream the thread waits for a seek (or stop) instead of exiting.
+// Live sources are read as they come (speed/pause ignored) into a live
+// Tracker: the live reorder window and the live idle rule. Their loss
+// counters (OpenedSource::live_counters) travel with every batch.
 //
 // Thread-safety: every public member may be called from the owner's thread
 // while the worker runs. stop() (and the destructor) join the thread.
@@ -32,8 +31,7 @@
 
 #include "odomice/error.hpp"
 #include "odomice/recording.hpp"
-#include "odomice/tracker.hpp"
-#include "frame_log.hpp"
+#include "odomice/tracking_run.hpp"
 #include "source_factory.hpp"
 #include "step_buffer.hpp"
 
@@ -82,36 +80,30 @@ class AcquisitionWorker final : private StepSink {
 
  private:
   void run();
-  void run_paced();
-  void run_real_time();
-  struct Checkpoint {
-    std::int64_t done_us = -1;  // every frame at or before this was pushed
-    std::size_t log_pos = 0;    // frames taken from the log / the source so far
-    std::size_t steps = 0;      // steps emitted so far
-    std::size_t resets = 0;     // pose resets applied so far
-    std::int64_t first_us = -1;
-    Tracker::Checkpoint tracker;
-  };
-  void on_step(const Step& step) override;  // into batch_
-  // Records, applies a pending pose reset and pushes `frames` (read at `read_at`).
-  void process(const Frame* frames, std::size_t n, StepBatch& local, Tracker::WallClock::time_point read_at);
+  // One TrackingRun round into `local` (pose reset, speed and pause first).
+  void round(StepBatch& local);
+  void on_frame(const Frame& frame) override;  // records, counts: into batch_
+  void on_step(const Step& step) override;     // into batch_
   void publish(StepBatch& local);
-  bool wait_for(std::chrono::milliseconds ms);  // false when stopping
+  bool wait_for(std::chrono::microseconds wait);  // false when stopping
 
   std::unique_ptr<Source> source_;
   std::vector<int> device_to_mouse_;
   std::vector<DeviceInfo> devices_;
   Tracker tracker_;
-  StepBatch* batch_ = nullptr;  // the batch the thread fills (its own)
+  std::unique_ptr<TrackingRun> run_;  // reads source_ into tracker_ (the thread's)
+  StepBatch* batch_ = nullptr;        // the batch the thread fills (its own)
   std::size_t mouse_count_;
   bool real_time_;
   StepBuffer buffer_;
-  std::int64_t fast_forward_until_us_;
-  std::int64_t first_us_ = -1;
   std::function<LiveCounters()> live_counters_;
-  std::size_t emitted_ = 0, resets_ = 0;  // steps emitted, pose resets done
-  FrameLog log_;
-  std::vector<Checkpoint> checkpoints_;    // by done_us (acquisition thread only)
+  // The thread's round state.
+  std::chrono::microseconds wait_{0};
+  std::size_t round_frames_ = 0;
+  bool failed_ = false;
+  bool local_ended_ = false;  // `finished` was published for the current end
+  // Read by the owner's thread.
+  std::atomic<bool> log_full_{false};
   std::atomic<std::size_t> checkpoint_count_{0};
   static constexpr std::int64_t kNoSeek = INT64_MIN;
   std::atomic<std::int64_t> seek_request_us_{kNoSeek};
@@ -122,7 +114,7 @@ class AcquisitionWorker final : private StepSink {
   std::atomic<bool> stop_{false};
   std::atomic<bool> paused_;
   std::atomic<double> speed_;
-  std::atomic<bool> reanchor_{true};
+  std::atomic<bool> control_changed_{false};  // speed_ / paused_ changed
   std::atomic<bool> reset_pose_{false};
 
   mutable std::mutex recorder_mutex_;

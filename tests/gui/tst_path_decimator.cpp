@@ -8,13 +8,14 @@
 #include <random>
 
 #include "cached_curve.hpp"
-#include "frame_log.hpp"
+#include "odomice/frame_log.hpp"
 #include "mouse_activity.hpp"
 #include "path_decimator.hpp"
 #include "sleeve_simplifier.hpp"
 #include "track_history.hpp"
 
 using namespace odomice::ui;
+using odomice::FrameLog;
 
 namespace {
 

@@ -407,6 +407,126 @@ class TestTracker : public QObject {
     QVERIFY2(wall_s >= span_s / 4.0 - 0.021, QByteArray::number(wall_s));
     QVERIFY2(wall_s <= span_s / 4.0 + 0.5, QByteArray::number(wall_s));
   }
+
+  // --- Seekable runs (the GUI's replay) ------------------------------------
+
+  void a_seek_back_replays_the_same_steps_from_a_checkpoint() {
+    const Drive d = drive("mice/four-one-faulty.json", 6.0);
+    const std::int64_t t0 = d.frames.front().t_us;
+    auto tracker = Tracker::create(d.calibration, d.devices);
+    QVERIFY(tracker);
+    Recorder r;
+    tracker->add_sink(r);
+    FramesSource source(d.devices, d.frames);
+    TrackingRunOptions options;  // as fast as possible
+    options.seekable = true;
+    options.checkpoint_every_s = 1.0;
+    TrackingRun run(source, *tracker, options);
+    QVERIFY(run.run([](std::chrono::microseconds) { return true; }));
+    const std::vector<Step> first = r.steps;
+    compare_steps(first, estimate(d.frames, d.calibration, d.devices));
+    QVERIFY(run.checkpoints() >= 6);  // the start and one per second
+    const int reads = source.reads();
+
+    auto rewind = run.seek(t0 + 2'500'000);
+    QVERIFY2(rewind, rewind ? "" : rewind.error().message.c_str());
+    QVERIFY(rewind->has_value());
+    const TrackingRun::Rewind back = **rewind;
+    // The newest checkpoint at or before the target, one per second.
+    QVERIFY2(back.done_us <= t0 + 2'500'000 && back.done_us > t0 + 1'400'000, QByteArray::number(qlonglong(back.done_us - t0)));
+    QCOMPARE(tracker->steps(), back.steps);
+    QCOMPARE(back.first_frame_us, t0);
+    QVERIFY(!run.ended());
+    // The re-run: from the checkpoint's step on, the same steps bit for bit,
+    // from the frame log (the source is not read again: at most one read()
+    // past the log, which finds the end).
+    r.steps.clear();
+    QVERIFY(run.run([](std::chrono::microseconds) { return true; }));
+    QVERIFY2(source.reads() <= reads + 1, QByteArray::number(source.reads() - reads));
+    compare_steps(r.steps, std::vector<Step>(first.begin() + std::ptrdiff_t(back.steps), first.end()));
+    QCOMPARE(tracker->steps(), std::uint64_t(first.size()));
+  }
+
+  void a_paused_run_seeks_forward_and_shows_the_target() {
+    const Drive d = drive("mice/default.json", 4.0);
+    const std::int64_t t0 = d.frames.front().t_us;
+    auto tracker = Tracker::create(d.calibration, d.devices);
+    QVERIFY(tracker);
+    Recorder r;
+    tracker->add_sink(r);
+    FramesSource source(d.devices, d.frames);
+    TrackingRunOptions options;
+    options.speed = 1.0;
+    options.paused = true;
+    options.seekable = true;
+    TrackingRun run(source, *tracker, options);
+    auto forward = run.seek(t0 + 2'000'000);
+    QVERIFY(forward && !forward->has_value());  // nothing to go back to
+    for (int i = 0; i < 200 && run.done_us() < t0 + 2'000'000; ++i) QVERIFY(run.round());
+    QCOMPARE(run.done_us(), t0 + 2'000'000);
+    // Every frame up to the target was pushed, none after it; still paused.
+    std::size_t upto = 0;
+    while (upto < d.frames.size() && d.frames[upto].t_us <= t0 + 2'000'000) ++upto;
+    QCOMPARE(r.frames.size(), upto);
+    auto idle = run.round();
+    QVERIFY(idle && idle->frames == 0 && idle->wait == TrackingRun::kMaxPacedWait);
+    QCOMPARE(r.frames.size(), upto);
+  }
+
+  void a_reset_survives_seeking_back_past_a_checkpoint_taken_after_it() {
+    const Drive d = drive("mice/default.json", 6.0);
+    const std::int64_t t0 = d.frames.front().t_us;
+    auto tracker = Tracker::create(d.calibration, d.devices);
+    QVERIFY(tracker);
+    Recorder r;
+    tracker->add_sink(r);
+    FramesSource source(d.devices, d.frames);
+    TrackingRunOptions options;
+    options.seekable = true;
+    options.checkpoint_every_s = 1.0;
+    TrackingRun run(source, *tracker, options);
+    auto to = [&](std::int64_t t_us) {
+      QVERIFY(run.seek(t_us));
+      for (int i = 0; i < 1000 && run.done_us() < t_us && !run.ended(); ++i) QVERIFY(run.round());
+    };
+    QVERIFY(run.run([](std::chrono::microseconds) { return true; }));  // pass 1, no reset
+    // Back to 1.5 s, forward to 2.2 s, reset there: the checkpoints pass 1
+    // took ahead of 2.2 s never saw the reset and are dropped.
+    to(t0 + 1'500'000);
+    to(t0 + 2'200'000);
+    const std::size_t before_reset = run.checkpoints();
+    run.reset_pose(Pose2{0.5, -0.25, 0.75});
+    QVERIFY(run.checkpoints() < before_reset);
+    const std::uint64_t reset_step = tracker->steps();
+    r.steps.clear();
+    QVERIFY(run.run([](std::chrono::microseconds) { return true; }));  // pass 2, with the reset
+    const std::vector<Step> second = r.steps;
+    // Back to 4.5 s: a checkpoint pass 2 took after the reset; re-running
+    // from it gives pass 2's steps again, reset included.
+    auto rewind = run.seek(t0 + 4'500'000);
+    QVERIFY(rewind && rewind->has_value());
+    QCOMPARE((*rewind)->resets, std::uint64_t(1));
+    QVERIFY((*rewind)->steps > reset_step);
+    r.steps.clear();
+    QVERIFY(run.run([](std::chrono::microseconds) { return true; }));
+    compare_steps(r.steps, std::vector<Step>(second.begin() + std::ptrdiff_t((*rewind)->steps - reset_step), second.end()));
+    // Back before the reset: it is undone with the history after it.
+    auto before = run.seek(t0 + 1'000'000);
+    QVERIFY(before && before->has_value());
+    QCOMPARE((*before)->resets, std::uint64_t(0));
+  }
+
+  void only_a_seekable_run_seeks() {
+    const Drive d = drive("mice/default.json", 1.0);
+    auto tracker = Tracker::create(d.calibration, d.devices);
+    QVERIFY(tracker);
+    FramesSource source(d.devices, d.frames);
+    TrackingRun run(source, *tracker);
+    auto r = run.seek(d.frames.front().t_us);
+    QVERIFY(!r);
+    QCOMPARE(r.error().code, Errc::unsupported);
+    QVERIFY(!run.can_seek_back());
+  }
 };
 
 QTEST_GUILESS_MAIN(TestTracker)

@@ -1,4 +1,4 @@
-// FrameLog: every frame a replay has read, kept in memory (12 bytes each),
+// odomice/frame_log.hpp — FrameLog: every frame a replay has read, kept in memory (12 bytes each),
 // so a backward seek resumes from an estimator checkpoint and re-reads the
 // frames from here instead of re-opening and re-parsing the source from its
 // start (a 30-min 4 × 1 kHz recording: 7.0 M frames, 84 MB here vs 1.7 GB
@@ -18,7 +18,7 @@
 
 #include "odomice/frame.hpp"
 
-namespace odomice::ui {
+namespace odomice {
 
 class FrameLog {
  public:
@@ -49,4 +49,4 @@ class FrameLog {
   bool full_ = false;
 };
 
-}  // namespace odomice::ui
+}  // namespace odomice

@@ -1,8 +1,8 @@
-#include "frame_log.hpp"
+#include "odomice/frame_log.hpp"
 
 #include <limits>
 
-namespace odomice::ui {
+namespace odomice {
 namespace {
 
 template <class T>
@@ -51,4 +51,4 @@ std::size_t FrameLog::bytes() const {
          escaped_.capacity() * sizeof(Frame);
 }
 
-}  // namespace odomice::ui
+}  // namespace odomice
