@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "odomice/simulator.hpp"
@@ -125,6 +126,27 @@ Drive drive(const char* mice, double duration_s) {
   return d;
 }
 
+// A drive, a Tracker on its calibration with a Recorder, and the drive's
+// frames as a Source.
+struct Bed {
+  Bed(const char* mice, double duration_s, TrackerOptions options = {})
+      : d(drive(mice, duration_s)), tracker(tracker_of(d, options)), source(d.devices, d.frames) {
+    tracker.add_sink(r);
+  }
+  Bed(const Bed&) = delete;
+  // The test's names for the parts: auto [d, tracker, r, source] = bed.parts();
+  std::tuple<const Drive&, Tracker*, Recorder&, FramesSource&> parts() { return {d, &tracker, r, source}; }
+  static Tracker tracker_of(const Drive& d, const TrackerOptions& options) {
+    auto t = Tracker::create(d.calibration, d.devices, options);
+    if (!t) qFatal("%s", t.error().message.c_str());
+    return std::move(*t);
+  }
+  Drive d;
+  Tracker tracker;
+  Recorder r;
+  FramesSource source;
+};
+
 }  // namespace
 
 class TestTracker : public QObject {
@@ -199,12 +221,9 @@ class TestTracker : public QObject {
   }
 
   void a_device_mapped_to_no_mouse_reaches_the_sinks_only() {
-    const Drive d = drive("mice/default.json", 3.0);
+    Bed bed("mice/default.json", 3.0);
+    auto [d, tracker, r, source] = bed.parts();
     const std::vector<Step> want = estimate(d.frames, d.calibration, d.devices);
-    auto tracker = Tracker::create(d.calibration, d.devices);
-    QVERIFY(tracker);
-    Recorder r;
-    tracker->add_sink(r);
     std::vector<Frame> with_stranger = d.frames;
     // A device a live source appended after the mapping: index beyond it.
     Frame stranger = d.frames[d.frames.size() / 2];
@@ -219,11 +238,8 @@ class TestTracker : public QObject {
 
   void a_restored_checkpoint_gives_the_same_steps_again() {
     // A backward seek: restore the checkpoint, push the same frames again.
-    const Drive d = drive("mice/four-one-faulty.json", 10.0);
-    auto tracker = Tracker::create(d.calibration, d.devices);
-    QVERIFY(tracker);
-    Recorder r;
-    tracker->add_sink(r);
+    Bed bed("mice/four-one-faulty.json", 10.0);
+    auto [d, tracker, r, source] = bed.parts();
     const std::size_t half = d.frames.size() / 2;
     tracker->push(std::span<const Frame>(d.frames.data(), half));
     const Tracker::Checkpoint cp = tracker->checkpoint();
@@ -247,12 +263,9 @@ class TestTracker : public QObject {
   }
 
   void reset_pose_moves_the_path_and_a_checkpoint_keeps_it() {
-    const Drive d = drive("mice/default.json", 8.0);
+    Bed bed("mice/default.json", 8.0);
+    auto [d, tracker, r, source] = bed.parts();
     const std::vector<Step> want = estimate(d.frames, d.calibration, d.devices);
-    auto tracker = Tracker::create(d.calibration, d.devices);
-    QVERIFY(tracker);
-    Recorder r;
-    tracker->add_sink(r);
     const std::size_t third = d.frames.size() / 3;
     tracker->push(std::span<const Frame>(d.frames.data(), third));
     const std::size_t at = r.steps.size();
@@ -346,18 +359,14 @@ class TestTracker : public QObject {
   }
 
   void stop_after_ends_the_run_there() {
-    const Drive d = drive("mice/default.json", 6.0);
+    Bed bed("mice/default.json", 6.0);
+    auto [d, tracker, r, source] = bed.parts();
     const std::int64_t first_us = d.frames.front().t_us;
     const std::int64_t stop_us = first_us + 2'500'000;
     std::vector<Frame> head;
     for (const Frame& f : d.frames)
       if (f.t_us <= stop_us) head.push_back(f);
     const std::vector<Step> want = estimate(head, d.calibration, d.devices);
-    auto tracker = Tracker::create(d.calibration, d.devices);
-    QVERIFY(tracker);
-    Recorder r;
-    tracker->add_sink(r);
-    FramesSource source(d.devices, d.frames);
     TrackingRunOptions options;
     options.stop_after_us = stop_us;
     TrackingRun run(source, *tracker, options);
@@ -370,14 +379,10 @@ class TestTracker : public QObject {
   void a_paced_run_keeps_time_and_pauses() {
     // 1.2 s of driving at speed 4: ~0.3 s of wall time. Pacing only decides
     // when frames are pushed, never what the estimator makes of them.
-    const Drive d = drive("mice/three-ideal-125hz.json", 1.2);
+    Bed bed("mice/three-ideal-125hz.json", 1.2);
+    auto [d, tracker, r, source] = bed.parts();
     const double span_s = (d.frames.back().t_us - d.frames.front().t_us) * 1e-6;
     const std::vector<Step> want = estimate(d.frames, d.calibration, d.devices);
-    auto tracker = Tracker::create(d.calibration, d.devices);
-    QVERIFY(tracker);
-    Recorder r;
-    tracker->add_sink(r);
-    FramesSource source(d.devices, d.frames);
     TrackingRunOptions options;
     options.speed = 4.0;
     options.paused = true;
@@ -411,13 +416,9 @@ class TestTracker : public QObject {
   // --- Seekable runs (the GUI's replay) ------------------------------------
 
   void a_seek_back_replays_the_same_steps_from_a_checkpoint() {
-    const Drive d = drive("mice/four-one-faulty.json", 6.0);
+    Bed bed("mice/four-one-faulty.json", 6.0);
+    auto [d, tracker, r, source] = bed.parts();
     const std::int64_t t0 = d.frames.front().t_us;
-    auto tracker = Tracker::create(d.calibration, d.devices);
-    QVERIFY(tracker);
-    Recorder r;
-    tracker->add_sink(r);
-    FramesSource source(d.devices, d.frames);
     TrackingRunOptions options;  // as fast as possible
     options.seekable = true;
     options.checkpoint_every_s = 1.0;
@@ -448,13 +449,9 @@ class TestTracker : public QObject {
   }
 
   void a_paused_run_seeks_forward_and_shows_the_target() {
-    const Drive d = drive("mice/default.json", 4.0);
+    Bed bed("mice/default.json", 4.0);
+    auto [d, tracker, r, source] = bed.parts();
     const std::int64_t t0 = d.frames.front().t_us;
-    auto tracker = Tracker::create(d.calibration, d.devices);
-    QVERIFY(tracker);
-    Recorder r;
-    tracker->add_sink(r);
-    FramesSource source(d.devices, d.frames);
     TrackingRunOptions options;
     options.speed = 1.0;
     options.paused = true;
@@ -474,13 +471,9 @@ class TestTracker : public QObject {
   }
 
   void a_reset_survives_seeking_back_past_a_checkpoint_taken_after_it() {
-    const Drive d = drive("mice/default.json", 6.0);
+    Bed bed("mice/default.json", 6.0);
+    auto [d, tracker, r, source] = bed.parts();
     const std::int64_t t0 = d.frames.front().t_us;
-    auto tracker = Tracker::create(d.calibration, d.devices);
-    QVERIFY(tracker);
-    Recorder r;
-    tracker->add_sink(r);
-    FramesSource source(d.devices, d.frames);
     TrackingRunOptions options;
     options.seekable = true;
     options.checkpoint_every_s = 1.0;

@@ -151,18 +151,21 @@ class Tracker {
   // (a backward seek). The sinks and the idle clock are not part of it.
   class Checkpoint {
    public:
-    std::uint64_t steps() const noexcept { return steps_; }
-    std::uint64_t frames() const noexcept { return frames_; }
-    std::uint64_t resets() const noexcept { return resets_; }
-    std::int64_t last_frame_us() const noexcept { return last_frame_us_; }
+    std::uint64_t steps() const noexcept { return counts_.steps; }
+    std::uint64_t frames() const noexcept { return counts_.frames; }
+    std::uint64_t resets() const noexcept { return counts_.resets; }
+    std::int64_t last_frame_us() const noexcept { return counts_.last_frame_us; }
 
    private:
     friend class Tracker;
-    explicit Checkpoint(Estimator e) : estimator_(std::move(e)) {}
+    struct Counts {
+      std::uint64_t steps = 0, frames = 0, resets = 0;
+      std::int64_t first_frame_us = -1, last_frame_us = -1;
+      bool finished = false;
+    };
+    Checkpoint(Estimator e, Counts counts) : estimator_(std::move(e)), counts_(counts) {}
     Estimator estimator_;
-    std::uint64_t steps_ = 0, frames_ = 0, resets_ = 0;
-    std::int64_t first_frame_us_ = -1, last_frame_us_ = -1;
-    bool finished_ = false;
+    Counts counts_;
   };
   Checkpoint checkpoint() const;
   void restore(const Checkpoint& checkpoint);
@@ -177,9 +180,7 @@ class Tracker {
   std::vector<StepSink*> sinks_;
   StepCallback on_step_;  // deliver() on this Tracker: rebound when moved
   StreamClock clock_;
-  std::uint64_t steps_ = 0, frames_ = 0, resets_ = 0;
-  std::int64_t first_frame_us_ = -1, last_frame_us_ = -1;
-  bool finished_ = false;
+  Checkpoint::Counts counts_;  // what a checkpoint keeps besides the estimator
 };
 
 // A sink that calls a function per step (for a caller that needs nothing else).

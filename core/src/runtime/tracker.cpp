@@ -40,9 +40,7 @@ Tracker::Tracker(Tracker&& other) noexcept
       estimator_(std::move(other.estimator_)),
       sinks_(std::move(other.sinks_)),
       clock_(other.clock_),
-      steps_(other.steps_), frames_(other.frames_), resets_(other.resets_),
-      first_frame_us_(other.first_frame_us_), last_frame_us_(other.last_frame_us_),
-      finished_(other.finished_) {
+      counts_(other.counts_) {
   bind_callback();
 }
 
@@ -52,12 +50,7 @@ Tracker& Tracker::operator=(Tracker&& other) noexcept {
   estimator_ = std::move(other.estimator_);
   sinks_ = std::move(other.sinks_);
   clock_ = other.clock_;
-  steps_ = other.steps_;
-  frames_ = other.frames_;
-  resets_ = other.resets_;
-  first_frame_us_ = other.first_frame_us_;
-  last_frame_us_ = other.last_frame_us_;
-  finished_ = other.finished_;
+  counts_ = other.counts_;
   bind_callback();
   return *this;
 }
@@ -70,17 +63,17 @@ void Tracker::add_sink(StepSink& sink) {
 void Tracker::remove_sink(StepSink& sink) { std::erase(sinks_, &sink); }
 
 void Tracker::deliver(const Step& step) {
-  ++steps_;
+  ++counts_.steps;
   for (StepSink* s : sinks_) s->on_step(step);
 }
 
 void Tracker::push(std::span<const Frame> frames, WallClock::time_point read_at) {
-  if (finished_) return;
+  if (counts_.finished) return;
   for (const Frame& f : frames) {
     for (StepSink* s : sinks_) s->on_frame(f);
-    ++frames_;
-    if (first_frame_us_ < 0) first_frame_us_ = f.t_us;
-    last_frame_us_ = std::max(last_frame_us_, f.t_us);
+    ++counts_.frames;
+    if (counts_.first_frame_us < 0) counts_.first_frame_us = f.t_us;
+    counts_.last_frame_us = std::max(counts_.last_frame_us, f.t_us);
     // A device a live source appended after the mapping was made: no mouse.
     if (f.device >= device_to_mouse_.size()) continue;
     if (options_.live && f.kind == FrameKind::motion) clock_.saw(f.t_us, read_at);
@@ -94,7 +87,7 @@ std::optional<std::int64_t> Tracker::idle_now_us(WallClock::time_point now) cons
 }
 
 void Tracker::advance_idle(WallClock::time_point now) {
-  if (finished_) return;
+  if (counts_.finished) return;
   const auto now_us = idle_now_us(now);
   if (!now_us) return;
   estimator_.advance(*now_us, on_step_);
@@ -102,50 +95,36 @@ void Tracker::advance_idle(WallClock::time_point now) {
 }
 
 void Tracker::finish() {
-  if (finished_) return;
+  if (counts_.finished) return;
   estimator_.finish(on_step_);
-  finished_ = true;
+  counts_.finished = true;
   for (StepSink* s : sinks_) s->on_finish();
 }
 
-bool Tracker::finished() const noexcept { return finished_; }
+bool Tracker::finished() const noexcept { return counts_.finished; }
 
 void Tracker::reset_pose(const Pose2& pose) {
   estimator_.reset_pose(pose);
-  ++resets_;
+  ++counts_.resets;
 }
 
 Pose2 Tracker::pose() const noexcept { return estimator_.pose(); }
 TimedPose Tracker::provisional_pose() const noexcept { return estimator_.provisional_pose(); }
-std::uint64_t Tracker::steps() const noexcept { return steps_; }
-std::uint64_t Tracker::frames() const noexcept { return frames_; }
-std::uint64_t Tracker::resets() const noexcept { return resets_; }
-std::int64_t Tracker::first_frame_us() const noexcept { return first_frame_us_; }
-std::int64_t Tracker::last_frame_us() const noexcept { return last_frame_us_; }
+std::uint64_t Tracker::steps() const noexcept { return counts_.steps; }
+std::uint64_t Tracker::frames() const noexcept { return counts_.frames; }
+std::uint64_t Tracker::resets() const noexcept { return counts_.resets; }
+std::int64_t Tracker::first_frame_us() const noexcept { return counts_.first_frame_us; }
+std::int64_t Tracker::last_frame_us() const noexcept { return counts_.last_frame_us; }
 const std::vector<MouseModel>& Tracker::mice() const noexcept { return estimator_.mice(); }
 const std::vector<int>& Tracker::device_to_mouse() const noexcept { return device_to_mouse_; }
 const TrackerOptions& Tracker::options() const noexcept { return options_; }
 const EstimatorOptions& Tracker::estimator_options() const noexcept { return estimator_.options(); }
 
-Tracker::Checkpoint Tracker::checkpoint() const {
-  Checkpoint c(estimator_);
-  c.steps_ = steps_;
-  c.frames_ = frames_;
-  c.resets_ = resets_;
-  c.first_frame_us_ = first_frame_us_;
-  c.last_frame_us_ = last_frame_us_;
-  c.finished_ = finished_;
-  return c;
-}
+Tracker::Checkpoint Tracker::checkpoint() const { return Checkpoint(estimator_, counts_); }
 
 void Tracker::restore(const Checkpoint& c) {
   estimator_ = c.estimator_;
-  steps_ = c.steps_;
-  frames_ = c.frames_;
-  resets_ = c.resets_;
-  first_frame_us_ = c.first_frame_us_;
-  last_frame_us_ = c.last_frame_us_;
-  finished_ = c.finished_;
+  counts_ = c.counts_;
 }
 
 }  // namespace odomice
