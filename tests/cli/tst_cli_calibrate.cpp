@@ -4,7 +4,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -14,31 +13,22 @@
 #include "odomice/calibration_export.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/simulator.hpp"
+#include "process_run.hpp"
+#include "read_file.hpp"
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  QString out;
-  QString err;
-};
+using odomice::test::read_all;
+using Run = odomice::test::TextRun;
 
+// A program's output as text, waited for up to 2 minutes (the CLI
+// calibrating, a C compiler on the exported header).
 Run run(const QString& program, const QStringList& args) {
-  QProcess p;
-  p.start(program, args);
-  if (!p.waitForFinished(120000)) return {};
-  return Run{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-             QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+  return odomice::test::as_text(odomice::test::run_process(program, args, 120000));
 }
 Run cli(const QStringList& args) { return run(QStringLiteral(ODOMICE_CLI), args); }
 
 QString mice_file() { return QStringLiteral(ODOMICE_RESOURCES_DIR "/mice/default.json"); }
-
-QByteArray read_all(const QString& path) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return {};
-  return f.readAll();
-}
 
 }  // namespace
 

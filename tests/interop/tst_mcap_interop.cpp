@@ -8,7 +8,6 @@
 #include <QJsonDocument>
 #include <QFileInfo>
 #include <QJsonObject>
-#include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -17,23 +16,14 @@
 #include <numbers>
 
 #include "odomice/pose_csv.hpp"
+#include "process_run.hpp"
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  QByteArray out;
-  QString err;
-};
+using odomice::test::Run;
 
-Run run(const QString& program, const QStringList& args) {
-  QProcess p;
-  p.start(program, args);
-  if (!p.waitForFinished(100000)) return {-1, {}, QStringLiteral("timed out: ") + program};
-  return Run{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-             QString::fromUtf8(p.readAllStandardError())};
-}
-
+// Waited for up to 100 s: node reads every chunk of the export with its CRC.
+Run run(const QString& program, const QStringList& args) { return odomice::test::run_process(program, args, 100000); }
 Run run_cli(const QStringList& args) { return run(QStringLiteral(ODOMICE_CLI), args); }
 
 double angle_difference(double a, double b) {
@@ -71,19 +61,19 @@ class TestMcapInterop : public QObject {
     Run sim = run_cli({QStringLiteral("simulate"), QStringLiteral("--scenario"), scenario,
                        QStringLiteral("--mice"), mice, QStringLiteral("--seed"), QStringLiteral("7"),
                        QStringLiteral("-o"), rec});
-    QVERIFY2(sim.exit_code == 0, qPrintable(sim.err));
+    QVERIFY2(sim.exit_code == 0, sim.err.constData());
     Run track_csv = run_cli({QStringLiteral("track"), QStringLiteral("--params"), mice, rec,
                              QStringLiteral("-o"), csv});
-    QVERIFY2(track_csv.exit_code == 0, qPrintable(track_csv.err));
+    QVERIFY2(track_csv.exit_code == 0, track_csv.err.constData());
     Run track_mcap = run_cli({QStringLiteral("track"), QStringLiteral("--params"), mice, rec,
                               QStringLiteral("-o"), mcap});
-    QVERIFY2(track_mcap.exit_code == 0, qPrintable(track_mcap.err));
+    QVERIFY2(track_mcap.exit_code == 0, track_mcap.err.constData());
     Run info = run_cli({QStringLiteral("info"), QStringLiteral("--json"), rec});
-    QVERIFY2(info.exit_code == 0, qPrintable(info.err));
+    QVERIFY2(info.exit_code == 0, info.err.constData());
 
     Run read = run(QStringLiteral("node"),
                    {QStringLiteral(ODOMICE_INTEROP_NODE_DIR "/read_mcap.js"), mcap});
-    QVERIFY2(read.exit_code == 0, qPrintable(read.err));
+    QVERIFY2(read.exit_code == 0, read.err.constData());
     const QJsonObject got = QJsonDocument::fromJson(read.out).object();
     const QJsonObject topics = got[QStringLiteral("topics")].toObject();
 
@@ -187,8 +177,8 @@ class TestMcapInterop : public QObject {
                      QStringLiteral(ODOMICE_RESOURCES_DIR "/mice/default.json"), QStringLiteral("-o"),
                      path("live.mcap")});
     QCOMPARE(r.exit_code, 2);
-    QVERIFY2(r.err.contains(QStringLiteral("live.mcap: MCAP export of live tracking is not supported")),
-             qPrintable(r.err));
+    QVERIFY2(r.err.contains("live.mcap: MCAP export of live tracking is not supported"),
+             r.err.constData());
     QVERIFY(!QFile::exists(path("live.mcap")));
   }
 };

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fuzz_harness.hpp"
+#include "read_file.hpp"
 
 using namespace odomice::fuzz;
 
@@ -46,11 +47,7 @@ const std::map<std::string, std::string> kExpected = {
     {"fuzz_libinput_record/ndevices_zero.yaml", "the recording lists no devices (ndevices: 0)"},
 };
 
-QByteArray read_all(const QString& path) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return {};
-  return f.readAll();
-}
+using odomice::test::read_all;
 
 }  // namespace
 

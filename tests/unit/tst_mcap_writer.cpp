@@ -6,7 +6,6 @@
 // channel schemas against docs/remote-protocol.md, and the run export's
 // message counts. Reading real exports with an independent reader is
 // tst_mcap_interop.
-#include <QFile>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
@@ -21,16 +20,13 @@
 #include "mcap_layout.hpp"
 #include "odomice/mcap_writer.hpp"
 #include "odomice/run_mcap.hpp"
+#include "read_file.hpp"
 
 using namespace odomice;
 
 namespace {
 
-QByteArray read_all(const QString& path) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return {};
-  return f.readAll();
-}
+using odomice::test::read_all;
 
 McapSink memory_sink(std::string& out) {
   return [&out](const std::uint8_t* data, std::size_t size) {
