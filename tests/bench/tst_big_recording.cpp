@@ -33,6 +33,7 @@
 
 #include "odomice/calibration_file.hpp"
 #include "odomice/recording.hpp"
+#include "peak_memory.hpp"
 
 using namespace odomice;
 
@@ -89,21 +90,6 @@ Status ensure_recording(const std::string& path, std::int64_t frames) {
   return {};
 }
 
-long vm_hwm_kib() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
-  return -1;
-}
-
-// Resets VmHWM to the current RSS (Linux >= 4.0).
-bool reset_hwm() {
-  std::ofstream f("/proc/self/clear_refs");
-  f << "5";
-  f.flush();
-  return bool(f);
-}
 
 struct Child {
   int exit_code = -1;
@@ -193,8 +179,8 @@ class TestBigRecording : public QObject {
         want_x[d] += f.dx;
         want_y[d] += f.dy;
       }
-    QVERIFY(reset_hwm());
-    const long hwm_before = vm_hwm_kib();
+    QVERIFY(odomice::test::reset_peak_rss());
+    const long hwm_before = odomice::test::peak_rss_kib();
     QElapsedTimer t;
     t.start();
     auto src = open_recording(big_);
@@ -218,7 +204,7 @@ class TestBigRecording : public QObject {
       }
     }
     const double s = t.elapsed() / 1000.0;
-    const long hwm_after = vm_hwm_kib();
+    const long hwm_after = odomice::test::peak_rss_kib();
     qInfo("read %.2f GiB in %.1f s (%.0f MB/s); VmHWM %ld -> %ld KiB (+%ld)",
           double(file_size(big_)) / double(1ull << 30), s, double(file_size(big_)) / 1e6 / s, hwm_before,
           hwm_after, hwm_after - hwm_before);

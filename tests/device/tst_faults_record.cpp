@@ -22,6 +22,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "all_frames.hpp"
 #include "fake_mouse.hpp"
 #include "umockdev_bed.hpp"
 #include "odomice/log.hpp"
@@ -44,32 +45,23 @@ struct Sums {
   std::string error;
 };
 
+// Per device, the motion frames and their summed counts, over every frame
+// the file holds up to its end or its first error.
 Sums read_back(const std::string& path) {
+  const AllFrames all = read_recording(path);
   Sums s;
-  auto src = open_recording(path);
-  if (!src) {
-    s.error = src.error().message;
-    return s;
-  }
-  const std::size_t n = (*src)->devices().size();
+  s.error = all.error;
+  const std::size_t n = all.devices.size();
   s.frames.assign(n, 0);
   s.x.assign(n, 0);
   s.y.assign(n, 0);
-  std::vector<Frame> buf(256);
-  for (;;) {
-    auto got = (*src)->read(buf);
-    if (!got) {
-      s.error = got.error().message;
-      return s;
-    }
-    if (*got == 0) return s;
-    for (std::size_t i = 0; i < *got; ++i) {
-      if (buf[i].kind != FrameKind::motion) continue;
-      ++s.frames[buf[i].device];
-      s.x[buf[i].device] += buf[i].dx;
-      s.y[buf[i].device] += buf[i].dy;
-    }
+  for (const Frame& f : all.frames) {
+    if (f.kind != FrameKind::motion) continue;
+    ++s.frames[f.device];
+    s.x[f.device] += f.dx;
+    s.y[f.device] += f.dy;
   }
+  return s;
 }
 
 // Starts `odomice record -o REC`, waits until the file and its spools hold

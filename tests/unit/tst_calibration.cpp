@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "all_frames.hpp"
 #include "odomice/calibration_issue.hpp"
 #include "odomice/calibration_solver.hpp"
 #include "odomice/estimator.hpp"
@@ -47,24 +48,9 @@ SimulatedRobot general_robot(std::size_t mice = 4) {
   return robot;
 }
 
-struct Sim {
-  std::vector<Frame> frames;
-  std::vector<TimedPose> truth;
-};
+using Sim = odomice::test::AllFrames;
 
-Sim simulate(const SimulatedRobot& robot, const SimulationOptions& o) {
-  Sim s;
-  auto source = make_simulator(robot, o);
-  std::vector<Frame> buf(4096);
-  for (;;) {
-    auto n = source->read(buf);
-    if (!n) qFatal("simulator: %s", n.error().message.c_str());
-    if (*n == 0) break;
-    s.frames.insert(s.frames.end(), buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(*n));
-  }
-  s.truth = source->truth();
-  return s;
-}
+Sim simulate(const SimulatedRobot& robot, const SimulationOptions& o) { return odomice::test::simulate_all(robot, o); }
 
 std::vector<int> identity(std::size_t k) {
   std::vector<int> v(k);

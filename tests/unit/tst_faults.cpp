@@ -25,11 +25,13 @@
 #include <string>
 #include <vector>
 
+#include "all_frames.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/estimator.hpp"
 #include "odomice/log.hpp"
 #include "odomice/recording.hpp"
 #include "odomice/simulator.hpp"
+#include "peak_memory.hpp"
 
 using namespace odomice;
 
@@ -67,31 +69,8 @@ class Warnings {
   std::string text_;
 };
 
-struct Read {
-  std::vector<DeviceInfo> devices;
-  std::vector<Frame> frames;
-  std::string error;
-};
-
-Read read_recording(const std::string& path) {
-  Read r;
-  auto src = open_recording(path);
-  if (!src) {
-    r.error = src.error().message;
-    return r;
-  }
-  r.devices = (*src)->devices();
-  std::vector<Frame> buf(512);
-  for (;;) {
-    auto n = (*src)->read(buf);
-    if (!n) {
-      r.error = n.error().message;
-      return r;
-    }
-    if (*n == 0) return r;
-    r.frames.insert(r.frames.end(), buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(*n));
-  }
-}
+using Read = odomice::test::AllFrames;
+using odomice::test::read_recording;
 
 // One device of a hand-made libinput recording.
 struct HandDevice {
@@ -221,14 +200,6 @@ bool time_ordered(const std::vector<Frame>& frames) {
   for (std::size_t i = 1; i < frames.size(); ++i)
     if (frames[i].t_us < frames[i - 1].t_us) return false;
   return true;
-}
-
-long vm_hwm_kib() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
-  return -1;
 }
 
 struct Run {
@@ -672,11 +643,11 @@ class TestFaults : public QObject {
         if (*n == 0) break;
         for (std::size_t i = 0; i < *n; ++i) est.push(buf[i], on_step);
         o.frames += *n;
-        if (o.hwm_early_kib == 0 && buf[*n - 1].t_us >= early_us) o.hwm_early_kib = vm_hwm_kib();
+        if (o.hwm_early_kib == 0 && buf[*n - 1].t_us >= early_us) o.hwm_early_kib = odomice::test::peak_rss_kib();
       }
       est.finish(on_step);
       o.end = est.pose();
-      o.hwm_end_kib = vm_hwm_kib();
+      o.hwm_end_kib = odomice::test::peak_rss_kib();
     };
     QElapsedTimer timer;
     timer.start();

@@ -8,28 +8,14 @@
 #include <fstream>
 
 #include "odomice/recording.hpp"
+#include "peak_memory.hpp"
 
 using namespace odomice;
 
 namespace {
 
-// A field of /proc/self/status in kB ("VmHWM:     12345 kB").
-long status_kb(const char* field) {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  const std::string key = std::string(field) + ":";
-  while (std::getline(f, line))
-    if (line.rfind(key, 0) == 0) return std::stol(line.substr(key.size()));
-  return -1;
-}
-
-// Resets VmHWM to the current RSS (Linux ≥ 4.0); false if not permitted.
-bool reset_peak_rss() {
-  std::ofstream f("/proc/self/clear_refs");
-  f << "5";
-  f.flush();
-  return bool(f);
-}
+using odomice::test::proc_status_kib;
+using odomice::test::reset_peak_rss;
 
 }  // namespace
 
@@ -64,8 +50,8 @@ class TestRecordingStreaming : public QObject {
     QVERIFY2(bytes > 45'000'000, qPrintable(QString::number(bytes)));
 
     const bool reset = reset_peak_rss();
-    const long rss_before = status_kb("VmRSS");
-    const long hwm_before = status_kb("VmHWM");
+    const long rss_before = proc_status_kib("VmRSS");
+    const long hwm_before = proc_status_kib("VmHWM");
     QVERIFY(rss_before > 0 && hwm_before > 0);
     long long got_x = 0, got_y = 0, got_frames = 0;
     {
@@ -83,7 +69,7 @@ class TestRecordingStreaming : public QObject {
         got_frames += static_cast<long long>(*n);
       }
     }
-    const long hwm_after = status_kb("VmHWM");
+    const long hwm_after = proc_status_kib("VmHWM");
     QCOMPARE(got_frames, frames);
     QCOMPARE(got_x, sum_x);
     QCOMPARE(got_y, sum_y);

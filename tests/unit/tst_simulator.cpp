@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "all_frames.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/simulator.hpp"
 
@@ -31,25 +32,11 @@ SimulatedRobot load_robot(const char* name) {
   return std::move(robot).value();
 }
 
-struct Run {
-  std::vector<Frame> frames;
-  std::vector<TimedPose> truth;
-  std::vector<DeviceInfo> devices;
-};
+using Run = odomice::test::AllFrames;
 
 Run run(const SimulatedRobot& robot, const SimulationOptions& options) {
-  auto source = make_simulator(robot, options);
-  Run r;
-  r.devices = source->devices();
-  std::vector<Frame> buffer(1000);
-  for (;;) {
-    auto n = source->read(buffer);
-    if (!n) qFatal("read failed: %s", n.error().message.c_str());
-    if (*n == 0) break;
-    r.frames.insert(r.frames.end(), buffer.begin(), buffer.begin() + static_cast<long>(*n));
-  }
-  if (!source->at_end()) qFatal("read returned 0 before the end");
-  r.truth = source->truth();
+  Run r = odomice::test::simulate_all(robot, options);
+  if (!r.at_end) qFatal("read returned 0 before the end");
   return r;
 }
 

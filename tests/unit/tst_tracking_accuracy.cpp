@@ -7,6 +7,7 @@
 #include <numeric>
 #include <vector>
 
+#include "all_frames.hpp"
 #include "odomice/estimator.hpp"
 #include "odomice/simulator.hpp"
 
@@ -23,25 +24,10 @@ struct Run {
 };
 
 // All of a simulator's frames, generated once (deterministic per seed).
-struct Recording {
-  std::vector<Frame> frames;
-  std::vector<DeviceInfo> devices;
-  std::vector<TimedPose> truth;
-};
+using Recording = odomice::test::AllFrames;
 
 Recording simulate(const SimulatedRobot& robot, const SimulationOptions& sim) {
-  Recording r;
-  auto source = make_simulator(robot, sim);
-  r.devices = source->devices();
-  std::vector<Frame> buf(4096);
-  for (;;) {
-    auto n = source->read(buf);
-    if (!n) qFatal("simulator failed: %s", n.error().message.c_str());
-    if (*n == 0) break;
-    r.frames.insert(r.frames.end(), buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(*n));
-  }
-  r.truth = source->truth();
-  return r;
+  return odomice::test::simulate_all(robot, sim);
 }
 
 Run track(const Recording& rec, const SimulatedRobot& robot, const EstimatorOptions& options,
