@@ -25,9 +25,7 @@ class TestLiveTrackIdle : public QObject {
     const Bed bed(push_mice(), push_motion(4'100'000));
     const QString cal = bed.push_calibration();
     const QString trace = bed.path(QStringLiteral("live.trace"));
-    const Run r = bed.run_shell(
-        QStringLiteral("ODOMICE_LIVE_TRACE='%3' '%1' track --params '%2' & pid=$!; sleep 4; kill -TERM $pid; wait $pid")
-            .arg(QStringLiteral(ODOMICE_CLI), cal, trace));
+    const Run r = bed.run_track(cal, 4, trace);
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const auto lines = r.out.trimmed().split('\n');
     QVERIFY2(lines.size() > 100, r.out.constData());

@@ -45,6 +45,18 @@ void feed(CalibrationSteps& steps, const SimulatedRobot& r, Scenario scenario, d
   }
 }
 
+// From the mice chosen to the solve step the shortest way: the push (PUSH_M
+// typed) and one spin recorded, the lateral push and the free drive
+// skipped. False when a step refused.
+bool push_and_spin_to_solve(CalibrationSteps& s, const SimulatedRobot& r, double push_m) {
+  for (auto [scenario, value] : {std::pair{Scenario::forward, push_m}, {Scenario::spin, 1.0}}) {
+    if (!s.start().ok()) return false;
+    feed(s, r, scenario);
+    if (!s.stop(value).ok() || !s.next().ok()) return false;
+  }
+  return s.skip().ok() && s.skip().ok();
+}
+
 std::vector<std::size_t> all_mice() { return {0, 1, 2, 3}; }
 
 }  // namespace
@@ -273,14 +285,7 @@ class TestCalibrationSteps : public QObject {
     const SimulatedRobot r = robot();
     CalibrationSteps s(devices_of(r), std::nullopt, file());
     QVERIFY(s.choose_mice(all_mice()).ok());
-    for (auto [scenario, value] : {std::pair{Scenario::forward, 0.0}, {Scenario::spin, 1.0}}) {
-      QVERIFY(s.start().ok());
-      feed(s, r, scenario);
-      QVERIFY(s.stop(value).ok());
-      QVERIFY(s.next().ok());
-    }
-    QVERIFY(s.skip().ok());
-    QVERIFY(s.skip().ok());
+    QVERIFY(push_and_spin_to_solve(s, r, 0.0));
     QVERIFY(!s.solve().ok());
     QVERIFY(s.solve_error() && s.solve_error()->code == CalibrationIssueCode::bad_distance);
     QVERIFY(s.back_to(CalibrationStep::forward).ok());
@@ -305,14 +310,7 @@ class TestCalibrationSteps : public QObject {
     f.close();
     CalibrationSteps s(devices_of(r), calibration_of(r), path);
     QVERIFY(s.choose_mice(all_mice()).ok());
-    for (auto [scenario, value] : {std::pair{Scenario::forward, 0.55}, {Scenario::spin, 1.0}}) {
-      QVERIFY(s.start().ok());
-      feed(s, r, scenario);
-      QVERIFY(s.stop(value).ok());
-      QVERIFY(s.next().ok());
-    }
-    QVERIFY(s.skip().ok());
-    QVERIFY(s.skip().ok());
+    QVERIFY(push_and_spin_to_solve(s, r, 0.55));
     QVERIFY(s.solve(CalibrationMethod::paper).ok());
     s.cancel();
     QCOMPARE(s.step(), CalibrationStep::cancelled);

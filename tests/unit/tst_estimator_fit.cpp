@@ -37,6 +37,20 @@ std::vector<Vec2> displacements(const std::vector<Vec2>& m, const StepTwist& t) 
   return d;
 }
 
+// The rigid transform P -> Q by Eigen's Umeyama (no scaling), the reference
+// fit_point_pairs is checked against.
+RigidTransform2 umeyama(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
+  const auto k = static_cast<Eigen::Index>(p.size());
+  PointSet src(2, k), dst(2, k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const auto j = static_cast<std::size_t>(i);
+    src.col(i) << p[j].x, p[j].y;
+    dst.col(i) << q[j].x, q[j].y;
+  }
+  const Eigen::Matrix3d u = Eigen::umeyama(src, dst, false);
+  return {std::atan2(u(1, 0), u(0, 0)), Vec2{u(0, 2), u(1, 2)}};
+}
+
 }  // namespace
 
 class TestEstimatorFit : public QObject {
@@ -148,14 +162,9 @@ class TestEstimatorFit : public QObject {
     QVERIFY2(std::abs(r.omega_rad - omega) < 1e-13, qPrintable(QString::number(r.omega_rad)));
     QVERIFY(std::abs(r.t_m.x - t.x) < 1e-13 && std::abs(r.t_m.y - t.y) < 1e-13);
     // Same as Eigen's Umeyama (no scaling) on the same sets.
-    PointSet src(2, k), dst(2, k);
-    for (int i = 0; i < k; ++i) {
-      src.col(i) << p[i].x, p[i].y;
-      dst.col(i) << q[i].x, q[i].y;
-    }
-    const Eigen::Matrix3d u = Eigen::umeyama(src, dst, false);
-    QVERIFY(std::abs(std::atan2(u(1, 0), u(0, 0)) - r.omega_rad) < 1e-12);
-    QVERIFY(std::abs(u(0, 2) - r.t_m.x) < 1e-12 && std::abs(u(1, 2) - r.t_m.y) < 1e-12);
+    const RigidTransform2 u = umeyama(p, q);
+    QVERIFY(std::abs(u.omega_rad - r.omega_rad) < 1e-12);
+    QVERIFY(std::abs(u.t_m.x - r.t_m.x) < 1e-12 && std::abs(u.t_m.y - r.t_m.y) < 1e-12);
   }
   void point_pairs_noisy_matches_umeyama() {
     std::mt19937_64 rng(5);
@@ -164,14 +173,9 @@ class TestEstimatorFit : public QObject {
     std::vector<Vec2> q;
     for (const Vec2& v : p) q.push_back(Vec2{v.x + 0.01 + noise(rng), v.y + noise(rng)});
     const RigidTransform2 r = fit_point_pairs(p.data(), q.data(), p.size());
-    PointSet src(2, 6), dst(2, 6);
-    for (int i = 0; i < 6; ++i) {
-      src.col(i) << p[i].x, p[i].y;
-      dst.col(i) << q[i].x, q[i].y;
-    }
-    const Eigen::Matrix3d u = Eigen::umeyama(src, dst, false);
-    QVERIFY(std::abs(std::atan2(u(1, 0), u(0, 0)) - r.omega_rad) < 1e-12);
-    QVERIFY(std::abs(u(0, 2) - r.t_m.x) < 1e-12 && std::abs(u(1, 2) - r.t_m.y) < 1e-12);
+    const RigidTransform2 u = umeyama(p, q);
+    QVERIFY(std::abs(u.omega_rad - r.omega_rad) < 1e-12);
+    QVERIFY(std::abs(u.t_m.x - r.t_m.x) < 1e-12 && std::abs(u.t_m.y - r.t_m.y) < 1e-12);
   }
   void point_pairs_degenerate() {
     const Vec2 p{0.1, 0.2}, q{0.13, 0.16};

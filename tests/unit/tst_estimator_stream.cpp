@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <initializer_list>
 #include <new>
 #include <numbers>
 #include <vector>
@@ -148,23 +149,29 @@ Tracked track(const std::vector<SynthMouse>& mice, const std::vector<Frame>& fra
 
 double position_error(const Pose2& a, const Pose2& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
 
+// The constant-twist drives (forward, arc, spin, diagonal arc) at each step
+// period: the columns period_ms, vx, vy (m/s) and omega (rad/s).
+void twist_rows(std::initializer_list<double> periods_ms) {
+  QTest::addColumn<double>("period_ms");
+  QTest::addColumn<double>("vx");
+  QTest::addColumn<double>("vy");
+  QTest::addColumn<double>("omega");
+  for (double p : periods_ms) {
+    const QByteArray ms = QByteArray::number(p) + " ms";
+    QTest::newRow("forward " + ms) << p << 0.2 << 0.0 << 0.0;
+    QTest::newRow("arc " + ms) << p << 0.15 << 0.0 << 0.6;
+    QTest::newRow("spin " + ms) << p << 0.0 << 0.0 << -0.8;
+    QTest::newRow("diagonal arc " + ms) << p << 0.1 << 0.05 << -0.3;
+  }
+}
+
 }  // namespace
 
 class TestEstimatorStream : public QObject {
   Q_OBJECT
  private slots:
   void constant_twist_data() {
-    QTest::addColumn<double>("period_ms");
-    QTest::addColumn<double>("vx");
-    QTest::addColumn<double>("vy");
-    QTest::addColumn<double>("omega");
-    for (double p : {1.0, 10.0, 100.0}) {
-      const QByteArray ms = QByteArray::number(p) + " ms";
-      QTest::newRow("forward " + ms) << p << 0.2 << 0.0 << 0.0;
-      QTest::newRow("arc " + ms) << p << 0.15 << 0.0 << 0.6;
-      QTest::newRow("spin " + ms) << p << 0.0 << 0.0 << -0.8;
-      QTest::newRow("diagonal arc " + ms) << p << 0.1 << 0.05 << -0.3;
-    }
+    twist_rows({1.0, 10.0, 100.0});
   }
   void constant_twist() {
     QFETCH(double, period_ms);
@@ -425,17 +432,7 @@ class TestEstimatorStream : public QObject {
   // constant_twist) → 70 µm; 0.6 mrad. At the velocity jumps (start, stop)
   // a mouse's rate is stale for up to one 125 Hz period: ≤ v·8 ms per mouse.
   void provisional_pose_tracks_the_newest_frame_data() {
-    QTest::addColumn<double>("period_ms");
-    QTest::addColumn<double>("vx");
-    QTest::addColumn<double>("vy");
-    QTest::addColumn<double>("omega");
-    for (double p : {1.0, 10.0}) {
-      const QByteArray ms = QByteArray::number(p) + " ms";
-      QTest::newRow("forward " + ms) << p << 0.2 << 0.0 << 0.0;
-      QTest::newRow("arc " + ms) << p << 0.15 << 0.0 << 0.6;
-      QTest::newRow("spin " + ms) << p << 0.0 << 0.0 << -0.8;
-      QTest::newRow("diagonal arc " + ms) << p << 0.1 << 0.05 << -0.3;
-    }
+    twist_rows({1.0, 10.0});
   }
   void provisional_pose_tracks_the_newest_frame() {
     QFETCH(double, period_ms);

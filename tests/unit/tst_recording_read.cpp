@@ -40,6 +40,18 @@ Result<Loaded> load_all(const QString& path) {
   return out;
 }
 
+// TEXT written as FILE_NAME into a fresh temporary folder, then loaded as
+// load_all() does (the folder goes; the frames are in memory by then).
+Result<Loaded> load_text(const char* file_name, const char* text) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QString::fromLatin1(file_name));
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly) || f.write(text) < 0)
+    return Error{Errc::io_error, "cannot write " + path.toStdString()};
+  f.close();
+  return load_all(path);
+}
+
 // The truth for an evemu .events file, from its text alone: REL_X/REL_Y sums
 // are sums of the "0002 0000|0001 v" lines; a motion frame is a SYN_REPORT
 // line preceded (since the previous SYN_REPORT) by at least one of them.
@@ -148,22 +160,17 @@ class TestRecordingRead : public QObject {
 
   void evemu_single_file_1_3() {
     // A 1.3-style single file: header then events, comments in between.
-    QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("m.evemu"));
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("# EVEMU 1.3\n# Kernel: 6.1.0\n# Input device name: \"Test Mouse\"\n"
-            "N: Test Mouse\nI: 0003 046d c077 0111\nP: 00 00 00 00 00 00 00 00\n"
-            "B: 00 0b 00 00 00 00 00 00 00\nB: 02 03 01 00 00 00 00 00 00\n"
-            "################################\n#      Waiting for events      #\n"
-            "################################\n"
-            "E: 0.000001 0002 0000 0003\t# EV_REL / REL_X                3\n"
-            "E: 0.000001 0002 0001 -002\t# EV_REL / REL_Y               -2\n"
-            "E: 0.000001 0000 0000 0000\t# ------------ SYN_REPORT (0) ---------- +0ms\n"
-            "E: 0.008123 0002 0000 -005\n"
-            "E: 0.008123 0000 0000 0000\n");
-    f.close();
-    auto loaded = load_all(path);
+    auto loaded = load_text("m.evemu",
+        "# EVEMU 1.3\n# Kernel: 6.1.0\n# Input device name: \"Test Mouse\"\n"
+        "N: Test Mouse\nI: 0003 046d c077 0111\nP: 00 00 00 00 00 00 00 00\n"
+        "B: 00 0b 00 00 00 00 00 00 00\nB: 02 03 01 00 00 00 00 00 00\n"
+        "################################\n#      Waiting for events      #\n"
+        "################################\n"
+        "E: 0.000001 0002 0000 0003\t# EV_REL / REL_X                3\n"
+        "E: 0.000001 0002 0001 -002\t# EV_REL / REL_Y               -2\n"
+        "E: 0.000001 0000 0000 0000\t# ------------ SYN_REPORT (0) ---------- +0ms\n"
+        "E: 0.008123 0002 0000 -005\n"
+        "E: 0.008123 0000 0000 0000\n");
     QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().message.c_str());
     QCOMPARE(QString::fromStdString(loaded->devices[0].name), QStringLiteral("Test Mouse"));
     QCOMPARE(int(loaded->devices[0].product), 0xc077);
@@ -233,17 +240,12 @@ class TestRecordingRead : public QObject {
   }
 
   void phys_takes_precedence_over_device_group() {
-    QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("p.yaml"));
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
     // Also: a UTF-8 BOM, a comment after "events:", deeper indentation.
-    f.write("\xEF\xBB\xBFversion: 1\nndevices: 1\ndevices:\n  - node: /dev/input/event3\n    evdev:\n"
-            "      name: 'It''s a mouse'\n      id: [3, 1, 2, 3]\n      phys: \"usb-0000:00:14.0-4/input0\"\n"
-            "    udev:\n      properties:\n        - LIBINPUT_DEVICE_GROUP=3/1/2:usb-0000:00:14.0-9\n"
-            "    events:  # the frames\n      - evdev:\n          - [1, 5, 2, 1, -4]\n          - [1, 5, 0, 0, 0]\n");
-    f.close();
-    auto loaded = load_all(path);
+    auto loaded = load_text("p.yaml",
+        "\xEF\xBB\xBFversion: 1\nndevices: 1\ndevices:\n  - node: /dev/input/event3\n    evdev:\n"
+        "      name: 'It''s a mouse'\n      id: [3, 1, 2, 3]\n      phys: \"usb-0000:00:14.0-4/input0\"\n"
+        "    udev:\n      properties:\n        - LIBINPUT_DEVICE_GROUP=3/1/2:usb-0000:00:14.0-9\n"
+        "    events:  # the frames\n      - evdev:\n          - [1, 5, 2, 1, -4]\n          - [1, 5, 0, 0, 0]\n");
     QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().message.c_str());
     QCOMPARE(loaded->devices[0].name, std::string("It's a mouse"));
     QCOMPARE(loaded->devices[0].phys, std::string("usb-0000:00:14.0-4/input0"));

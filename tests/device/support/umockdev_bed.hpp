@@ -130,10 +130,13 @@ class Bed {
     return exec({QStringLiteral("sh"), QStringLiteral("-c"), script}, timeout_ms);
   }
   // Live `odomice track --params CALIBRATION` on the bed's mice for
-  // `seconds`, then SIGTERM: its CSV rows in Run::out.
-  Run run_track(const QString& calibration, int seconds) const {
-    return run_shell(QStringLiteral("'%1' track --params '%2' & pid=$!; sleep %3; kill -TERM $pid; wait $pid")
-                         .arg(QStringLiteral(ODOMICE_CLI), calibration, QString::number(seconds)));
+  // `seconds`, then SIGTERM: its CSV rows in Run::out. With a `trace` path,
+  // its input is traced there (ODOMICE_LIVE_TRACE, app/cli/live_trace.hpp)
+  // for offline_replay.hpp's replay_trace.
+  Run run_track(const QString& calibration, int seconds, const QString& trace = {}) const {
+    const QString env = trace.isEmpty() ? QString() : QStringLiteral("ODOMICE_LIVE_TRACE='%1' ").arg(trace);
+    return run_shell(QStringLiteral("%1'%2' track --params '%3' & pid=$!; sleep %4; kill -TERM $pid; wait $pid")
+                         .arg(env, QStringLiteral(ODOMICE_CLI), calibration, QString::number(seconds)));
   }
   QString path(const QString& name) const { return dir_.filePath(name); }
 
