@@ -34,8 +34,8 @@ fi
 ctest --preset asan -L unit
 # The device tier serially: umockdev replays each fake mouse on its own
 # thread in real time, and two tests at once on 2 cores put a live push's
-# reports of different mice into different steps. Its scheduling jitter does
-# that now and then even alone (a pose a few mm off; seen on an idle machine
-# too), so a failing device test gets a second run: a real regression fails
-# both, and the first failure stays in the log.
-ctest --preset asan -L device -j1 --repeat until-pass:2
+# reports of different mice into different steps. No retry: the live checks
+# compare the live pose with the estimator rerun on the frames actually
+# received, and the live idle rule keeps steps open 200 ms for frames the
+# replay threads deliver late (odomice/tracker.hpp); a failure is a bug.
+ctest --preset asan -L device -j1 --output-on-failure

@@ -42,8 +42,8 @@ cmake --build build -j2 --target "${targets[@]}"
 echo "test.sh: install, build and the ${normal[*]} tiers took $((SECONDS - start)) s" >&2
 
 if [ "${ODOMICE_CI_ASAN:-1}" = 0 ]; then
-  # Serially, a failing test gets a second run: see scripts/test-asan.sh.
-  (cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -L device --repeat until-pass:2)
+  # Serially, without a retry: see scripts/test-asan.sh.
+  (cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -L device)
 else
   bash scripts/test-asan.sh
   echo "test.sh: total with the ASan + UBSan unit and device tiers $((SECONDS - start)) s" >&2
