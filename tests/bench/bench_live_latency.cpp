@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 #include <vector>
@@ -33,11 +34,15 @@
 #include "fake_testbed.hpp"
 #include "odomice/estimator.hpp"
 #include "odomice/live_source.hpp"
+#include "odomice/tracking_run.hpp"
 
 using namespace odomice;
 using namespace odomice::test;
 
 namespace {
+
+// The core's and the test bed's: both CLOCK_MONOTONIC in µs.
+using odomice::monotonic_now_us;
 
 constexpr int kMice = 4;
 constexpr int kReportsPerMouse = 3000;  // 3 s at 1 kHz
@@ -235,10 +240,127 @@ void BM_in_process_provisional(benchmark::State& state) {
               percentile(prov_ns, 0.99));
 }
 
+// How far umockdev keeps up: `mice` fake mice reporting at `rate_hz` each
+// (a writer thread plays the USB host: every 1/rate_hz one report per
+// mouse, stamped now + i µs), read by a live Tracker through a TrackingRun
+// as `odomice track` runs it; 2 s. Lost = reports written − reports the
+// Tracker got. The writer stops after 2 s of wall time: when it wrote fewer
+// reports than the rate asks, umockdev's pty is the limit, not the Tracker.
+struct ScaleRow {
+  int mice = 0;
+  double rate_hz = 0;
+  std::uint64_t written = 0, tracked = 0, overflowed = 0;
+  double prov_p99_us = 0, writer_behind_ms = 0;
+  bool ok = true;
+};
+
+ScaleRow live_tracker_scale(int mice, double rate_hz) {
+  ScaleRow row{mice, rate_hz};
+  FakeTestbed bed;
+  std::vector<FakeDevice> devices;
+  std::vector<std::string> nodes;
+  for (int i = 0; i < mice; ++i) {
+    FakeDevice d;
+    d.event_number = 60 + i;
+    d.input_number = 80 + i;
+    d.name = "Scale Mouse " + std::to_string(i);
+    d.phys = "usb-0000:00:14.0-" + std::to_string(i + 1) + "/input0";
+    if (!bed.add(d)) {
+      row.ok = false;
+      return row;
+    }
+    devices.push_back(d);
+    nodes.push_back(d.node());
+  }
+  auto source = LiveSource::open(nodes);
+  if (!source) {
+    row.ok = false;
+    return row;
+  }
+  std::vector<MouseModel> models(static_cast<std::size_t>(mice));
+  std::vector<int> map(static_cast<std::size_t>(mice));
+  for (int i = 0; i < mice; ++i) {
+    const double a = 2.0 * 3.141592653589793 * i / mice;
+    models[std::size_t(i)].position_m = {0.1 * std::cos(a), 0.1 * std::sin(a)};
+    models[std::size_t(i)].counts_per_m = {40000.0, 40000.0};
+    map[std::size_t(i)] = i;
+  }
+  TrackerOptions options;
+  options.live = true;
+  Tracker tracker(models, map, options);
+  struct Count final : StepSink {
+    std::uint64_t motion = 0;
+    std::int64_t first_pushed_us = -1;  // this round's first frame reached the Tracker
+    void on_frame(const Frame& f) override {
+      motion += f.kind == FrameKind::motion;
+      if (first_pushed_us < 0) first_pushed_us = monotonic_now_us();
+    }
+    void on_step(const Step&) override {}
+  } count;
+  tracker.add_sink(count);
+
+  const double tick_us = 1e6 / rate_hz;
+  const int ticks = static_cast<int>(2.0 * rate_hz);
+  std::atomic<bool> done{false};
+  std::atomic<std::uint64_t> written{0};
+  std::int64_t behind_us = 0;  // the writer's; read after join()
+  const std::int64_t start_us = monotonic_now_us() + 20'000;
+  std::thread writer([&] {
+    for (int k = 0; k < ticks; ++k) {
+      sleep_until_us(start_us + std::int64_t(k * tick_us));
+      const std::int64_t now = monotonic_now_us();
+      // Past 2 s of wall time the bed cannot keep this rate: stop writing.
+      if (now > start_us + 2'000'000) break;
+      behind_us = std::max(behind_us, now - (start_us + std::int64_t(k * tick_us)));
+      for (int i = 0; i < mice; ++i)
+        if (bed.write_motion(devices[std::size_t(i)], now + i, 0, -4)) ++written;
+    }
+    done = true;
+  });
+  TrackingRun run(**source, tracker);
+  std::vector<double> prov_us;
+  const std::int64_t deadline = start_us + 2'000'000 + 2'000'000;
+  while (monotonic_now_us() < deadline && !(done && count.motion >= written)) {
+    count.first_pushed_us = -1;
+    if (!run.round()) break;
+    if (count.first_pushed_us >= 0) {  // read() returned frames: they were pushed at once
+      benchmark::DoNotOptimize(tracker.provisional_pose());
+      prov_us.push_back(double(monotonic_now_us() - count.first_pushed_us));
+    }
+  }
+  writer.join();
+  row.written = written;
+  row.tracked = count.motion;
+  row.overflowed = (*source)->overflowed_frames();
+  row.prov_p99_us = percentile(prov_us, 0.99);
+  row.writer_behind_ms = double(behind_us) * 1e-3;
+  return row;
+}
+
+std::vector<ScaleRow> g_scale_rows;
+
+void BM_live_tracker_scale(benchmark::State& state) {
+  for (auto _ : state) g_scale_rows.push_back(live_tracker_scale(int(state.range(0)), double(state.range(1))));
+  const ScaleRow& r = g_scale_rows.back();
+  if (!r.ok) state.SkipWithError("fake mice failed (run under umockdev-wrapper)");
+  state.counters["lost"] = double(r.written - std::min(r.written, r.tracked));
+  state.counters["overflowed"] = double(r.overflowed);
+  state.counters["prov_p99_us"] = r.prov_p99_us;
+  state.counters["written_per_s"] = double(r.written) / 2.0;
+  state.counters["writer_behind_ms"] = r.writer_behind_ms;
+}
+
 BENCHMARK(BM_in_process_provisional)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_live_read_only)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_live_read_estimator)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_live_read_estimator_1ms)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_live_tracker_scale)
+    // 8 x 4 kHz and up hang the bed: the writer blocks in a fake node's pty
+    // once more than 4095 bytes wait in it (umockdev then splits an
+    // input_event, libevdev refuses the short read and that mouse is read no
+    // more). In process, bench_tracker_scale holds 8 x 8 kHz.
+    ->Args({4, 1000})->Args({8, 1000})->Args({8, 2000})
+    ->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
@@ -260,6 +382,14 @@ int main(int argc, char** argv) {
   std::printf("period 1 ms: read()->pose of the frame p50 %.0f us p99 %.0f us; lost %llu\n",
               percentile(g_estimator_1ms.pose_us, 0.5), percentile(g_estimator_1ms.pose_us, 0.99),
               static_cast<unsigned long long>(g_estimator_1ms.injected - g_estimator_1ms.received));
+  for (const ScaleRow& row : g_scale_rows)
+    std::printf("umockdev, live Tracker: %d mice x %.0f Hz for 2 s: %llu of %.0f reports written, "
+                "%llu tracked (lost %llu, queue overflow %llu); frames pushed -> provisional pose p99 %.0f us; "
+                "writer behind its schedule by up to %.1f ms\n",
+                row.mice, row.rate_hz, static_cast<unsigned long long>(row.written), 2.0 * row.mice * row.rate_hz,
+                static_cast<unsigned long long>(row.tracked),
+                static_cast<unsigned long long>(row.written - std::min(row.written, row.tracked)),
+                static_cast<unsigned long long>(row.overflowed), row.prov_p99_us, row.writer_behind_ms);
   const double prov_p99 = percentile(r.prov_us, 0.99);
   std::printf("provisional pose (period 10 ms): read()->provisional_pose() p50 %.1f us p99 %.1f us; period 1 ms: "
               "p50 %.1f us p99 %.1f us (same run's read()->push() p99 %.1f us)\n",
