@@ -7,22 +7,22 @@
 #include <QStyle>
 #include <QTableView>
 
-#include "ab_runner.hpp"
+#include "actions/ab_compare_action.hpp"
+#include "actions/calibration_actions.hpp"
+#include "actions/export_actions.hpp"
+#include "actions/record_action.hpp"
+#include "actions/source_actions.hpp"
+#include "actions/window_actions.hpp"
 #include "app_settings.hpp"
-#include "calibration_actions.hpp"
-#include "export_actions.hpp"
-#include "live_status.hpp"
-#include "mice_table_model.hpp"
-#include "path_view.hpp"
-#include "record_action.hpp"
-#include "replay_bar.hpp"
-#include "residual_plot.hpp"
-#include "source_chooser.hpp"
-#include "source_picker.hpp"
-#include "status_line.hpp"
 #include "tracking_session.hpp"
-#include "twist_plot.hpp"
-#include "window_actions.hpp"
+#include "views/live_status.hpp"
+#include "views/mice_table_model.hpp"
+#include "views/path_view.hpp"
+#include "views/replay_bar.hpp"
+#include "views/residual_plot.hpp"
+#include "views/source_combo.hpp"
+#include "views/status_line.hpp"
+#include "views/twist_plot.hpp"
 
 namespace odomice::ui {
 namespace {
@@ -67,18 +67,18 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   live_status_ = new LiveStatus(session, path_view_, statusBar());
   status_ = new StatusLine(statusBar());
 
-  source_picker_ = new SourcePicker(this);
+  source_combo_ = new SourceCombo(this);
   replay_bar_ = new ReplayBar(session, this);
-  sources_ = new SourceChooser(session, settings_.get(), source_picker_, status_, this);
+  sources_ = new SourceActions(session, settings_.get(), source_combo_, status_, this);
   exports_ = new ExportActions(session, settings_.get(), status_, this);
-  ab_ = new AbRunner(session, settings_.get(), path_view_, status_, this);
+  ab_ = new AbCompareAction(session, settings_.get(), path_view_, status_, this);
   calibration_ = new CalibrationActions(session, settings_.get(), sources_, status_, this);
   WindowParts parts;
   parts.session = session;
   parts.path_view = path_view_;
   parts.residual_plot = residual_plot_;
   parts.twist_plot = twist_plot_;
-  parts.source_picker = source_picker_;
+  parts.source_combo = source_combo_;
   parts.replay_bar = replay_bar_;
   parts.sources = sources_;
   parts.exports = exports_;
@@ -100,7 +100,7 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   connect(session, &TrackingSession::finished, this,
           [this] { status_->showNews(tr("End of %1").arg(session_->description()), 10000); });
   connect(path_view_, &PathView::endErrorChanged, status_, [this](const QString& text) { status_->showReply(text, 10000); });
-  connect(ab_, &AbRunner::finished, this, &MainWindow::abFinished);
+  connect(ab_, &AbCompareAction::finished, this, &MainWindow::abFinished);
 
   if (!restoreGeometry(settings_->geometry())) resize(1380, 860);
   // First run: the table needs a row per mouse, the plots the rest.
@@ -126,7 +126,7 @@ void MainWindow::onSourceChanged() {
   const QString calibration = session_->calibrationLabel();
   // The application's display name ("odomice") is appended by Qt: not here too.
   setWindowTitle(session_->isOpen() ? tr("%1 — calibration %2").arg(session_->description(), calibration) : QString());
-  source_picker_->setCurrentKind(session_->spec().kind);
+  source_combo_->setCurrentKind(session_->spec().kind);
   mice_model_->reload();
   mice_view_->resizeColumnsToContents();
   path_view_->sourceChanged();

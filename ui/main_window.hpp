@@ -1,17 +1,18 @@
 // MainWindow: assembles the views and binds them to one TrackingSession.
-// No logic of its own: the session tracks, the views draw, and one small
-// part per job does what the menus ask — SourceChooser (which source, with
-// which files), ExportActions, AbRunner, CalibrationActions, RecordAction,
-// StatusLine and LiveStatus (the status bar), build_window_actions (where
-// each action sits). The window places the docks, wires the session's
-// signals to the views and keeps its layout in AppSettings.
+// No logic of its own: the session tracks, the views draw (views/), and one
+// small part per job does what the menus ask (actions/) — SourceActions
+// (which source, with which files), ExportActions, AbCompareAction,
+// CalibrationActions, RecordAction — with StatusLine and LiveStatus in the
+// status bar and build_window_actions placing each action. The window
+// places the docks, wires the session's signals to the views and keeps its
+// layout in AppSettings.
 #pragma once
 
 #include <QMainWindow>
 
 #include <memory>
 
-#include "source_factory.hpp"
+#include "model/source_opening.hpp"
 
 class QCustomPlot;
 class QLabel;
@@ -19,7 +20,7 @@ class QTableView;
 
 namespace odomice::ui {
 
-class AbRunner;
+class AbCompareAction;
 class AppSettings;
 class CalibrationActions;
 class CalibrationWizard;
@@ -29,8 +30,8 @@ class MiceTableModel;
 class PathView;
 class ReplayBar;
 class ResidualPlot;
-class SourceChooser;
-class SourcePicker;
+class SourceActions;
+class SourceCombo;
 class StatusLine;
 class TrackingSession;
 class TwistPlot;
@@ -48,15 +49,16 @@ class MainWindow : public QMainWindow {
   ResidualPlot* residualPlot() const { return residual_plot_; }
   TwistPlot* twistPlot() const { return twist_plot_; }
   MiceTableModel* miceModel() const { return mice_model_; }
-  SourcePicker* sourcePicker() const { return source_picker_; }
+  SourceCombo* sourceCombo() const { return source_combo_; }
   ReplayBar* replayBar() const { return replay_bar_; }
   QLabel* liveLabel() const;
 
-  // The status line's (status_line.hpp): errors stay up against news.
+  // The status line's (views/status_line.hpp): errors stay up against news.
   void showError(const QString& message);
   void showNews(const QString& message, int timeout_ms);
 
-  // What the menu actions do once their dialogs were answered (export_actions.hpp, ab_runner.hpp).
+  // What the menu actions do once their dialogs were answered
+  // (actions/export_actions.hpp, actions/ab_compare_action.hpp).
   bool exportCsvTo(const QString& path);
   bool exportMcapTo(const QString& path);
   bool exportPlotTo(QCustomPlot* plot, const QString& path);
@@ -80,13 +82,13 @@ class MainWindow : public QMainWindow {
   TwistPlot* twist_plot_ = nullptr;
   MiceTableModel* mice_model_ = nullptr;
   QTableView* mice_view_ = nullptr;
-  SourcePicker* source_picker_ = nullptr;
+  SourceCombo* source_combo_ = nullptr;
   ReplayBar* replay_bar_ = nullptr;
   StatusLine* status_ = nullptr;
   LiveStatus* live_status_ = nullptr;
-  SourceChooser* sources_ = nullptr;
+  SourceActions* sources_ = nullptr;
   ExportActions* exports_ = nullptr;
-  AbRunner* ab_ = nullptr;
+  AbCompareAction* ab_ = nullptr;
   CalibrationActions* calibration_ = nullptr;
 };
 

@@ -6,7 +6,7 @@
 
 #include <QString>
 
-#include "source_factory.hpp"
+#include "model/source_opening.hpp"
 
 namespace odomice::ui {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "acquisition_worker.hpp"
+#include "model/acquisition_worker.hpp"
 
 namespace odomice::ui {
 

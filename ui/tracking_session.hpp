@@ -24,11 +24,11 @@
 #include <optional>
 #include <vector>
 
-#include "mouse_activity.hpp"
+#include "model/mouse_activity.hpp"
+#include "model/path_decimator.hpp"
+#include "model/source_opening.hpp"
+#include "model/track_history.hpp"
 #include "odomice/error.hpp"
-#include "path_decimator.hpp"
-#include "source_factory.hpp"
-#include "track_history.hpp"
 
 namespace odomice::ui {
 

@@ -28,13 +28,13 @@
 #include <qcustomplot.h>
 
 #include "main_window.hpp"
+#include "model/source_opening.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/simulator.hpp"
-#include "path_view.hpp"
-#include "residual_plot.hpp"
-#include "source_factory.hpp"
 #include "tracking_session.hpp"
-#include "twist_plot.hpp"
+#include "views/path_view.hpp"
+#include "views/residual_plot.hpp"
+#include "views/twist_plot.hpp"
 
 using namespace odomice;
 using namespace odomice::ui;

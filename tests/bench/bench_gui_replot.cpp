@@ -35,11 +35,11 @@
 #include <qcustomplot.h>
 
 #include "odomice/simulator.hpp"
-#include "cached_curve.hpp"
-#include "path_decimator.hpp"
-#include "path_view.hpp"
-#include "step_batch.hpp"
+#include "model/path_decimator.hpp"
+#include "model/step_batch.hpp"
 #include "tracking_session.hpp"
+#include "views/cached_curve.hpp"
+#include "views/path_view.hpp"
 
 using odomice::ui::CachedCurve;
 using odomice::ui::PathDecimator;

@@ -37,13 +37,13 @@
 #include "app_settings.hpp"
 #include "gui_test_support.hpp"
 #include "main_window.hpp"
-#include "odomice/pose_csv.hpp"
+#include "model/source_opening.hpp"
 #include "mouse_colors.hpp"
-#include "path_view.hpp"
-#include "residual_plot.hpp"
-#include "source_factory.hpp"
+#include "odomice/pose_csv.hpp"
 #include "tracking_session.hpp"
-#include "twist_plot.hpp"
+#include "views/path_view.hpp"
+#include "views/residual_plot.hpp"
+#include "views/twist_plot.hpp"
 
 using namespace odomice;
 using namespace odomice::ui;
@@ -481,7 +481,7 @@ class TestMainWindow : public QObject {
 
   void estimated_path_arcs_look_round() {
     // The path view strokes the estimated path through its decimation level
-    // and a sleeve (cached_curve.hpp): on a circle of r = 0.4 m at the view's
+    // and a sleeve (views/cached_curve.hpp): on a circle of r = 0.4 m at the view's
     // scale (2.0 mm/px) no drawn vertex may turn more than 5° (now 3.6°,
     // 181 points). With the sleeve at a quarter of the level (0.5 px) they
     // turned 7.9° (83 points): the polygonal look of

@@ -7,12 +7,12 @@
 #include <numbers>
 #include <random>
 
-#include "cached_curve.hpp"
+#include "model/mouse_activity.hpp"
+#include "model/path_decimator.hpp"
+#include "model/sleeve_simplifier.hpp"
+#include "model/track_history.hpp"
 #include "odomice/frame_log.hpp"
-#include "mouse_activity.hpp"
-#include "path_decimator.hpp"
-#include "sleeve_simplifier.hpp"
-#include "track_history.hpp"
+#include "views/cached_curve.hpp"
 
 using namespace odomice::ui;
 using odomice::FrameLog;

@@ -31,14 +31,14 @@
 #include <memory>
 
 #include "app_settings.hpp"
-#include "connect_dialog.hpp"
+#include "dialogs/connect_dialog.hpp"
 #include "gui_test_support.hpp"
 #include "main_window.hpp"
-#include "path_view.hpp"
 #include "pose_algebra.hpp"
 #include "process_run.hpp"
-#include "remote_source.hpp"
+#include "remote/remote_source.hpp"
 #include "tracking_session.hpp"
+#include "views/path_view.hpp"
 
 using namespace odomice;
 using odomice::test::compose;

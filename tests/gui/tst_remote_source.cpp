@@ -1,5 +1,5 @@
 // "Connect to robot…": odomice-gui tracking a robot's Foxglove WebSocket
-// stream (ui/remote_source.*). A QWebSocketServer on its own thread plays a
+// stream (ui/remote/remote_source.*). A QWebSocketServer on its own thread plays a
 // tiny scripted Foxglove server (serverInfo, advertise, then /odomice/frames
 // message data of a simulated recording, batched by 10 ms of stream time as
 // `odomice serve` does, far faster than real time); the truth is the CLI's
@@ -25,13 +25,13 @@
 
 #include "../../core/src/interop/foxglove_json.hpp"
 #include "gui_test_support.hpp"
-#include "exporters.hpp"
+#include "actions/exporters.hpp"
 #include "main_window.hpp"
-#include "path_view.hpp"
-#include "remote_source.hpp"
-#include "replay_bar.hpp"
+#include "views/path_view.hpp"
+#include "remote/remote_source.hpp"
+#include "views/replay_bar.hpp"
 #include "tracking_session.hpp"
-#include "twist_plot.hpp"
+#include "views/twist_plot.hpp"
 
 using namespace odomice;
 using namespace odomice::ui;

@@ -28,14 +28,14 @@
 #include <random>
 
 #include "gui_test_support.hpp"
+#include "model/step_buffer.hpp"
+#include "model/track_history.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/simulator.hpp"
-#include "path_view.hpp"
-#include "residual_plot.hpp"
-#include "step_buffer.hpp"
-#include "track_history.hpp"
 #include "tracking_session.hpp"
-#include "twist_plot.hpp"
+#include "views/path_view.hpp"
+#include "views/residual_plot.hpp"
+#include "views/twist_plot.hpp"
 
 using namespace odomice;
 using namespace odomice::ui;

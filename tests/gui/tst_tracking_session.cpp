@@ -16,22 +16,22 @@
 
 #include <qcustomplot.h>
 
-#include "acquisition_worker.hpp"
-#include "cached_curve.hpp"
 #include "gui_test_support.hpp"
 #include "main_window.hpp"
-#include "mice_table_model.hpp"
+#include "model/acquisition_worker.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/estimator.hpp"
 #include "odomice/recording.hpp"
 #include "odomice/simulator.hpp"
-#include "path_view.hpp"
-#include "replay_bar.hpp"
-#include "residual_plot.hpp"
-#include "source_picker.hpp"
 #include "startup.hpp"
 #include "tracking_session.hpp"
-#include "twist_plot.hpp"
+#include "views/cached_curve.hpp"
+#include "views/mice_table_model.hpp"
+#include "views/path_view.hpp"
+#include "views/replay_bar.hpp"
+#include "views/residual_plot.hpp"
+#include "views/source_combo.hpp"
+#include "views/twist_plot.hpp"
 
 using namespace odomice;
 using namespace odomice::ui;
@@ -90,7 +90,7 @@ class TestTrackingSession : public QObject {
     QVERIFY(window.openSource(spec));
     QVERIFY(window.windowTitle().contains(QStringLiteral("simulator")));
     QVERIFY(window.windowTitle().contains(QStringLiteral("calibration")));
-    QCOMPARE(window.sourcePicker()->currentKind(), SourceKind::simulator);
+    QCOMPARE(window.sourceCombo()->currentKind(), SourceKind::simulator);
 
     // Real-time replay at 1×: after ~1 s of wall time the path has points
     // (10 ms steps: ~100 per second; > 20 allows for a slow CI machine).
@@ -372,7 +372,7 @@ class TestTrackingSession : public QObject {
              qPrintable(pose_text(p) + QStringLiteral(" vs recorded ") + pose_text(recorded_pose)));
   }
 
-  void source_picker_switches_without_leaking_threads() {
+  void source_combo_switches_without_leaking_threads() {
     const std::string rec = dir_.filePath(QStringLiteral("square.yaml")).toStdString();
     TrackingSession session;
     MainWindow window(&session);
@@ -388,12 +388,12 @@ class TestTrackingSession : public QObject {
       recording.recording_path = rec;
       recording.calibration_path = calibration_;
       QVERIFY(window.openSource(recording));
-      QCOMPARE(window.sourcePicker()->currentKind(), SourceKind::recording);
+      QCOMPARE(window.sourceCombo()->currentKind(), SourceKind::recording);
       QCOMPARE(AcquisitionWorker::threads_alive(), 1);
       QTRY_VERIFY(session.history().size() > 0);
-      // Back to the simulator through the picker itself (Up from "Recording…").
-      window.sourcePicker()->setFocus();
-      QTest::keyClick(window.sourcePicker(), Qt::Key_Up);
+      // Back to the simulator through the combo itself (Up from "Recording…").
+      window.sourceCombo()->setFocus();
+      QTest::keyClick(window.sourceCombo(), Qt::Key_Up);
       QCOMPARE(session.spec().kind, SourceKind::simulator);
       QVERIFY(window.windowTitle().contains(QStringLiteral("simulator")));
       QCOMPARE(AcquisitionWorker::threads_alive(), 1);
@@ -402,10 +402,10 @@ class TestTrackingSession : public QObject {
     // previous run's thread is gone, not leaked.
     // (Down onto "Live mice" from the item above it: Key_End now reaches
     // "Connect to robot…", whose dialog would wait for an address.)
-    auto* picker = window.sourcePicker();
-    picker->setCurrentIndex(picker->findData(int(SourceKind::live)) - 1);  // not a user pick: no signal
-    QTest::keyClick(picker, Qt::Key_Down);
-    QCOMPARE(picker->currentData().toInt(), int(SourceKind::live));
+    auto* combo = window.sourceCombo();
+    combo->setCurrentIndex(combo->findData(int(SourceKind::live)) - 1);  // not a user pick: no signal
+    QTest::keyClick(combo, Qt::Key_Down);
+    QCOMPARE(combo->currentData().toInt(), int(SourceKind::live));
     QVERIFY(AcquisitionWorker::threads_alive() <= 1);
     if (!session.isOpen()) {
       QVERIFY(!window.statusBar()->currentMessage().isEmpty());

@@ -13,11 +13,11 @@
 #include <QTest>
 
 #include "app_settings.hpp"
+#include "dialogs/udev_rule_dialog.hpp"
 #include "main_window.hpp"
 #include "odomice/calibration_file.hpp"
 #include "odomice/udev_rule.hpp"
 #include "tracking_session.hpp"
-#include "udev_rule_dialog.hpp"
 
 using namespace odomice;
 using namespace odomice::ui;

@@ -1,15 +1,15 @@
-#include "calibration_wizard.hpp"
+#include "calibration_wizard/calibration_wizard.hpp"
 
-#include "drive_page.hpp"
-#include "export_page.hpp"
-#include "forward_page.hpp"
-#include "lateral_page.hpp"
-#include "mice_page.hpp"
-#include "results_page.hpp"
-#include "save_page.hpp"
-#include "spin_page.hpp"
-#include "step_panel.hpp"
-#include "umbmark_page.hpp"
+#include "calibration_wizard/drive_page.hpp"
+#include "calibration_wizard/export_page.hpp"
+#include "calibration_wizard/forward_page.hpp"
+#include "calibration_wizard/lateral_page.hpp"
+#include "calibration_wizard/mice_page.hpp"
+#include "calibration_wizard/results_page.hpp"
+#include "calibration_wizard/save_page.hpp"
+#include "calibration_wizard/spin_page.hpp"
+#include "calibration_wizard/step_panel.hpp"
+#include "calibration_wizard/umbmark_page.hpp"
 
 #include <utility>
 

@@ -10,7 +10,7 @@
 
 #include <QWizard>
 
-#include "wizard_context.hpp"
+#include "calibration_wizard/wizard_context.hpp"
 
 namespace odomice::ui {
 

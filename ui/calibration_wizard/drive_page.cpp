@@ -1,4 +1,4 @@
-#include "drive_page.hpp"
+#include "calibration_wizard/drive_page.hpp"
 
 namespace odomice::ui {
 namespace {

@@ -2,7 +2,7 @@
 // rigid-body constraint, and its residual checks the whole calibration.
 #pragma once
 
-#include "maneuver_page.hpp"
+#include "calibration_wizard/maneuver_page.hpp"
 
 namespace odomice::ui {
 

@@ -1,4 +1,4 @@
-#include "export_page.hpp"
+#include "calibration_wizard/export_page.hpp"
 
 #include <QFileDialog>
 #include <QFileInfo>
@@ -8,7 +8,7 @@
 
 #include "odomice/atomic_file.hpp"
 #include "odomice/calibration_file.hpp"
-#include "save_page.hpp"
+#include "calibration_wizard/save_page.hpp"
 
 namespace odomice::ui {
 

@@ -1,4 +1,4 @@
-#include "forward_page.hpp"
+#include "calibration_wizard/forward_page.hpp"
 
 namespace odomice::ui {
 namespace {

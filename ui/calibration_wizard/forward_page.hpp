@@ -1,7 +1,7 @@
 // The forward push: θ of every mouse and its resolution along the push.
 #pragma once
 
-#include "maneuver_page.hpp"
+#include "calibration_wizard/maneuver_page.hpp"
 
 namespace odomice::ui {
 

@@ -1,4 +1,4 @@
-#include "frame_feed.hpp"
+#include "calibration_wizard/frame_feed.hpp"
 
 namespace odomice::ui {
 

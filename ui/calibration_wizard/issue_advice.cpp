@@ -1,4 +1,4 @@
-#include "issue_advice.hpp"
+#include "calibration_wizard/issue_advice.hpp"
 
 namespace odomice::ui {
 namespace {

@@ -1,4 +1,4 @@
-#include "laser_illustration.hpp"
+#include "calibration_wizard/laser_illustration.hpp"
 
 #include <QPainter>
 #include <QPainterPath>

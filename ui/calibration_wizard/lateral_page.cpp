@@ -1,4 +1,4 @@
-#include "lateral_page.hpp"
+#include "calibration_wizard/lateral_page.hpp"
 
 namespace odomice::ui {
 namespace {

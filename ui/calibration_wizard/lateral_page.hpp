@@ -2,7 +2,7 @@
 // two axis resolutions (DESIGN.md §4).
 #pragma once
 
-#include "maneuver_page.hpp"
+#include "calibration_wizard/maneuver_page.hpp"
 
 namespace odomice::ui {
 

@@ -1,4 +1,4 @@
-#include "maneuver_page.hpp"
+#include "calibration_wizard/maneuver_page.hpp"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -12,8 +12,8 @@
 
 #include <cmath>
 
-#include "issue_advice.hpp"
-#include "wizard_context.hpp"
+#include "calibration_wizard/issue_advice.hpp"
+#include "calibration_wizard/wizard_context.hpp"
 
 namespace odomice::ui {
 namespace {

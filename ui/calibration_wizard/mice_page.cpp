@@ -1,4 +1,4 @@
-#include "mice_page.hpp"
+#include "calibration_wizard/mice_page.hpp"
 
 #include <algorithm>
 
@@ -10,9 +10,9 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "calibration_wizard/robot_picture.hpp"
+#include "calibration_wizard/wizard_context.hpp"
 #include "mouse_colors.hpp"
-#include "robot_picture.hpp"
-#include "wizard_context.hpp"
 
 namespace odomice::ui {
 

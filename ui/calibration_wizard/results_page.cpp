@@ -1,4 +1,4 @@
-#include "results_page.hpp"
+#include "calibration_wizard/results_page.hpp"
 
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -13,10 +13,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "calibration_wizard.hpp"
-#include "issue_advice.hpp"
-#include "robot_picture.hpp"
-#include "wizard_context.hpp"
+#include "calibration_wizard/calibration_wizard.hpp"
+#include "calibration_wizard/issue_advice.hpp"
+#include "calibration_wizard/robot_picture.hpp"
+#include "calibration_wizard/wizard_context.hpp"
 
 namespace odomice::ui {
 namespace {

@@ -1,4 +1,4 @@
-#include "robot_picture.hpp"
+#include "calibration_wizard/robot_picture.hpp"
 
 #include <QPainter>
 #include <QPainterPath>

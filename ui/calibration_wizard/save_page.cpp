@@ -1,4 +1,4 @@
-#include "save_page.hpp"
+#include "calibration_wizard/save_page.hpp"
 
 #include <QDir>
 #include <QFileDialog>
@@ -9,8 +9,8 @@
 #include <QLineEdit>
 #include <QPushButton>
 
-#include "surface_store.hpp"
-#include "wizard_context.hpp"
+#include "calibration_wizard/surface_store.hpp"
+#include "calibration_wizard/wizard_context.hpp"
 
 namespace odomice::ui {
 

@@ -1,8 +1,8 @@
-#include "spin_page.hpp"
+#include "calibration_wizard/spin_page.hpp"
 
 #include <QVBoxLayout>
 
-#include "laser_illustration.hpp"
+#include "calibration_wizard/laser_illustration.hpp"
 
 namespace odomice::ui {
 namespace {

@@ -3,7 +3,7 @@
 // Gives every mouse's position.
 #pragma once
 
-#include "maneuver_page.hpp"
+#include "calibration_wizard/maneuver_page.hpp"
 
 namespace odomice::ui {
 

@@ -1,9 +1,9 @@
-#include "step_panel.hpp"
+#include "calibration_wizard/step_panel.hpp"
 
 #include <QLabel>
 #include <QVBoxLayout>
 
-#include "wizard_context.hpp"
+#include "calibration_wizard/wizard_context.hpp"
 
 namespace odomice::ui {
 namespace {

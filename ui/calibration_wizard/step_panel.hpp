@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "odomice/calibration_steps.hpp"
-#include "wizard_context.hpp"
+#include "calibration_wizard/wizard_context.hpp"
 
 class QLabel;
 

@@ -1,8 +1,8 @@
-#include "surface_menu.hpp"
+#include "calibration_wizard/surface_menu.hpp"
 
 #include <QFileInfo>
 
-#include "surface_store.hpp"
+#include "calibration_wizard/surface_store.hpp"
 
 namespace odomice::ui {
 

@@ -1,4 +1,4 @@
-#include "surface_store.hpp"
+#include "calibration_wizard/surface_store.hpp"
 
 #include <QDir>
 #include <QRegularExpression>

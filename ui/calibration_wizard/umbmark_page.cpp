@@ -1,4 +1,4 @@
-#include "umbmark_page.hpp"
+#include "calibration_wizard/umbmark_page.hpp"
 
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -12,7 +12,7 @@
 
 #include "odomice/calibration_export.hpp"
 #include "odomice/calibration_file.hpp"
-#include "save_page.hpp"
+#include "calibration_wizard/save_page.hpp"
 
 namespace odomice::ui {
 namespace {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "odomice/umbmark.hpp"
-#include "wizard_context.hpp"
+#include "calibration_wizard/wizard_context.hpp"
 
 class QDoubleSpinBox;
 class QLabel;

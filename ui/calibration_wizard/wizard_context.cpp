@@ -1,7 +1,7 @@
-#include "wizard_context.hpp"
+#include "calibration_wizard/wizard_context.hpp"
 
-#include "frame_feed.hpp"
-#include "issue_advice.hpp"
+#include "calibration_wizard/frame_feed.hpp"
+#include "calibration_wizard/issue_advice.hpp"
 #include "odomice/live_source.hpp"
 #include "odomice/recording.hpp"
 

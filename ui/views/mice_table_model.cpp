@@ -1,0 +1,122 @@
+#include "views/mice_table_model.hpp"
+
+#include <QBrush>
+#include <QColor>
+#include <QIcon>
+#include <QPainter>
+#include <QPixmap>
+
+#include "mouse_colors.hpp"
+#include "tracking_session.hpp"
+
+namespace odomice::ui {
+namespace {
+
+QIcon light(const QColor& color) {
+  QPixmap pixmap(14, 14);
+  pixmap.fill(Qt::transparent);
+  QPainter painter(&pixmap);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setPen(QPen(color.darker(160), 1));
+  painter.setBrush(color);
+  painter.drawEllipse(QRectF(1.5, 1.5, 11, 11));
+  return QIcon(pixmap);
+}
+
+}  // namespace
+
+MiceTableModel::MiceTableModel(const TrackingSession* session, QObject* parent)
+    : QAbstractTableModel(parent), session_(session) {
+  reload();
+}
+
+int MiceTableModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : rows_; }
+int MiceTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
+
+QString MiceTableModel::health_label(MouseHealth health) {
+  switch (health) {
+    case MouseHealth::ok: return tr("ok");
+    case MouseHealth::outlier: return tr("outlier");
+    case MouseHealth::silent: return tr("silent");
+    case MouseHealth::dropped: return tr("dropped events");
+    case MouseHealth::removed: return tr("unplugged");
+  }
+  return {};
+}
+
+QColor MiceTableModel::health_color(MouseHealth health) {
+  switch (health) {
+    case MouseHealth::ok: return QColor(40, 170, 70);
+    case MouseHealth::outlier: return QColor(220, 50, 40);
+    case MouseHealth::silent: return QColor(240, 170, 0);
+    case MouseHealth::dropped: return QColor(240, 120, 0);
+    case MouseHealth::removed: return QColor(120, 120, 120);
+  }
+  return {};
+}
+
+QVariant MiceTableModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rows_) return {};
+  const auto mouse = std::size_t(index.row());
+  const TrackHistory& history = session_->history();
+  const MouseModel& model = history.mice()[mouse];
+  const MouseHealth health = history.health(mouse);
+  const bool alone = session_->activity().moving_alone(mouse);
+  switch (role) {
+    case Qt::DisplayRole:
+      switch (index.column()) {
+        case Name:
+          return model.device.name.empty() ? tr("mouse %1").arg(index.row() + 1)
+                                           : QString::fromStdString(model.device.name);
+        case Port: return QString::fromStdString(model.device.port);
+        case Status: return health_label(health);
+        case Rate: return QStringLiteral("%1 Hz").arg(session_->activity().rate_hz(mouse), 0, 'f', 0);
+        case Residual:
+          return QStringLiteral("%1 mm").arg(history.last_residual_m(mouse) * 1e3, 0, 'f', 3);
+      }
+      break;
+    case Qt::DecorationRole:
+      if (index.column() == Status) return light(health_color(health));
+      if (index.column() == Name) return light(mouse_color(mouse));
+      break;
+    case Qt::BackgroundRole:
+      if (alone) return QBrush(QColor(255, 240, 150));
+      break;
+    case Qt::ToolTipRole:
+      if (alone) return tr("Only this mouse is moving");
+      return QString::fromStdString(model.device.node);
+    case Qt::TextAlignmentRole:
+      if (index.column() == Rate || index.column() == Residual)
+        return int(Qt::AlignRight | Qt::AlignVCenter);
+      break;
+    case HealthRole: return int(health);
+    case MovingAloneRole: return alone;
+  }
+  return {};
+}
+
+QVariant MiceTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (role != Qt::DisplayRole) return {};
+  if (orientation == Qt::Vertical) return section + 1;
+  switch (section) {
+    case Name: return tr("Mouse");
+    case Port: return tr("Port");
+    case Status: return tr("Status");
+    case Rate: return tr("Report rate");
+    case Residual: return tr("Residual");
+  }
+  return {};
+}
+
+void MiceTableModel::reload() {
+  beginResetModel();
+  rows_ = int(session_->history().mouse_count());
+  endResetModel();
+}
+
+void MiceTableModel::refresh() {
+  if (rows_ != int(session_->history().mouse_count())) return reload();
+  if (rows_ > 0) emit dataChanged(index(0, 0), index(rows_ - 1, ColumnCount - 1));
+}
+
+}  // namespace odomice::ui
