@@ -23,7 +23,7 @@
 #include <atomic>
 #include <cmath>
 
-#include "../../core/src/interop/foxglove_json.hpp"
+#include "odomice/foxglove_json.hpp"
 #include "gui_test_support.hpp"
 #include "actions/exporters.hpp"
 #include "main_window.hpp"

@@ -16,7 +16,7 @@
 #include <set>
 #include <string>
 
-#include "../../core/src/interop/foxglove_json.hpp"
+#include "odomice/foxglove_json.hpp"
 #include "mcap_layout.hpp"
 #include "odomice/mcap_writer.hpp"
 #include "odomice/run_mcap.hpp"
