@@ -236,6 +236,32 @@ class TestTracker : public QObject {
     QCOMPARE(r.frames.size(), with_stranger.size());
   }
 
+  void a_sink_that_asks_gets_the_provisional_pose_after_each_push() {
+    Bed bed("mice/default.json", 3.0);
+    auto [d, tracker, r, source] = bed.parts();
+    struct Provisional final : StepSink {
+      std::vector<TimedPose> poses;
+      bool wants_provisional() const override { return true; }
+      void on_step(const Step&) override {}
+      void on_provisional(const TimedPose& p) override { poses.push_back(p); }
+    } provisional;
+    tracker->add_sink(provisional);
+    constexpr std::size_t kChunk = 100;
+    std::size_t pushes = 0;
+    for (std::size_t i = 0; i < d.frames.size(); i += kChunk, ++pushes) {
+      const std::size_t n = std::min(kChunk, d.frames.size() - i);
+      tracker->push(std::span<const Frame>(d.frames.data() + i, n));
+      // Exactly what the estimator says at once, stamped with the newest frame.
+      const TimedPose now = tracker->provisional_pose();
+      QCOMPARE(provisional.poses.back().t_s, now.t_s);
+      QVERIFY(same_pose(provisional.poses.back().pose, now.pose));
+      QCOMPARE(provisional.poses.back().t_s, d.frames[i + n - 1].t_us * 1e-6);
+    }
+    tracker->push(std::span<const Frame>());  // no frames: nothing new to tell
+    QCOMPARE(provisional.poses.size(), pushes);
+    QVERIFY(r.frames.size() == d.frames.size());  // the Recorder did not ask
+  }
+
   void a_restored_checkpoint_gives_the_same_steps_again() {
     // A backward seek: restore the checkpoint, push the same frames again.
     Bed bed("mice/four-one-faulty.json", 10.0);

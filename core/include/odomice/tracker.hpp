@@ -8,8 +8,9 @@
 //
 //  - Tracker: the engine. Frames are pushed in (with the wall-clock moment
 //    they were read); each is handed to every sink's on_frame(), then to the
-//    estimator; closed steps go to every sink's on_step(). It also holds the
-//    live idle clock (below), pose reset and checkpoints (seek).
+//    estimator; closed steps go to every sink's on_step(), and the
+//    provisional pose after each push to the sinks that ask for it. It also
+//    holds the live idle clock (below), pose reset and checkpoints (seek).
 //  - TrackingRun (tracking_run.hpp): the loop that reads a Source into a
 //    Tracker, paced (as fast as possible, real time × speed, paused) or live.
 //
@@ -70,6 +71,12 @@ class StepSink {
   virtual void on_advance(std::int64_t /*now_us*/) {}
   // finish() ran; its steps came first. No more steps follow.
   virtual void on_finish() {}
+  // A sink that returns true here also gets, after every push() that brought
+  // frames, the provisional pose including them (Estimator::
+  // provisional_pose(): at once, not time-aligned; what a robot's controller
+  // wants). Asked once, when the sink is added.
+  virtual bool wants_provisional() const { return false; }
+  virtual void on_provisional(const TimedPose& /*pose*/) {}
 };
 
 struct TrackerOptions {
@@ -178,6 +185,7 @@ class Tracker {
   TrackerOptions options_;
   Estimator estimator_;
   std::vector<StepSink*> sinks_;
+  std::vector<StepSink*> provisional_sinks_;  // those of sinks_ that want it
   StepCallback on_step_;  // deliver() on this Tracker: rebound when moved
   StreamClock clock_;
   Checkpoint::Counts counts_;  // what a checkpoint keeps besides the estimator

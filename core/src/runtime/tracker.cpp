@@ -39,6 +39,7 @@ Tracker::Tracker(Tracker&& other) noexcept
       options_(other.options_),
       estimator_(std::move(other.estimator_)),
       sinks_(std::move(other.sinks_)),
+      provisional_sinks_(std::move(other.provisional_sinks_)),
       clock_(other.clock_),
       counts_(other.counts_) {
   bind_callback();
@@ -49,6 +50,7 @@ Tracker& Tracker::operator=(Tracker&& other) noexcept {
   options_ = other.options_;
   estimator_ = std::move(other.estimator_);
   sinks_ = std::move(other.sinks_);
+  provisional_sinks_ = std::move(other.provisional_sinks_);
   clock_ = other.clock_;
   counts_ = other.counts_;
   bind_callback();
@@ -57,10 +59,15 @@ Tracker& Tracker::operator=(Tracker&& other) noexcept {
 Tracker::~Tracker() = default;
 
 void Tracker::add_sink(StepSink& sink) {
-  if (std::find(sinks_.begin(), sinks_.end(), &sink) == sinks_.end()) sinks_.push_back(&sink);
+  if (std::find(sinks_.begin(), sinks_.end(), &sink) != sinks_.end()) return;
+  sinks_.push_back(&sink);
+  if (sink.wants_provisional()) provisional_sinks_.push_back(&sink);
 }
 
-void Tracker::remove_sink(StepSink& sink) { std::erase(sinks_, &sink); }
+void Tracker::remove_sink(StepSink& sink) {
+  std::erase(sinks_, &sink);
+  std::erase(provisional_sinks_, &sink);
+}
 
 void Tracker::deliver(const Step& step) {
   ++counts_.steps;
@@ -78,6 +85,10 @@ void Tracker::push(std::span<const Frame> frames, WallClock::time_point read_at)
     if (f.device >= device_to_mouse_.size()) continue;
     if (options_.live && f.kind == FrameKind::motion) clock_.saw(f.t_us, read_at);
     estimator_.push(f, on_step_);
+  }
+  if (!frames.empty() && !provisional_sinks_.empty()) {
+    const TimedPose now = estimator_.provisional_pose();
+    for (StepSink* s : provisional_sinks_) s->on_provisional(now);
   }
 }
 
