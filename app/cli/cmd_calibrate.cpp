@@ -1,6 +1,7 @@
 // odomice calibrate: maneuver recordings → calibration JSON (DESIGN.md §4, §6).
 // -o is written (atomically) only after everything succeeded; an existing -o
 // is read first, to check the spin and to print the per-parameter change.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -27,11 +28,14 @@ Result<Maneuver> read_maneuver(const std::string& path, const Calibration& skele
   auto source = open_recording(path);
   if (!source) return source.error();
   const auto devices = (*source)->devices();
+  // Mice only: a keyboard recorded beside them declares no REL_X/REL_Y.
+  const auto mice = static_cast<std::size_t>(std::count_if(
+      devices.begin(), devices.end(), [](const DeviceInfo& d) { return d.reports_rel_xy.value_or(true); }));
+  if (mice != skeleton.mice.size())
+    return Error{Errc::device_mismatch, path + ": holds " + std::to_string(mice) + " mice, the forward push " +
+                                            std::to_string(skeleton.mice.size())};
   auto map = match_devices(skeleton, devices);
   if (!map) return Error{map.error().code, path + ": " + map.error().message + " of the forward push"};
-  if (devices.size() != skeleton.mice.size())
-    return Error{Errc::device_mismatch, path + ": holds " + std::to_string(devices.size()) +
-                                            " mice, the forward push " + std::to_string(skeleton.mice.size())};
   auto m = record_maneuver(**source, *map, skeleton.mice.size(), kind, value, path);
   if (!m) return m.error();
   if (m->total.empty() || m->duration_s <= 0.0)
@@ -88,6 +92,7 @@ int run_calibrate(const CalibrateArgs& args) {
   input.surface = args.surface;
   Calibration skeleton;
   for (const DeviceInfo& d : (*forward_source)->devices()) {
+    if (!d.reports_rel_xy.value_or(true)) continue;  // a keyboard recorded beside the mice
     input.mice.push_back(DeviceRef{d.port, d.name, d.node});
     input.mouse_dpi.push_back(d.mouse_dpi);
     MouseModel m;

@@ -43,6 +43,18 @@ QByteArray recording(const QByteArray& version = "1", const QByteArray& ndevices
          "    - [  0,   9000,   0,   0,    0] # ------------ SYN_REPORT (0) ---------- +8ms\n";
 }
 
+// A second device's section, appended after the first device's events.
+const char* kMouseCodes = "      0: [0, 1, 2] # EV_SYN\n      1: [272, 273] # EV_KEY\n      2: [0, 1, 8] # EV_REL\n";
+const char* kKeyboardCodes = "      0: [0, 1, 4, 17, 20] # EV_SYN\n      1: [1, 2, 3, 30, 31] # EV_KEY\n"
+                             "      4: [4] # EV_MSC\n      17: [0, 1, 2] # EV_LED\n";
+
+QByteArray second_device(const QByteArray& name, const QByteArray& node, const char* codes) {
+  return "- node: /dev/input/" + node + "\n  evdev:\n    # Name: " + name + "\n    name: \"" + name +
+         "\"\n    id: [3, 16700, 8195, 272]\n    codes:\n" + codes + "    properties: []\n  events:\n"
+         "  - evdev:\n    - [  0,   4000,   4,   4,  30] # EV_MSC / MSC_SCAN 30\n"
+         "    - [  0,   4000,   0,   0,    0] # ------------ SYN_REPORT (0) ---------- +4ms\n";
+}
+
 const char* kCalibration = R"({"format":"odomice-calibration","version":1,"surface":"test",
   "mice":[{"device":{"port":"","name":"Test Mouse","node":"/dev/input/event5"},
   "theta_rad":0,"position_m":[0,0],"counts_per_m":[64000,64000]}]})";
@@ -198,19 +210,59 @@ class TestCli : public QObject {
     QVERIFY2(ok.exit_code == 0, qPrintable(ok.err));
   }
 
-  void two_devices_for_one_mouse_is_bad_input() {
-    // Two recorded devices, one calibrated mouse: the second device matches
-    // nothing, which is an error naming it (DESIGN.md §5).
+  void an_uncalibrated_mouse_is_left_out_with_a_warning() {
+    // Two recorded mice, one calibrated: the second matches nothing; it is
+    // named once in a warning and tracking goes on without it.
     write_file(path("cal.json"), kCalibration);
-    QByteArray rec = recording("1", "2");
-    const int devices_at = rec.indexOf("- node:");
-    const int events_end = rec.size();
-    QByteArray second = rec.mid(devices_at, events_end - devices_at);
-    second.replace("/dev/input/event5", "/dev/input/event6").replace("Test Mouse", "Other Mouse");
-    write_file(path("rec2.yaml"), rec + second);
+    write_file(path("rec2.yaml"), recording("1", "2") + second_device("Other Mouse", "event6", kMouseCodes));
     Run r = run_cli({QStringLiteral("track"), QStringLiteral("--params"), path("cal.json"), path("rec2.yaml")});
+    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    QVERIFY2(r.err.count(QStringLiteral("Other Mouse")) == 1 && r.err.contains(QStringLiteral("left out")),
+             qPrintable(r.err));
+    QVERIFY2(r.out.startsWith(QStringLiteral("t_s,")), qPrintable(r.out));
+  }
+
+  void a_keyboard_in_the_recording_is_skipped_silently() {
+    // libinput record of the robot's mouse and the desktop's keyboard: the
+    // keyboard declares no REL_X/REL_Y and is no candidate, not even by order.
+    write_file(path("cal.json"), kCalibration);
+    write_file(path("kbd.yaml"), recording("1", "2") + second_device("Dell Wired Keyboard", "event3", kKeyboardCodes));
+    Run r = run_cli({QStringLiteral("track"), QStringLiteral("--params"), path("cal.json"), path("kbd.yaml")});
+    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    QVERIFY2(r.err.isEmpty(), qPrintable(r.err));
+    write_file(path("rec1.yaml"), recording());
+    Run plain = run_cli({QStringLiteral("track"), QStringLiteral("--params"), path("cal.json"), path("rec1.yaml")});
+    QCOMPARE(r.out, plain.out);  // the same rows as without the keyboard
+  }
+
+  void fewer_than_two_matched_mice_is_bad_input() {
+    // A two-mouse calibration, a recording of one mouse: no rotation can be
+    // measured; the error says how many matched.
+    write_file(path("cal2m.json"),
+               R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[
+      {"device":{"port":"usb-1","name":"A","node":"/dev/input/event7"},"theta_rad":0,"position_m":[0,0.1],"counts_per_m":[64000,64000]},
+      {"device":{"port":"usb-2","name":"B","node":"/dev/input/event8"},"theta_rad":0,"position_m":[0,-0.1],"counts_per_m":[64000,64000]}]})");
+    write_file(path("rec1.yaml"), recording());
+    Run r = run_cli({QStringLiteral("track"), QStringLiteral("--params"), path("cal2m.json"), path("rec1.yaml")});
     QCOMPARE(r.exit_code, 2);
-    QVERIFY2(r.err.contains(QStringLiteral("Other Mouse")), qPrintable(r.err));
+    QVERIFY2(r.err.contains(QStringLiteral("1 of the source's devices match a mouse of the calibration (need 2)")),
+             qPrintable(r.err));
+  }
+
+  void a_calibrated_mouse_missing_from_the_recording_is_a_warning() {
+    // Three calibrated mice, a recording of two: tracking goes on with the
+    // two, and the third is named.
+    write_file(path("cal3m.json"),
+               R"({"format":"odomice-calibration","version":1,"surface":"test","mice":[
+      {"device":{"port":"","name":"Test Mouse","node":"/dev/input/event5"},"theta_rad":0,"position_m":[0,0.1],"counts_per_m":[64000,64000]},
+      {"device":{"port":"","name":"Other Mouse","node":"/dev/input/event6"},"theta_rad":0,"position_m":[0,-0.1],"counts_per_m":[64000,64000]},
+      {"device":{"port":"usb-3","name":"Third Mouse","node":"/dev/input/event9"},"theta_rad":0,"position_m":[0.1,0],"counts_per_m":[64000,64000]}]})");
+    write_file(path("rec2.yaml"), recording("1", "2") + second_device("Other Mouse", "event6", kMouseCodes));
+    Run r = run_cli({QStringLiteral("track"), QStringLiteral("--params"), path("cal3m.json"), path("rec2.yaml")});
+    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    QVERIFY2(r.err.contains(QStringLiteral("calibrated mouse 3 'Third Mouse' (port usb-3) is not in the source")),
+             qPrintable(r.err));
+    QVERIFY2(!r.err.contains(QStringLiteral("left out")), qPrintable(r.err));  // both recorded mice matched
   }
 };
 

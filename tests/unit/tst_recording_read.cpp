@@ -133,6 +133,7 @@ class TestRecordingRead : public QObject {
       const DeviceInfo& d = loaded->devices[0];
       QCOMPARE(QString::fromStdString(d.name), name);
       QCOMPARE(int(d.bustype), bus);
+      QCOMPARE(d.reports_rel_xy, std::optional<bool>(true));  // "B: 02 03 ...": REL_X and REL_Y
       QCOMPARE(int(d.vendor), vendor);
       QCOMPARE(int(d.product), product);
       QVERIFY(d.port.empty());  // evemu has no phys
@@ -197,6 +198,7 @@ class TestRecordingRead : public QObject {
     QVERIFY(a.phys.empty());
     QCOMPARE(a.port, std::string("usb-0000:00:14.0-1"));  // from LIBINPUT_DEVICE_GROUP
     QCOMPARE(a.mouse_dpi, std::optional<int>(1000));       // "1000@125"
+    QCOMPARE(a.reports_rel_xy, std::optional<bool>(true));  // codes 2: [0, 1, 8, 11]
     const DeviceInfo& b = loaded->devices[1];
     QCOMPARE(b.node, std::string("/dev/input/event7"));
     QCOMPARE(b.name, std::string("PixArt USB Optical Mouse"));

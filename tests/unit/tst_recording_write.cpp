@@ -89,7 +89,11 @@ class TestRecordingWrite : public QObject {
     std::vector<DeviceInfo> got_devices;
     auto got = read_frames(path, &got_devices);
     QVERIFY2(got.ok(), got.ok() ? "" : got.error().message.c_str());
-    QVERIFY(got_devices == devices);  // every field, including the quoted name and dpi
+    // Every field, including the quoted name and dpi; the file declares each
+    // device's REL_X/REL_Y codes, which reading back reports.
+    std::vector<DeviceInfo> expected = devices;
+    for (DeviceInfo& d : expected) d.reports_rel_xy = true;
+    QVERIFY(got_devices == expected);
     QCOMPARE(got->size(), frames.size());
     for (std::size_t i = 0; i < frames.size(); ++i)
       QVERIFY2((*got)[i] == frames[i], qPrintable(QStringLiteral("frame %1 differs").arg(i)));

@@ -48,6 +48,10 @@ struct DeviceInfo {
   std::uint16_t product = 0;
   std::uint16_t version = 0;
   std::optional<int> mouse_dpi;  // udev MOUSE_DPI (default resolution) when known
+  // Whether the device declares both REL_X and REL_Y (a recording lists each
+  // device's event codes: a keyboard recorded beside the mice does not);
+  // nullopt when the source does not say (live sources open only mice).
+  std::optional<bool> reports_rel_xy;
 
   friend bool operator==(const DeviceInfo&, const DeviceInfo&) = default;
 };

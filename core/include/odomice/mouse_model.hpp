@@ -51,11 +51,14 @@ struct Calibration {
   std::string preserved_json;
 };
 
-// For each device of a source, the index of its calibrated mouse. Devices are
-// matched to mice by port, then by node, then by order (DESIGN.md §5); order
-// is used only where the device or the mouse has no port to compare. A device
-// that matches no mouse is an error (Errc::device_mismatch) naming it; a
-// calibrated mouse without a device is allowed (it is simply never heard).
+// For each device of a source, the index of its calibrated mouse (-1: none).
+// Devices are matched to mice by port, then by node, then by order; order is
+// used only where the device or the mouse has no port to compare. A device
+// that declares no REL_X/REL_Y (DeviceInfo::reports_rel_xy false: a keyboard
+// in a recording) is skipped silently; a mouse that matches none is left out
+// with a warning naming it (log_warning), as is a calibrated mouse the source
+// does not have. Fewer than two matched mice (one for a one-mouse
+// calibration) is Errc::device_mismatch naming the mice that matched none.
 Result<std::vector<int>> match_devices(const Calibration& calibration,
                                        const std::vector<DeviceInfo>& devices);
 

@@ -109,8 +109,9 @@ class Odometer {
 
   // The calibrated mice, live (LiveSource). Fails when a mouse cannot be
   // opened (permission_denied names the `input` group and the udev rule),
-  // when none of the calibrated ports is plugged in (not_found), or when a
-  // device matches no calibrated mouse (device_mismatch).
+  // when none of the calibrated ports is plugged in (not_found), or when
+  // fewer than two devices match a calibrated mouse (device_mismatch; a
+  // mouse that matches none is left out with a warning).
   static Result<std::unique_ptr<Odometer>> open_live(Calibration calibration,
                                                      OdometerOptions options = {});
 

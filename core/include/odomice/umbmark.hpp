@@ -66,7 +66,8 @@ Result<Pose2> track_end_pose(Source& source, const Calibration& calibration);
 // end pose when the run is over.
 class UmbmarkRunTracker {
  public:
-  // Errc::device_mismatch when a device matches no calibrated mouse.
+  // Errc::device_mismatch when fewer than two devices match a calibrated
+  // mouse (match_devices()).
   static Result<UmbmarkRunTracker> create(const Calibration& calibration,
                                           const std::vector<DeviceInfo>& devices);
   UmbmarkRunTracker(UmbmarkRunTracker&&) noexcept;

@@ -158,6 +158,18 @@ Result<EvemuHeader> scan_header(const std::string& path) {
       h.info.product = id[2];
       h.info.version = id[3];
       h.have_id = true;
+    } else if (s[0] == 'B') {
+      // "B: TT BB BB ...": the event-code bitmask of event type TT (hex),
+      // byte 0 holding codes 0-7. EV_REL's REL_X and REL_Y are bits 0 and 1.
+      const char* p = s.data() + 2;
+      const char* end = s.data() + s.size();
+      skip_spaces(p, end);
+      const auto type = parse_int<std::int64_t>(p, end, 16);
+      skip_spaces(p, end);
+      const auto bits = parse_int<std::int64_t>(p, end, 16);
+      if (!type || !bits) return parse_error(path, ln.number, "malformed B: line (expected hex type and bytes)");
+      if (!h.info.reports_rel_xy) h.info.reports_rel_xy = false;
+      if (*type == 2 && (*bits & 0x3) == 0x3) h.info.reports_rel_xy = true;
     }
   }
   if (reader.failed()) return reader.error();

@@ -68,6 +68,25 @@ std::optional<std::array<std::uint16_t, 4>> parse_id(std::string_view v) {
 
 // ---- pass 1: headers and section offsets ---------------------------------
 
+// Whether a YAML flow list of integers ("[0, 1, 8, 11] # EV_REL") holds 0 and 1.
+bool has_codes_0_and_1(std::string_view list) {
+  const auto open = list.find('['), close = list.find(']');
+  if (open == std::string_view::npos || close == std::string_view::npos || close < open) return false;
+  bool zero = false, one = false;
+  const char* p = list.data() + open + 1;
+  const char* end = list.data() + close;
+  while (p < end) {
+    while (p < end && (*p == ' ' || *p == ',')) ++p;
+    if (p >= end) break;
+    const auto code = parse_int<std::int64_t>(p, end);
+    if (!code) return false;
+    zero = zero || *code == 0;
+    one = one || *code == 1;
+  }
+  return zero && one;
+}
+
+
 // The pre-scan's state, kept across files: an interrupted RecordingWriter
 // leaves devices 1.. in spool files that continue the main file's
 // `devices:` list (see recover_spools()).
@@ -81,6 +100,7 @@ struct HeaderScan {
   bool in_dev = false;
   std::size_t di = 0, dk = 0, sub_col = npos;
   bool in_props = false;
+  bool in_codes = false;  // inside a device's evdev "codes:" map
 
   // Scans `path` (the recording, or one of its spools) line by line.
   Status scan(const std::string& path);
@@ -168,6 +188,7 @@ Status HeaderScan::scan(const std::string& path) {
       sub = Sub::other;
       sub_col = npos;
       in_props = false;
+      in_codes = false;
       if (!kv) continue;  // e.g. the closing "]" of a multi-line hid: list
       if (kv->key == "node") {
         dev.info.node = yaml_scalar(kv->value).value_or(std::string());
@@ -191,10 +212,20 @@ Status HeaderScan::scan(const std::string& path) {
     // col > dk: inside a device key
     if (sub == Sub::evdev) {
       if (sub_col == npos) sub_col = col;
+      if (in_codes && col > sub_col) {
+        // "TYPE: [CODE, ...] # EV_NAME": the codes of one event type. A
+        // mouse declares EV_REL (2) with REL_X (0) and REL_Y (1).
+        const auto kv = split_key(rest);
+        if (kv && kv->key == "2") dev.info.reports_rel_xy = has_codes_0_and_1(kv->value);
+        continue;
+      }
       if (col != sub_col) continue;
       const auto kv = split_key(rest);
       if (!kv) continue;
-      if (kv->key == "name" || kv->key == "phys") {
+      in_codes = kv->key == "codes";
+      if (in_codes) {
+        dev.info.reports_rel_xy = false;  // until its EV_REL line says otherwise
+      } else if (kv->key == "name" || kv->key == "phys") {
         auto v = yaml_scalar(kv->value);
         if (!v) return parse_error(path, ln.number, "unterminated quoted string in evdev '" +
                                                         std::string(kv->key) + "'");
