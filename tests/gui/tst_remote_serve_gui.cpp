@@ -58,6 +58,19 @@ double monotonic_now_s() {
 // Every thread of this process (QThreads and std::threads alike).
 int thread_count() { return int(QDir(QStringLiteral("/proc/self/task")).entryList(QDir::Dirs | QDir::NoDotAndDotDot).size()); }
 
+// The names of this process's threads (Linux comm: a QThread's objectName,
+// else the program's name), for a failure message: which thread outlived
+// its run.
+QString thread_names() {
+  QStringList names;
+  const QDir tasks(QStringLiteral("/proc/self/task"));
+  for (const QString& tid : tasks.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+    QFile comm(tasks.filePath(tid + QStringLiteral("/comm")));
+    names << (comm.open(QIODevice::ReadOnly) ? QString::fromUtf8(comm.readAll()).trimmed() : tid);
+  }
+  return names.join(QStringLiteral(", "));
+}
+
 using Run = odomice::test::TextRun;
 
 // `odomice ARGS`, killed after 60 s.
@@ -246,7 +259,10 @@ class TestRemoteServeGui : public QObject {
 
     session.close();
     QCOMPARE(RemoteSource::latest_status().has_value(), false);
-    QTRY_COMPARE_WITH_TIMEOUT(thread_count(), threads_before, 5000);
+    QTRY_VERIFY2_WITH_TIMEOUT(thread_count() == threads_before,
+                              qPrintable(QStringLiteral("%1 threads, %2 before: %3")
+                                             .arg(thread_count()).arg(threads_before).arg(thread_names())),
+                              5000);
   }
 
   // SIGKILL of the server mid-run: the window shows the loss and a gap mark,
