@@ -28,6 +28,8 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -67,21 +69,21 @@ struct RunResult {
   bool ok = true;
 };
 
-RunResult run_once(bool with_estimator, double period_s = kDefaultPeriodS) {
-  RunResult r;
-  FakeTestbed bed;
-  std::vector<FakeDevice> mice;
+// `count` fake USB mice in `bed` (ports usb-0000:00:14.0-1..) and the live
+// source reading them; nullptr (the reason on stderr) when the bed fails,
+// e.g. outside umockdev-wrapper.
+std::unique_ptr<LiveSource> open_fake_mice(FakeTestbed& bed, int count, const std::string& name,
+                                           std::vector<FakeDevice>& mice) {
   std::vector<std::string> nodes;
-  for (int i = 0; i < kMice; ++i) {
+  for (int i = 0; i < count; ++i) {
     FakeDevice d;
     d.event_number = 20 + i;
     d.input_number = 40 + i;
-    d.name = "Bench Mouse " + std::to_string(i);
+    d.name = name + " " + std::to_string(i);
     d.phys = "usb-0000:00:14.0-" + std::to_string(i + 1) + "/input0";
     if (!bed.add(d)) {
       std::fprintf(stderr, "bench: %s\n", bed.error().c_str());
-      r.ok = false;
-      return r;
+      return nullptr;
     }
     mice.push_back(d);
     nodes.push_back(d.node());
@@ -89,6 +91,17 @@ RunResult run_once(bool with_estimator, double period_s = kDefaultPeriodS) {
   auto source = LiveSource::open(nodes);
   if (!source) {
     std::fprintf(stderr, "bench: %s\n", source.error().message.c_str());
+    return nullptr;
+  }
+  return std::move(*source);
+}
+
+RunResult run_once(bool with_estimator, double period_s = kDefaultPeriodS) {
+  RunResult r;
+  FakeTestbed bed;
+  std::vector<FakeDevice> mice;
+  const auto source = open_fake_mice(bed, kMice, "Bench Mouse", mice);
+  if (!source) {
     r.ok = false;
     return r;
   }
@@ -132,7 +145,7 @@ RunResult run_once(bool with_estimator, double period_s = kDefaultPeriodS) {
   std::vector<Frame> frames(256);
   const std::int64_t deadline_us = start_us + kReportsPerMouse * 1000 + 2'000'000;
   while (r.received < r.injected && monotonic_now_us() < deadline_us) {
-    auto n = (*source)->read(frames);
+    auto n = source->read(frames);
     if (!n) break;
     const std::int64_t read_us = monotonic_now_us();
     for (std::size_t i = 0; i < *n; ++i) {
@@ -154,8 +167,8 @@ RunResult run_once(bool with_estimator, double period_s = kDefaultPeriodS) {
     }
   }
   writer.join();
-  r.overflowed = (*source)->overflowed_frames();
-  r.late = (*source)->late_frames();
+  r.overflowed = source->overflowed_frames();
+  r.late = source->late_frames();
   r.ok = !writer_failed;
   return r;
 }
@@ -258,21 +271,7 @@ ScaleRow live_tracker_scale(int mice, double rate_hz) {
   ScaleRow row{mice, rate_hz};
   FakeTestbed bed;
   std::vector<FakeDevice> devices;
-  std::vector<std::string> nodes;
-  for (int i = 0; i < mice; ++i) {
-    FakeDevice d;
-    d.event_number = 60 + i;
-    d.input_number = 80 + i;
-    d.name = "Scale Mouse " + std::to_string(i);
-    d.phys = "usb-0000:00:14.0-" + std::to_string(i + 1) + "/input0";
-    if (!bed.add(d)) {
-      row.ok = false;
-      return row;
-    }
-    devices.push_back(d);
-    nodes.push_back(d.node());
-  }
-  auto source = LiveSource::open(nodes);
+  const auto source = open_fake_mice(bed, mice, "Scale Mouse", devices);
   if (!source) {
     row.ok = false;
     return row;
@@ -317,7 +316,7 @@ ScaleRow live_tracker_scale(int mice, double rate_hz) {
     }
     done = true;
   });
-  TrackingRun run(**source, tracker);
+  TrackingRun run(*source, tracker);
   std::vector<double> prov_us;
   const std::int64_t deadline = start_us + 2'000'000 + 2'000'000;
   while (monotonic_now_us() < deadline && !(done && count.motion >= written)) {
@@ -331,7 +330,7 @@ ScaleRow live_tracker_scale(int mice, double rate_hz) {
   writer.join();
   row.written = written;
   row.tracked = count.motion;
-  row.overflowed = (*source)->overflowed_frames();
+  row.overflowed = source->overflowed_frames();
   row.prov_p99_us = percentile(prov_us, 0.99);
   row.writer_behind_ms = double(behind_us) * 1e-3;
   return row;

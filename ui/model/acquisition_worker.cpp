@@ -51,11 +51,16 @@ AcquisitionWorker::AcquisitionWorker(OpenedSource opened, EstimatorOptions estim
   source_ = std::move(opened.source);
   devices_ = source_->devices();
   tracker_.add_sink(*this);
-  run_ = std::make_unique<TrackingRun>(*source_, tracker_, run_options(options));
+  TrackingRunOptions o = run_options(options);
+  // on_frame() records while the run pushes: the recorder's lock is held
+  // around the Tracker calls only, never around a live read() that waits
+  // for the mice (the GUI thread asks recording() meanwhile).
+  o.tracker_mutex = &recorder_mutex_;
+  run_ = std::make_unique<TrackingRun>(*source_, tracker_, o);
 }
 
 void AcquisitionWorker::on_frame(const Frame& f) {
-  if (recorder_) {  // recorder_mutex_ is held by the round (record())
+  if (recorder_) {  // recorder_mutex_ is held by the run around this push
     if (auto st = recorder_->write(f); !st) {
       batch_->errors.push_back("recording stopped: " + st.error().message);
       (void)recorder_->close();
@@ -161,12 +166,10 @@ void AcquisitionWorker::round(StepBatch& local) {
     run_->set_speed(speed_);
     run_->set_paused(paused_);
   }
-  Result<TrackingRun::Round> r{TrackingRun::Round{}};
+  const Result<TrackingRun::Round> r = run_->round();  // records through on_frame()
   {
-    // Frames are recorded by on_frame() as the run pushes them.
     std::lock_guard lock(recorder_mutex_);
-    r = run_->round();
-    if (recorder_) (void)recorder_->flush();
+    if (recorder_ && r && r->frames > 0) (void)recorder_->flush();
   }
   if (!r) {
     local.errors.push_back(r.error().message);
