@@ -9,7 +9,7 @@
 #
 # Only the executables of the selected tests are built (their names are
 # their targets'), not the CLI tier's: on this 2-core machine every target
-# costs CI time. The timings are in README "Continuous integration".
+# costs CI time. The timings are in docs/development.md#continuous-integration.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 launcher=()

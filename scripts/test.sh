@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Command 2 of the README: installs what is missing, builds, runs the whole
-# test suite except the benchmarks (label bench, README "Performance").
+# test suite except the benchmarks (label bench, docs/performance.md).
 #
 # Two builds, each tier in one of them:
 #  - build-asan/ (CMakePresets.json `asan`: AddressSanitizer + UBSan, -O1):
@@ -12,7 +12,7 @@
 #    tiers (cli, gui, packaging: the CLI end to end, the GUI, the installed
 #    package).
 # Each build compiles only what its tiers run (a cold CI machine has 2 cores;
-# times in README "Continuous integration"). ODOMICE_CI_ASAN=0 runs the unit
+# times in docs/development.md#continuous-integration). ODOMICE_CI_ASAN=0 runs the unit
 # and device tiers in build/ instead (no sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
