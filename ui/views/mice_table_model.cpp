@@ -40,6 +40,8 @@ QString MiceTableModel::health_label(MouseHealth health) {
     case MouseHealth::silent: return tr("silent");
     case MouseHealth::dropped: return tr("dropped events");
     case MouseHealth::removed: return tr("unplugged");
+    case MouseHealth::saturated: return tr("too fast");
+    case MouseHealth::noisy: return tr("noisy");
   }
   return {};
 }
@@ -51,6 +53,8 @@ QColor MiceTableModel::health_color(MouseHealth health) {
     case MouseHealth::silent: return QColor(240, 170, 0);
     case MouseHealth::dropped: return QColor(240, 120, 0);
     case MouseHealth::removed: return QColor(120, 120, 120);
+    case MouseHealth::saturated: return QColor(170, 60, 200);
+    case MouseHealth::noisy: return QColor(200, 90, 140);
   }
   return {};
 }

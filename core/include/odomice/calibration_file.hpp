@@ -30,6 +30,8 @@ inline constexpr double kCalibrationMaxAbsThetaRad = 4 * 3.14159265358979323846;
 inline constexpr double kCalibrationMaxAbsPositionM = 10.0;       // sensor from the robot origin, per axis
 inline constexpr double kCalibrationMinCountsPerM = 100.0;        // 2.5 DPI: no mouse is coarser
 inline constexpr double kCalibrationMaxCountsPerM = 1.0e7;        // 254,000 DPI: no mouse is finer
+inline constexpr double kCalibrationMinMaxSpeedMps = 0.05;        // max_speed_mps: a sensor that ...
+inline constexpr double kCalibrationMaxMaxSpeedMps = 20.0;        // ... tracks at least a walking pace
 
 Result<Calibration> load_calibration(const std::string& path);
 

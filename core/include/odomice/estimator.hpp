@@ -101,9 +101,15 @@ struct EstimatorOptions {
   // mice in rounds and may hand a frame over after a later one of another
   // mouse — live tracking uses kLiveReorderWindowS (latency for correctness).
   double reorder_window_s = 0.0005;
+  // > 0: every mouse's tracking speed limit, m/s, instead of the
+  // calibration's max_speed_mps (the CLI's --max-sensor-speed).
+  double max_sensor_speed_mps = 0.0;
 };
 
 inline constexpr double kLiveReorderWindowS = 0.005;
+
+// When no mouse can be trusted, the last twist goes on for at most this long.
+inline constexpr double kCoastS = 0.5;
 
 // Health timing (DESIGN.md §3).
 inline constexpr double kSilentAfterS = 0.3;    // no counts for this long ...
@@ -116,15 +122,24 @@ inline constexpr double kDroppedHealthS = 1.0;  // a dropped marker shows this l
 // a silence, when only the last poll's counts are new).
 inline constexpr double kMaxSensorSpeedMps = 5.0;
 
-// Health of one mouse at one step, worst first in priority when several apply.
+// Health of one mouse at one step. The numeric values are stable (appended
+// only); when several apply, the step reports the most severe:
+// removed > dropped > silent > saturated > noisy > outlier > ok.
 enum class MouseHealth : std::uint8_t {
   ok,
-  outlier,   // rejected by leave-one-out in this step
-  silent,    // no counts for a while although the others moved (lifted? unplugged?)
-  dropped,   // the kernel dropped events recently (SYN_DROPPED)
-  removed,   // the device is unplugged
+  outlier,    // rejected by leave-one-out in this step
+  silent,     // lifted: no counts although the others say it moved
+  dropped,    // the kernel dropped events recently (SYN_DROPPED)
+  removed,    // the device is unplugged
+  saturated,  // its sensor moved faster than it can track (max_speed_mps)
+  noisy,      // its residual stays well above the other mice's (wrong height?)
 };
 const char* to_string(MouseHealth health) noexcept;
+// One plain sentence for a tooltip or a log: what the state means for the
+// user and what to check.
+const char* explain(MouseHealth health) noexcept;
+// Whether the state leaves the mouse out of the step's fit (all but ok).
+inline bool excluded(MouseHealth health) noexcept { return health != MouseHealth::ok; }
 
 struct Step {
   double t_s = 0.0;       // end of the step, on the stream's clock
@@ -136,10 +151,17 @@ struct Step {
   std::vector<std::uint8_t> outlier;    // per calibrated mouse: 1 when rejected
   std::vector<MouseHealth> health;      // per calibrated mouse
   // Per calibrated mouse: 1 when its displacement was a measurement of the
-  // step (present, not removed/dropped/silent) — also when it sent nothing,
-  // which means it did not move. An outlier is active and rejected.
+  // step (present, not removed/dropped/silent/saturated/noisy) — also when it
+  // sent nothing, which means it did not move. An outlier is active and rejected.
   std::vector<std::uint8_t> active;
+  // Per calibrated mouse: the speed of its sensor over the surface that the
+  // step's twist implies, m/s (compare with MouseModel::max_speed_mps).
+  std::vector<double> sensor_speed_mps;
   std::size_t fitted_mice = 0;          // mice the final fit used
+  // No mouse was trustworthy in this step (all lifted, saturated, removed):
+  // the twist continues the last fitted one (for at most kCoastS, then the
+  // robot is taken as still). The pose is a guess here; say so.
+  bool coasted = false;
 };
 
 using StepCallback = std::function<void(const Step&)>;

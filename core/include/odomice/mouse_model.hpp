@@ -30,11 +30,20 @@ struct DeviceRef {
   friend bool operator==(const DeviceRef&, const DeviceRef&) = default;
 };
 
+// The speed up to which a mouse's sensor is assumed to track when its
+// calibration does not say: the paper's PAW3601 is rated 28 in/s (0.71 m/s);
+// most office mice are rated 0.6–1.5 m/s. Past it a sensor under-reads and
+// then loses track (the estimator marks it `saturated`).
+inline constexpr double kDefaultMaxSensorSpeedMps = 0.7;
+
 struct MouseModel {
   DeviceRef device;
   double theta_rad = 0.0;
   Vec2 position_m;
   Vec2 counts_per_m{1.0, 1.0};  // along REL_X, REL_Y
+  // Tracking speed limit of the sensor over its surface (calibration key
+  // "max_speed_mps", optional; written only when not the default).
+  double max_speed_mps = kDefaultMaxSensorSpeedMps;
 
   // Sensor displacement in the robot frame, metres, for counts (dx, dy).
   Vec2 displacement_m(double dx_counts, double dy_counts) const noexcept;

@@ -53,6 +53,13 @@ enum class Scenario { forward, lateral, spin, square, umbmark_cw, umbmark_ccw, a
 const char* to_string(Scenario scenario) noexcept;
 Result<Scenario> parse_scenario(std::string_view name);
 
+// A fixed interval in which a mouse is off the surface (sends nothing; the
+// motion in it is lost). t_s on the stream clock (that of Source::truth()).
+struct LiftOff {
+  double t_s = 0.0;
+  double duration_s = 0.0;
+};
+
 struct SimulatedMouse {
   MouseModel truth;               // true mount and resolution
   double poll_hz = 125.0;         // USB polling rate
@@ -60,11 +67,30 @@ struct SimulatedMouse {
   double noise_fraction = 0.0;    // count noise std-dev per sqrt(distance) (see .cpp)
   double scale_error = 1.0;       // faulty mouse: counts multiplied by this
   double dropout_probability = 0.0;  // faulty mouse: chance a report is lost
+  // Real failures (issue "Mice that fail the way real mice fail"):
+  double max_speed_mps = 0.0;     // true tracking limit (0: none): under-reads
+                                  // from 0.9 × it (−5 % at it), loses track past it
+  std::vector<LiftOff> lift_offs;     // fixed lift-offs
+  double lift_off_rate_hz = 0.0;      // random lift-offs (Poisson, while driving) ...
+  double lift_off_min_s = 0.1;        // ... lasting uniformly between these
+  double lift_off_max_s = 0.5;
+  double noise_gain = 1.0;        // wrong height: count noise multiplied by this
+  double stall_rate_hz = 0.0;     // USB stalls (Poisson): no polls for stall_s,
+  double stall_s = 0.05;          // then the held counts come in one report
+};
+
+// A region of the playfield (world frame, metres) where the surface reads
+// differently: a mouse whose sensor is inside counts `scale` times as many.
+struct SurfacePatch {
+  double x_min_m = 0.0, x_max_m = 0.0;
+  double y_min_m = 0.0, y_max_m = 0.0;
+  double scale = 1.0;
 };
 
 struct SimulatedRobot {
   std::vector<SimulatedMouse> mice;
   double surface_scale = 1.0;     // the surface stretches every mouse's counts
+  std::vector<SurfacePatch> surface_patches;
 };
 
 struct SimulationOptions {
@@ -86,6 +112,25 @@ struct SimulationOptions {
   double idle_s = 0.2;            // still time at the start and at the end
   double truth_period_s = 0.01;   // spacing of truth() poses (plus the end)
 };
+
+// What the simulator did wrong on purpose, for scoring detection: one
+// interval per fault of one mouse, on the stream clock (µs, like Frame::t_us).
+enum class SimulatedFault : std::uint8_t {
+  lifted,      // off the surface (fixed, random or a seam of the bumpy drive)
+  over_speed,  // sensor speed above 0.9 × its max_speed_mps
+  stalled,     // USB stall: reports held
+  patch,       // sensor over a surface patch
+};
+const char* to_string(SimulatedFault fault) noexcept;
+struct FaultInterval {
+  std::size_t mouse = 0;  // index into SimulatedRobot::mice
+  SimulatedFault kind = SimulatedFault::lifted;
+  std::int64_t begin_us = 0, end_us = 0;
+};
+// Every fault interval of the run make_simulator(robot, options) streams
+// (deterministic for the seed), in time order of begin_us.
+std::vector<FaultInterval> simulated_faults(const SimulatedRobot& robot,
+                                            const SimulationOptions& options);
 
 // The stream's clock starts here: truth()'s t_s == Frame::t_us / 1e6.
 inline constexpr std::int64_t kSimulationStartUs = 1'000'000;

@@ -40,6 +40,13 @@ MouseModel parse_mouse(const json& m, const std::string& path) {
       throw FieldError{path + ".counts_per_m[" + std::to_string(k) + "]",
                        "must be a resolution from 100 to 1e7 counts per metre"};
   }
+  if (auto it = m.find("max_speed_mps"); it != m.end()) {
+    const double v = finite_number(*it, path + ".max_speed_mps");
+    if (!(v >= kCalibrationMinMaxSpeedMps && v <= kCalibrationMaxMaxSpeedMps))
+      throw FieldError{path + ".max_speed_mps",
+                       "must be a sensor tracking speed from 0.05 to 20 m/s"};
+    mouse.max_speed_mps = v;
+  }
   return mouse;
 }
 
@@ -169,6 +176,10 @@ std::string serialize_calibration(const Calibration& cal) {
     jm["theta_rad"] = m.theta_rad;
     jm["position_m"] = {m.position_m.x, m.position_m.y};
     jm["counts_per_m"] = {m.counts_per_m.x, m.counts_per_m.y};
+    if (m.max_speed_mps != kDefaultMaxSensorSpeedMps)
+      jm["max_speed_mps"] = m.max_speed_mps;
+    else
+      jm.erase("max_speed_mps");
     mice.push_back(std::move(jm));
   }
   doc["mice"] = std::move(mice);

@@ -108,6 +108,7 @@ struct Estimator::Impl {
     step.outlier.assign(n, 0);
     step.health.assign(n, MouseHealth::ok);
     step.active.assign(n, 0);
+    step.sensor_speed_mps.assign(n, 0.0);
     step.duration_s = options.period_s;
     d.assign(n, Vec2{});
     eligible.assign(n, 0);
@@ -405,6 +406,7 @@ struct Estimator::Impl {
     for (std::size_t i = 0; i < n; ++i) {
       MouseState& m = ms[i];
       const Vec2 p = fit.model.predict(mice[i].position_m);
+      step.sensor_speed_mps[i] = std::hypot(p.x, p.y) / (period_us * 1e-6);
       if (m.mapped && !m.removed_in_step) {
         step.residual_m[i] = std::hypot(d[i].x - p.x, d[i].y - p.y);
         if (d[i].x == 0.0 && d[i].y == 0.0 && !in_drop[i]) {

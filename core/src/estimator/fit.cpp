@@ -29,8 +29,31 @@ const char* to_string(MouseHealth health) noexcept {
     case MouseHealth::silent: return "silent";
     case MouseHealth::dropped: return "dropped";
     case MouseHealth::removed: return "removed";
+    case MouseHealth::saturated: return "saturated";
+    case MouseHealth::noisy: return "noisy";
   }
   return "unknown";
+}
+
+const char* explain(MouseHealth health) noexcept {
+  switch (health) {
+    case MouseHealth::ok: return "agrees with the other mice";
+    case MouseHealth::outlier:
+      return "disagrees with the other mice in this step and is left out of it";
+    case MouseHealth::silent:
+      return "sends no counts while the other mice say it moved: lifted off the surface "
+             "(a seam, a bump, too high) or stuck";
+    case MouseHealth::dropped:
+      return "the kernel dropped some of its events; its counts around them are left out";
+    case MouseHealth::removed: return "unplugged";
+    case MouseHealth::saturated:
+      return "its sensor moves faster than it can track (its max_speed_mps): it under-reads "
+             "or loses track, and is left out until the robot slows down";
+    case MouseHealth::noisy:
+      return "its counts stay much noisier than the other mice's (sensor too high, a bent "
+             "mount, a poor surface) and are left out";
+  }
+  return "unknown state";
 }
 
 StepTwist fit_twist(const Vec2* m, const Vec2* d, const double* w, std::size_t k) noexcept {
