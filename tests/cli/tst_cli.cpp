@@ -107,6 +107,54 @@ class TestCli : public QObject {
     QCOMPARE(to_stdout.out, QString::fromUtf8(f.readAll()));
   }
 
+  void track_csv_names_each_mouse_health() {
+    // Mouse 3 of four-one-faulty.json reads 20 % long: its health_2 column
+    // must say so while the robot moves, the healthy mice's must not.
+    const QString mice = resource("mice/four-one-faulty.json");
+    Run sim = run_cli({QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("square"),
+                       QStringLiteral("--mice"), mice, QStringLiteral("--seed"), QStringLiteral("5"),
+                       QStringLiteral("-o"), path("faulty.yaml")});
+    QVERIFY2(sim.exit_code == 0, qPrintable(sim.err));
+    Run track = run_cli({QStringLiteral("track"), QStringLiteral("--params"), mice, path("faulty.yaml")});
+    QVERIFY2(track.exit_code == 0, qPrintable(track.err));
+    const QStringList lines = track.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QVERIFY(lines.size() > 100);
+    const QStringList header = lines[0].split(QLatin1Char(','));
+    // The older columns keep their places; the new ones come last.
+    QCOMPARE(header.mid(0, 7), QStringLiteral("t_s,x_m,y_m,phi_rad,vx_m,vy_m,omega_rad").split(QLatin1Char(',')));
+    QCOMPARE(header.mid(7, 4), QStringLiteral("residual_m_0,residual_m_1,residual_m_2,residual_m_3").split(QLatin1Char(',')));
+    QCOMPARE(header.mid(11, 4), QStringLiteral("outlier_0,outlier_1,outlier_2,outlier_3").split(QLatin1Char(',')));
+    QCOMPARE(header.mid(15), QStringLiteral("health_0,health_1,health_2,health_3,coasted").split(QLatin1Char(',')));
+    const QStringList words{QStringLiteral("ok"),      QStringLiteral("outlier"),   QStringLiteral("silent"),
+                            QStringLiteral("dropped"), QStringLiteral("removed"),   QStringLiteral("saturated"),
+                            QStringLiteral("noisy")};
+    int moving = 0, coasted = 0;
+    int flagged[4] = {0, 0, 0, 0}, outlier_word[4] = {0, 0, 0, 0};
+    for (qsizetype r = 1; r < lines.size(); ++r) {
+      const QStringList f = lines[r].split(QLatin1Char(','));
+      QCOMPARE(f.size(), header.size());
+      for (int i = 0; i < 4; ++i) {
+        const QString& h = f[15 + i];
+        QVERIFY2(words.contains(h), qPrintable(lines[r]));
+        // The outlier flag and the word agree.
+        if (h == QStringLiteral("outlier")) QCOMPARE(f[11 + i], QStringLiteral("1"));
+        if (std::hypot(f[4].toDouble(), f[5].toDouble()) < 1e-4) continue;  // < 10 mm/s: too slow to tell
+        if (i == 0) ++moving;
+        if (h != QStringLiteral("ok")) ++flagged[i];
+        if (h == QStringLiteral("outlier")) ++outlier_word[i];
+      }
+      QVERIFY2(f[19] == QStringLiteral("0") || f[19] == QStringLiteral("1"), qPrintable(lines[r]));
+      coasted += f[19] == QStringLiteral("1");
+    }
+    qInfo("%d moving steps; not ok: %d %d %d %d; coasted steps: %d", moving, flagged[0], flagged[1], flagged[2],
+          flagged[3], coasted);
+    QVERIFY(moving > 100);
+    QVERIFY2(flagged[2] > moving * 9 / 10, qPrintable(QString::number(flagged[2])));
+    QVERIFY(outlier_word[2] > 0);
+    for (int i : {0, 1, 3}) QVERIFY2(flagged[i] < moving / 50, qPrintable(QString::number(flagged[i])));
+    QCOMPARE(coasted, 0);  // three good mice: always one to trust
+  }
+
   void info_sums_of_a_known_file() {
     write_file(path("small.yaml"), recording());
     Run info = run_cli({QStringLiteral("info"), path("small.yaml"), QStringLiteral("--json")});

@@ -1,9 +1,13 @@
 // odomice/pose_csv.hpp — poses as CSV (DESIGN.md §5).
 //
 // Header `t_s,x_m,y_m,phi_rad` first; the estimator's rows add the fitted
-// twist and, per calibrated mouse i, `residual_m_i` and `outlier_i`. One row
-// per step; the last row is the final pose. Truth files (simulator) carry
-// only the first four columns.
+// twist (`vx_m,vy_m,omega_rad`), then per calibrated mouse i (0-based, in
+// calibration order) `residual_m_i` (m), `outlier_i` (0/1), `health_i` (the
+// MouseHealth word: ok, outlier, silent, dropped, removed, saturated, noisy),
+// and last `coasted` (1: no mouse was trusted, the pose continues the last
+// motion — a guess). Columns are only ever appended: a reader that wants
+// the pose takes the first four. One row per step; the last row is the
+// final pose. Truth files (simulator) carry only the first four columns.
 #pragma once
 
 #include <cstddef>

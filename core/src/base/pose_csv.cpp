@@ -16,7 +16,8 @@ void PoseCsvWriter::write_header() {
   std::fputs("t_s,x_m,y_m,phi_rad,vx_m,vy_m,omega_rad", out_);
   for (std::size_t i = 0; i < mouse_count_; ++i) std::fprintf(out_, ",residual_m_%zu", i);
   for (std::size_t i = 0; i < mouse_count_; ++i) std::fprintf(out_, ",outlier_%zu", i);
-  std::fputc('\n', out_);
+  for (std::size_t i = 0; i < mouse_count_; ++i) std::fprintf(out_, ",health_%zu", i);
+  std::fputs(",coasted\n", out_);
 }
 
 void PoseCsvWriter::write(const Step& s) {
@@ -27,7 +28,11 @@ void PoseCsvWriter::write(const Step& s) {
     std::fprintf(out_, ",%.4g", i < s.residual_m.size() ? s.residual_m[i] : 0.0);
   for (std::size_t i = 0; i < mouse_count_; ++i)
     std::fprintf(out_, ",%d", i < s.outlier.size() ? int(s.outlier[i]) : 0);
-  std::fputc('\n', out_);
+  for (std::size_t i = 0; i < mouse_count_; ++i) {
+    std::fputc(',', out_);
+    std::fputs(to_string(i < s.health.size() ? s.health[i] : MouseHealth::ok), out_);
+  }
+  std::fputs(s.coasted ? ",1\n" : ",0\n", out_);
 }
 
 Status write_pose_csv(const std::string& path, const std::vector<TimedPose>& poses) {
