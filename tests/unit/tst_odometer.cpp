@@ -127,6 +127,64 @@ class TestOdometer : public QObject {
              qPrintable(describe(last.pose) + QStringLiteral(" vs truth ") + describe(true_end)));
   }
 
+  void health_of_every_update_is_the_steps() {
+    // four-one-faulty.json: mouse 3 reads 20 % long. Every update carries
+    // the step's health per mouse with its reason, the sensor speeds, the
+    // limit and the coasted flag — the estimator's, update for update.
+    auto robot = load_simulated_robot(resource("mice/four-one-faulty.json"));
+    QVERIFY2(robot, robot ? "" : robot.error().message.c_str());
+    const Calibration calibration = calibration_of(*robot);
+    SimulationOptions drive = arcs();
+    drive.noise = true;
+    auto reference_source = make_simulator(*robot, drive);
+    const std::vector<Step> reference = estimate(*reference_source, calibration);
+
+    auto odometer = Odometer::open_simulator(calibration, *robot, drive, flat_out());
+    QVERIFY2(odometer, odometer ? "" : odometer.error().message.c_str());
+    Recorded recorded;
+    QVERIFY((*odometer)->start([&recorded](const OdometryUpdate& u) {
+      std::lock_guard lock(recorded.mutex);
+      recorded.updates.push_back(u);
+    }));
+    QVERIFY((*odometer)->wait());
+    QCOMPARE(recorded.updates.size(), reference.size());
+    std::size_t faulty_flagged = 0, fastest = 0;
+    double top_speed_mps = 0.0;
+    for (std::size_t s = 0; s < reference.size(); ++s) {
+      const OdometryUpdate& u = recorded.updates[s];
+      const Step& step = reference[s];
+      QCOMPARE(u.coasted, step.coasted);
+      QCOMPARE(u.mice.size(), std::size_t(4));
+      for (std::size_t i = 0; i < u.mice.size(); ++i) {
+        const MouseStatus& m = u.mice[i];
+        QCOMPARE(m.health, step.health[i]);
+        QCOMPARE(std::string(m.reason), std::string(explain(step.health[i])));
+        QCOMPARE(m.sensor_speed_mps, step.sensor_speed_mps[i]);
+        QCOMPARE(m.max_speed_mps, kDefaultMaxSensorSpeedMps);  // the file names no limit
+        if (m.sensor_speed_mps > top_speed_mps) top_speed_mps = m.sensor_speed_mps, fastest = i;
+      }
+      if (u.mice[2].health != MouseHealth::ok) ++faulty_flagged;
+    }
+    qInfo("mouse 3 not ok in %zu of %zu updates; fastest sensor %.3f m/s (mouse %zu)", faulty_flagged,
+          reference.size(), top_speed_mps, fastest + 1);
+    QVERIFY2(faulty_flagged > reference.size() / 2, qPrintable(QString::number(faulty_flagged)));
+    QVERIFY(top_speed_mps > 0.05);  // the speeds are filled in, not left at 0
+    const OdometryUpdate last = (*odometer)->latest();
+    QCOMPARE(std::string(last.mice[2].reason), std::string(explain(last.mice[2].health)));
+
+    // The command line's override holds every mouse to one limit; before the
+    // first step too (latest() of an odometer that did not start).
+    OdometerOptions slow = flat_out();
+    slow.estimator.max_sensor_speed_mps = 1.5;
+    auto capped = Odometer::open_simulator(calibration, *robot, drive, slow);
+    QVERIFY(capped);
+    for (const MouseStatus& m : (*capped)->latest().mice) {
+      QCOMPARE(m.max_speed_mps, 1.5);
+      QCOMPARE(std::string(m.reason), std::string(explain(MouseHealth::ok)));
+    }
+    QVERIFY(!(*capped)->latest().coasted);
+  }
+
   void recording_equals_estimator() {
     // The recording path: the simulator's frames written to a file, read back
     // by the odometer and by the estimator directly.

@@ -17,6 +17,9 @@
 //   for (;;) {                                  // the robot's control loop
 //     odomice::OdometryUpdate u = (*odometer)->latest();
 //     use(u.pose.x_m, u.pose.y_m, u.pose.phi_rad);
+//     if (u.coasted) slow_down();               // no mouse trusted: the pose is a guess
+//     for (const auto& m : u.mice)              // why a mouse is left out, in words
+//       if (m.health != odomice::MouseHealth::ok) log(m.reason);
 //     if (!(*odometer)->running()) break;       // a recording ended, or an error
 //   }
 //   (*odometer)->stop();
@@ -69,9 +72,19 @@ namespace odomice {
 
 // Health of one calibrated mouse at the latest step.
 struct MouseStatus {
-  MouseHealth health = MouseHealth::ok;  // ok / outlier / silent / dropped / removed
+  // ok / outlier / silent (lifted) / dropped / removed / saturated / noisy:
+  // every state but ok leaves the mouse out of the step's fit.
+  MouseHealth health = MouseHealth::ok;
+  // explain(health): one plain sentence for a log line or a robot's UI
+  // (static text, never null; no allocation per step).
+  const char* reason = explain(MouseHealth::ok);
   double residual_m = 0.0;   // its disagreement with the fitted motion over the step
   bool outlier = false;      // left out of this step's fit by leave-one-out
+  // The speed of its sensor over the floor that the step's motion implies,
+  // m/s, and the limit it is held to (odomice/speed_limit.hpp): near the
+  // limit its counts under-read and the mouse is `saturated`.
+  double sensor_speed_mps = 0.0;
+  double max_speed_mps = kDefaultMaxSensorSpeedMps;
   std::uint64_t frames = 0;  // motion frames received from it since open
 };
 
@@ -84,6 +97,10 @@ struct OdometryUpdate {
   std::uint64_t steps = 0;        // steps so far (0: no step yet, pose is the start pose)
   std::uint64_t resets = 0;       // reset_pose() calls so far
   std::size_t fitted_mice = 0;    // mice the latest step's fit used
+  // No mouse could be trusted in the latest step (all lifted, saturated,
+  // unplugged...): the pose continued the last motion for up to kCoastS and
+  // is a GUESS — a controller should slow down or re-localise, not steer by it.
+  bool coasted = false;
   std::vector<MouseStatus> mice;  // one per calibrated mouse, in calibration order
 };
 

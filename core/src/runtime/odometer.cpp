@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "odomice/speed_limit.hpp"
 #include "odomice/tracking_run.hpp"
 
 namespace odomice {
@@ -30,6 +31,8 @@ Odometer::Impl::Impl(Calibration cal, std::unique_ptr<Source> src, std::vector<i
       source_description(source->description()),
       tracker(calibration.mice, device_to_mouse, tracker_options(options, *source, live)) {
   current.mice.resize(calibration.mice.size());
+  for (std::size_t i = 0; i < current.mice.size(); ++i)
+    current.mice[i].max_speed_mps = speed_limit_mps(calibration.mice[i], options.estimator);
   latest = current;
   tracker.add_sink(*this);
 }
@@ -46,12 +49,15 @@ void Odometer::Impl::on_step(const Step& step) {
   current.twist = step.twist;
   current.step_s = step.duration_s;
   current.fitted_mice = step.fitted_mice;
+  current.coasted = step.coasted;
   ++current.steps;
   for (std::size_t i = 0; i < current.mice.size(); ++i) {
     MouseStatus& m = current.mice[i];
     m.health = i < step.health.size() ? step.health[i] : MouseHealth::ok;
+    m.reason = explain(m.health);
     m.residual_m = i < step.residual_m.size() ? step.residual_m[i] : 0.0;
     m.outlier = i < step.outlier.size() && step.outlier[i] != 0;
+    m.sensor_speed_mps = i < step.sensor_speed_mps.size() ? step.sensor_speed_mps[i] : 0.0;
   }
   {
     std::lock_guard lock(latest_mutex);
