@@ -24,6 +24,7 @@
 #include "odomice/recording.hpp"
 #include "odomice/remote/channels.hpp"
 #include "odomice/remote/foxglove_server.hpp"
+#include "odomice/speed_limit.hpp"
 #include "odomice/tracking_run.hpp"
 #include "track_sinks.hpp"
 
@@ -70,11 +71,12 @@ Result<remote::ServerOptions> parse_listen(const std::string& text) {
 // StepSink of the run's Tracker.
 class Publisher final : public StepSink {
  public:
-  Publisher(remote::FoxgloveServer& server, const Calibration& calibration,
+  Publisher(remote::FoxgloveServer& server, const Calibration& calibration, const EstimatorOptions& estimator,
             std::vector<DeviceInfo> devices, std::vector<int> device_to_mouse)
       : server_(server), devices_(std::move(devices)), device_to_mouse_(std::move(device_to_mouse)),
         dropped_(calibration.mice.size(), 0) {
-    for (const MouseModel& m : calibration.mice) mice_.push_back({m.device.name, m.device.port});
+    for (const MouseModel& m : calibration.mice)
+      mice_.push_back({m.device.name, m.device.port, speed_limit_mps(m, estimator)});
   }
 
   void on_frame(const Frame& f) override {
@@ -223,7 +225,7 @@ int run_serve(const ServeArgs& args) {
               static_cast<unsigned>((*server)->port()));
   std::fflush(stdout);
 
-  Publisher pub(**server, *calibration, devices, *device_to_mouse);
+  Publisher pub(**server, *calibration, *est_options, devices, *device_to_mouse);
   tracker.add_sink(pub);
 
   while (args.wait_subscribers > 0 && (*server)->subscribed_clients() < args.wait_subscribers &&

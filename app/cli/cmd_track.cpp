@@ -10,6 +10,7 @@
 #include "odomice/calibration_file.hpp"
 #include "odomice/recording.hpp"
 #include "odomice/run_mcap.hpp"
+#include "odomice/speed_limit.hpp"
 #include "odomice/tracking_run.hpp"
 #include "track_sinks.hpp"
 
@@ -52,7 +53,9 @@ int run_track(const TrackArgs& args) {
                         args.recording + ": " + tracker.error().message + " in " + args.params});
 
   if (wants_mcap(args.output)) {
-    auto exporter = RunMcapExporter::create(args.output, (*source)->devices(), calibration->mice,
+    // The health messages name the limit each mouse is held to.
+    auto exporter = RunMcapExporter::create(args.output, (*source)->devices(),
+                                            with_speed_limits(calibration->mice, *options),
                                             tracker->device_to_mouse());
     if (!exporter) return report(exporter.error());
     tracker->add_sink(*exporter);

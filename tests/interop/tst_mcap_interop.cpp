@@ -15,6 +15,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "odomice/estimator.hpp"
 #include "odomice/pose_csv.hpp"
 #include "process_run.hpp"
 
@@ -166,10 +167,41 @@ class TestMcapInterop : public QObject {
     const QJsonArray health =
         topics[QStringLiteral("/odomice/health")][QStringLiteral("last")][QStringLiteral("mice")].toArray();
     QCOMPARE(health.size(), mouse_count);
-    for (const auto& m : health)
-      QVERIFY(QStringList({QStringLiteral("ok"), QStringLiteral("outlier"), QStringLiteral("silent"),
-                           QStringLiteral("dropped"), QStringLiteral("removed")})
-                  .contains(m[QStringLiteral("status")].toString()));
+    const QStringList states{QStringLiteral("ok"),      QStringLiteral("outlier"), QStringLiteral("silent"),
+                             QStringLiteral("dropped"), QStringLiteral("removed"), QStringLiteral("saturated"),
+                             QStringLiteral("noisy")};
+    for (const auto& m : health) QVERIFY(states.contains(m[QStringLiteral("status")].toString()));
+
+    // Over the whole run (read_mcap.js checked every message's reason and
+    // coasted flag): each mouse's statuses, one reason each, a speed, and
+    // the calibration's limit (these files name none: 0.7 m/s).
+    const QJsonObject summary = got[QStringLiteral("health")].toObject();
+    QCOMPARE(summary[QStringLiteral("messages")].toInteger(), steps);
+    const QJsonArray per_mouse = summary[QStringLiteral("perMouse")].toArray();
+    QCOMPARE(per_mouse.size(), mouse_count);
+    const bool faulty = mice.endsWith(QStringLiteral("four-one-faulty.json"));
+    for (int i = 0; i < mouse_count; ++i) {
+      const QJsonObject m = per_mouse[i].toObject();
+      const QJsonObject statuses = m[QStringLiteral("statuses")].toObject();
+      for (const QString& s : statuses.keys()) QVERIFY2(states.contains(s), qPrintable(s));
+      QCOMPARE(m[QStringLiteral("limitsMps")].toArray(), QJsonArray{0.7});
+      QVERIFY2(m[QStringLiteral("maxSensorSpeedMps")].toDouble() > 0.05 &&
+                   m[QStringLiteral("maxSensorSpeedMps")].toDouble() < 3.0,
+               qPrintable(QString::number(m[QStringLiteral("maxSensorSpeedMps")].toDouble())));
+      const qint64 ok = statuses[QStringLiteral("ok")].toInteger();
+      qInfo("mouse %d: %s", i + 1, QJsonDocument(statuses).toJson(QJsonDocument::Compact).constData());
+      // Mouse 3 of four-one-faulty.json reads 20 % long: flagged through
+      // most of the run (the outliers show as such); every other mouse ok.
+      if (faulty && i == 2) {
+        QVERIFY2(ok < steps / 3, qPrintable(QString::number(ok)));
+        QVERIFY(statuses[QStringLiteral("outlier")].toInteger() > 0);
+        QCOMPARE(m[QStringLiteral("reasons")][QStringLiteral("outlier")].toString(),
+                 QString::fromUtf8(odomice::explain(odomice::MouseHealth::outlier)));
+      } else {
+        QVERIFY2(ok > steps * 95 / 100, qPrintable(QString::number(ok)));
+      }
+    }
+    QCOMPARE(summary[QStringLiteral("coasted")].toInteger(), 0);  // always a good mouse to trust
   }
 
   void live_tracking_to_mcap_is_refused_clearly() {

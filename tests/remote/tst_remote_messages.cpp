@@ -172,6 +172,28 @@ class TestRemoteMessages : public QObject {
     QCOMPARE(h["mice"][2]["status"].get<std::string>(), std::string("removed"));
     QCOMPARE(h["mice"][2]["residual_m"].get<double>(), 0.0);  // NaN is not JSON
     QCOMPARE(h["mice"][2]["name"].get<std::string>(), std::string("C\xef\xbf\xbd"));  // bad UTF-8 replaced
+    // The added fields: the reason in words, the speeds (a Step without
+    // sensor speeds gives 0), the default limit, and the coasted flag.
+    QCOMPARE(h["mice"][1]["reason"].get<std::string>(), std::string(odomice::explain(odomice::MouseHealth::outlier)));
+    QCOMPARE(h["mice"][0]["sensor_speed_mps"].get<double>(), 0.0);
+    QCOMPARE(h["mice"][2]["max_speed_mps"].get<double>(), odomice::kDefaultMaxSensorSpeedMps);
+    QCOMPARE(h["coasted"].get<bool>(), false);
+
+    // Every state has its word and its reason; speeds and limits per mouse.
+    step.health = {odomice::MouseHealth::silent, odomice::MouseHealth::saturated, odomice::MouseHealth::noisy};
+    step.sensor_speed_mps = {0.31, 0.93, std::numeric_limits<double>::infinity()};
+    step.coasted = true;
+    const auto c = nlohmann::json::parse(odomice::remote::encode_health(
+        step, {{"A", "usb-1", 0.7}, {"B", "usb-2", 0.8}, {"C", "usb-3", 1.5}}, {0, 0, 0}));
+    QCOMPARE(c["coasted"].get<bool>(), true);
+    const char* words[] = {"silent", "saturated", "noisy"};
+    for (std::size_t i = 0; i < 3; ++i) {
+      QCOMPARE(c["mice"][i]["status"].get<std::string>(), std::string(words[i]));
+      QCOMPARE(c["mice"][i]["reason"].get<std::string>(), std::string(odomice::explain(step.health[i])));
+    }
+    QCOMPARE(c["mice"][1]["sensor_speed_mps"].get<double>(), 0.93);
+    QCOMPARE(c["mice"][1]["max_speed_mps"].get<double>(), 0.8);
+    QCOMPARE(c["mice"][2]["sensor_speed_mps"].get<double>(), 0.0);  // not finite: 0 (JSON has no inf)
 
     std::vector<odomice::DeviceInfo> devices(2);
     devices[0].name = "m0";
@@ -205,6 +227,40 @@ class TestRemoteMessages : public QObject {
       QVERIFY2(!parsed.is_discarded(), c.schema_name.data());
       QCOMPARE(parsed["title"].get<std::string>(), std::string(c.schema_name));
     }
+  }
+
+  // The protocol doc's health example is what the encoder writes for it, and
+  // every field the encoder writes is a property of the advertised schema
+  // (a strict client validating against it would reject anything else).
+  void health_example_and_schema_agree() {
+    odomice::Step step;
+    step.t_s = 12.4;
+    step.health = {odomice::MouseHealth::ok, odomice::MouseHealth::silent};
+    step.residual_m = {1.2e-5, 0.0021};
+    step.outlier = {0, 0};
+    step.sensor_speed_mps = {0.42, 0.45};
+    const std::string message = odomice::remote::encode_health(
+        step, {{"Genius Laser Mouse", "usb-0000:00:14.0-1", 0.7}, {"Logitech B100", "usb-0000:00:14.0-2", 0.7}}, {0, 0});
+    QFile doc(QStringLiteral(ODOMICE_DOCS_DIR "/remote-protocol.md"));
+    QVERIFY(doc.open(QIODevice::ReadOnly));
+    QVERIFY2(doc.readAll().contains(QByteArray::fromStdString("```json\n" + message + "\n```")), message.c_str());
+
+    const auto schema = nlohmann::json::parse(odomice::foxglove::mouse_health_schema());
+    const auto parsed = nlohmann::json::parse(message);
+    for (const auto& [key, value] : parsed.items()) QVERIFY2(schema["properties"].contains(key), key.c_str());
+    for (const auto& key : schema["required"]) QVERIFY(parsed.contains(key.get<std::string>()));
+    const auto& item = schema["properties"]["mice"]["items"];
+    for (const auto& mouse : parsed["mice"]) {
+      for (const auto& [key, value] : mouse.items()) QVERIFY2(item["properties"].contains(key), key.c_str());
+      for (const auto& key : item["required"]) QVERIFY(mouse.contains(key.get<std::string>()));
+      const auto& states = item["properties"]["status"]["enum"];
+      QVERIFY(std::find(states.begin(), states.end(), mouse["status"]) != states.end());
+    }
+    // The enum names every health state, in the order of their values.
+    const auto& states = item["properties"]["status"]["enum"];
+    QCOMPARE(states.size(), std::size_t(7));
+    for (std::size_t v = 0; v < states.size(); ++v)
+      QCOMPARE(states[v].get<std::string>(), std::string(odomice::to_string(odomice::MouseHealth(v))));
   }
 
   // Every committed seed and crash reproducer of fuzz_remote_message keeps

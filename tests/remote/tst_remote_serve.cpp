@@ -209,6 +209,55 @@ class TestRemoteServe : public QObject {
     QCOMPARE(tf.value(QStringLiteral("child_frame_id")).toString(), QStringLiteral("robot"));
   }
 
+  // /odomice/health over the wire: four-one-faulty.json's mouse 3 (20 %
+  // long) is named with its state and reason, every mouse with its sensor
+  // speed and the limit it is held to, and each message with `coasted`.
+  void health_names_the_faulty_mouse() {
+    const QString faulty = resource("mice/four-one-faulty.json");
+    Run sim = run_cli({QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("forward"),
+                       QStringLiteral("--mice"), faulty, QStringLiteral("--seed"), QStringLiteral("3"),
+                       QStringLiteral("-o"), path("faulty.yaml")});
+    QVERIFY2(sim.exit_code == 0, qPrintable(sim.err));
+    Server server;
+    QString why;
+    QVERIFY2(server.start({QStringLiteral("--params"), faulty, QStringLiteral("--speed"), QStringLiteral("0"),
+                           QStringLiteral("--exit-at-end"), QStringLiteral("--wait-for-subscribers"), QStringLiteral("1"),
+                           path("faulty.yaml")},
+                          &why),
+             qPrintable(why));
+    NodeClient client;
+    client.start(server.port, {QStringLiteral("--subscribe"), QStringLiteral("/odomice/health")}, path("health.json"));
+    const QJsonObject s = client.finish();
+    QCOMPARE(server.finish(), 0);
+    QVERIFY2(!s.isEmpty(), qPrintable(QString::fromUtf8(client.process->readAllStandardError())));
+    QCOMPARE(s.value(QStringLiteral("errors")).toArray().size(), 0);
+    const int messages = s.value(QStringLiteral("counts")).toObject().value(QStringLiteral("/odomice/health")).toInt();
+    QVERIFY2(messages > 20, qPrintable(QString::number(messages)));  // 10 Hz over a few seconds
+    const QJsonObject h = s.value(QStringLiteral("health")).toObject();
+    QCOMPARE(h.value(QStringLiteral("coasted_missing")).toInt(), 0);
+    QCOMPARE(h.value(QStringLiteral("coasted")).toInt(), 0);
+    const QJsonObject statuses = h.value(QStringLiteral("statuses")).toObject();
+    QCOMPARE(statuses.size(), 4);
+    qInfo("statuses per mouse: %s", QJsonDocument(statuses).toJson(QJsonDocument::Compact).constData());
+    for (int i = 0; i < 4; ++i) {
+      const QString key = QString::number(i);
+      const QJsonObject st = statuses.value(key).toObject();
+      const int ok = st.value(QStringLiteral("ok")).toInt();
+      if (i == 2) {
+        QVERIFY2(st.value(QStringLiteral("outlier")).toInt() > messages / 3, qPrintable(QString::number(ok)));
+      } else {
+        QVERIFY2(ok > messages * 9 / 10, qPrintable(QString::number(ok)));
+      }
+      QCOMPARE(h.value(QStringLiteral("max_speed_mps")).toObject().value(key).toArray(), QJsonArray{0.7});
+      const double fastest = h.value(QStringLiteral("max_sensor_speed_mps")).toObject().value(key).toDouble();
+      QVERIFY2(fastest > 0.05 && fastest < 2.0, qPrintable(QString::number(fastest)));
+    }
+    const QJsonObject reasons = h.value(QStringLiteral("reasons")).toObject();
+    QCOMPARE(reasons.value(QStringLiteral("outlier")).toString(),
+             QStringLiteral("disagrees with the other mice in this step and is left out of it"));
+    QCOMPARE(reasons.value(QStringLiteral("ok")).toString(), QStringLiteral("agrees with the other mice"));
+  }
+
   // One viewer stalls (a raw client with a 4 KiB receive buffer that never
   // reads after subscribing to everything), another reads /odomice/pose.
   // The reader still gets every pose, the replay keeps its real-time

@@ -367,6 +367,7 @@ class TestMcapWriter : public QObject {
     devices[1].name = "B";
     std::vector<MouseModel> mice(2);
     mice[1].position_m = {0.1, 0.0};
+    mice[1].max_speed_mps = 1.25;
     RunMcapExporter x(McapWriter(memory_sink(bytes), "memory"), devices, mice, {0, 1});
     for (std::int64_t t_us : {1000, 5000, 9999, 10000, 15000})
       x.add_frame(Frame{t_us, DeviceIndex(t_us % 2), t_us == 9999 ? FrameKind::dropped : FrameKind::motion, 1, 2});
@@ -374,8 +375,10 @@ class TestMcapWriter : public QObject {
     s.residual_m = {0.0, 0.0};
     s.outlier = {0, 0};
     s.health = {MouseHealth::ok, MouseHealth::ok};
+    s.sensor_speed_mps = {0.5, 0.25};
     for (int i = 1; i <= 3; ++i) {
       s.t_s = 0.01 * i;
+      if (i == 3) s.health[1] = MouseHealth::saturated, s.coasted = true;
       x.add_step(s);
     }
     QVERIFY(x.finish().ok());
@@ -392,6 +395,25 @@ class TestMcapWriter : public QObject {
         R"("index":1,"name":"B","port":"","status":"ok","residual_m":0,"outlier":false,"dropped_count":1)";
     QVERIFY(std::any_of(f.messages.begin(), f.messages.end(),
                         [&](const auto& m) { return m.data.find(marked) != std::string::npos; }));
+    // The last step's health: mouse 1 saturated with its reason, its speed
+    // against its own limit (the calibration's), and the coasted flag.
+    // (Escaped strings: moc misreads raw strings that end in a quote.)
+    const std::string saturated =
+        "\"index\":1,\"name\":\"B\",\"port\":\"\",\"status\":\"saturated\",\"residual_m\":0,"
+        "\"outlier\":false,\"dropped_count\":1,\"reason\":\"" +
+        std::string(explain(MouseHealth::saturated)) +
+        "\",\"sensor_speed_mps\":0.25,\"max_speed_mps\":1.25}],\"coasted\":true}";
+    const std::string first_ok = "\"reason\":\"" + std::string(explain(MouseHealth::ok)) +
+                                 "\",\"sensor_speed_mps\":0.5,\"max_speed_mps\":0.7},";
+    QCOMPARE(std::count_if(f.messages.begin(), f.messages.end(),
+                           [&](const auto& m) { return m.data.find(saturated) != std::string::npos; }),
+             1L);
+    QCOMPARE(std::count_if(f.messages.begin(), f.messages.end(),
+                           [&](const auto& m) { return m.data.find(first_ok) != std::string::npos; }),
+             3L);
+    QCOMPARE(std::count_if(f.messages.begin(), f.messages.end(),
+                           [&](const auto& m) { return m.data.find(R"("coasted":false})") != std::string::npos; }),
+             2L);
   }
 };
 

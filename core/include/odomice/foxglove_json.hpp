@@ -60,13 +60,17 @@ void append_frame_transform(std::string& out, std::uint64_t t_ns, const Pose2& p
                             std::string_view parent = kWorldFrame,
                             std::string_view child = kRobotFrame);
 
-// One calibrated mouse as health messages name it.
+// One calibrated mouse as health messages name it, with the tracking speed
+// limit it is held to (odomice/speed_limit.hpp).
 struct MouseLabel {
   std::string name;
   std::string port;
+  double max_speed_mps = kDefaultMaxSensorSpeedMps;
 };
-// Per calibrated mouse i: step.health[i], step.residual_m[i], step.outlier[i]
-// and dropped_counts[i] (dropped markers seen so far).
+// Per calibrated mouse i: step.health[i] as `status` with its explain() as
+// `reason`, step.residual_m[i], step.outlier[i], dropped_counts[i] (dropped
+// markers seen so far), step.sensor_speed_mps[i] and mice[i].max_speed_mps;
+// and the step's `coasted` flag.
 void append_mouse_health(std::string& out, std::uint64_t t_ns, const Step& step,
                          std::span<const MouseLabel> mice,
                          std::span<const std::uint64_t> dropped_counts);

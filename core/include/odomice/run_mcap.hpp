@@ -7,9 +7,11 @@
 //   /tf                    foxglove.FrameTransform world → robot, one per step
 //   /odomice/mice/<i>/pose foxglove.PoseInFrame    calibrated mouse i's sensor in
 //                                                  the world, along its nose; one per step
-//   /odomice/health        odomice.MouseHealth     residual, outlier flag, status of
-//                                                  every mouse, one per step (the live
-//                                                  stream thins it to 10 Hz; a file keeps all)
+//   /odomice/health        odomice.MouseHealth     status and its reason, residual, outlier
+//                                                  flag, sensor speed and limit of every
+//                                                  mouse, and the coasted flag; one per step
+//                                                  (the live stream thins it to 10 Hz; a
+//                                                  file keeps all)
 //   /odomice/frames        odomice.RawFrames       the source's frames in batches of
 //                                                  frames_batch_s of stream time
 // Log and publish times are the steps' / frames' stream clock in ns (a
@@ -50,7 +52,9 @@ struct RunMcapCounts {
 class RunMcapExporter final : public StepSink {
  public:
   // `devices` are the source's (RawFrames' device list; a live source may
-  // append: call set_devices()), `mice` the calibration, `device_to_mouse`
+  // append: call set_devices()), `mice` the calibration (their max_speed_mps
+  // is the limit the health messages name: with_speed_limits() of
+  // odomice/speed_limit.hpp when the estimator overrides it), `device_to_mouse`
   // from match_devices() (dropped markers are counted per mouse through it).
   static Result<RunMcapExporter> create(const std::string& path, std::vector<DeviceInfo> devices,
                                         std::vector<MouseModel> mice,

@@ -193,17 +193,27 @@ void append_mouse_health(std::string& out, std::uint64_t t_ns, const Step& step,
   for (std::size_t i = 0; i < mice.size(); ++i) {
     if (i) out += ',';
     append_entry_head(out, i, mice[i].name, mice[i].port);
+    const MouseHealth health = i < step.health.size() ? step.health[i] : MouseHealth::ok;
     out += R"(,"status":")";
-    out += i < step.health.size() ? to_string(step.health[i]) : "ok";
+    out += to_string(health);
     out += R"(","residual_m":)";
     append_json_number(out, i < step.residual_m.size() ? step.residual_m[i] : 0.0);
     out += R"(,"outlier":)";
     out += (i < step.outlier.size() && step.outlier[i]) ? "true" : "false";
     out += R"(,"dropped_count":)";
     append_int(out, static_cast<std::int64_t>(i < dropped_counts.size() ? dropped_counts[i] : 0));
+    // Appended after the fields of before (a client that reads by key, or
+    // a strict one comparing prefixes, sees the old message unchanged).
+    out += R"(,"reason":)";
+    append_json_string(out, explain(health));
+    out += R"(,"sensor_speed_mps":)";
+    append_json_number(out, i < step.sensor_speed_mps.size() ? step.sensor_speed_mps[i] : 0.0);
+    out += R"(,"max_speed_mps":)";
+    append_json_number(out, mice[i].max_speed_mps);
     out += '}';
   }
-  out += "]}";
+  out += R"(],"coasted":)";
+  out += step.coasted ? "true}" : "false}";
 }
 
 void append_raw_frames(std::string& out, std::uint64_t t_ns, std::span<const DeviceInfo> devices,

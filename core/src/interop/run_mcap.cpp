@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "odomice/foxglove_json.hpp"
+#include "odomice/speed_limit.hpp"
 #include "odomice/tracking_run.hpp"
 
 namespace odomice {
@@ -63,7 +64,7 @@ struct RunMcapExporter::Impl {
   // is plugged in), else by the calibration's record of it.
   void relabel() {
     labels.clear();
-    for (const auto& m : mice) labels.push_back({m.device.name, m.device.port});
+    for (const auto& m : mice) labels.push_back({m.device.name, m.device.port, m.max_speed_mps});
     for (std::size_t d = 0; d < devices.size() && d < device_to_mouse.size(); ++d) {
       const int i = device_to_mouse[d];
       if (i < 0 || std::size_t(i) >= labels.size()) continue;
@@ -163,8 +164,8 @@ const RunMcapCounts& RunMcapExporter::counts() const noexcept { return impl_->co
 Status export_run_mcap(const std::string& path, Source& source, const std::vector<MouseModel>& mice,
                        const std::vector<int>& device_to_mouse, const EstimatorOptions& estimator_options,
                        RunMcapOptions options, double until_s) {
-  auto exporter = RunMcapExporter::create(path, source.devices(), mice, device_to_mouse,
-                                          std::move(options));
+  auto exporter = RunMcapExporter::create(path, source.devices(), with_speed_limits(mice, estimator_options),
+                                          device_to_mouse, std::move(options));
   if (!exporter) return std::move(exporter).error();
   TrackerOptions tracker_options;
   tracker_options.estimator = estimator_options;

@@ -7,7 +7,10 @@
 //                       "logTimesNs": [every message's log time, as strings]}},
 //    "statistics": {...}, "chunks": N,
 //    "chunkIndexes": {"compressions": [...], "compressedBytes", "uncompressedBytes"},
-//    "windowed": {"topic", "count"}, "frames": {"total", "perDevice": [...]}}
+//    "windowed": {"topic", "count"}, "frames": {"total", "perDevice": [...]},
+//    "health": {"perMouse": [{"statuses": {status: n}, "reasons": {status: reason},
+//                             "maxSensorSpeedMps", "limitsMps": [distinct max_speed_mps]}],
+//               "coasted": n, "messages": n}}   (from /odomice/health)
 // Chunks may be zstd-compressed: both readers decompress them with fzstd (an
 // independent zstd decoder in plain JavaScript, no WebAssembly to fetch).
 // It reads the file twice — McapIndexedReader (summary, chunk and message
@@ -61,6 +64,7 @@ async function readIndexed(buf) {
   }
   const byId = new Map(Object.values(topics).map((t) => [t.id, t]));
   const frames = { total: 0, perDevice: [] };
+  const health = { perMouse: [], coasted: 0, messages: 0 };
   for await (const msg of reader.readMessages({ validateCrcs: true })) {
     const t = byId.get(msg.channelId);
     if (!t) fail(`message on unknown channel ${msg.channelId}`);
@@ -82,6 +86,24 @@ async function readIndexed(buf) {
     t.lastLogTimeNs = msg.logTime.toString();
     t.logTimesNs.push(t.lastLogTimeNs);
     t.last = parsed;
+    if (t.schema === "odomice.MouseHealth") {
+      health.messages += 1;
+      if (parsed.coasted === true) health.coasted += 1;
+      else if (parsed.coasted !== false) fail(`${t.topic} message ${msg.sequence}: coasted is not a boolean`);
+      for (const m of parsed.mice) {
+        while (health.perMouse.length <= m.index)
+          health.perMouse.push({ statuses: {}, reasons: {}, maxSensorSpeedMps: 0, limitsMps: [] });
+        const h = health.perMouse[m.index];
+        h.statuses[m.status] = (h.statuses[m.status] ?? 0) + 1;
+        if (typeof m.reason !== "string" || m.reason.length === 0)
+          fail(`${t.topic} message ${msg.sequence}: mouse ${m.index} has no reason`);
+        if ((h.reasons[m.status] ?? m.reason) !== m.reason)
+          fail(`${t.topic}: status ${m.status} with two reasons`);
+        h.reasons[m.status] = m.reason;
+        h.maxSensorSpeedMps = Math.max(h.maxSensorSpeedMps, m.sensor_speed_mps);
+        if (!h.limitsMps.includes(m.max_speed_mps)) h.limitsMps.push(m.max_speed_mps);
+      }
+    }
     if (t.schema === "odomice.RawFrames") {
       for (const f of parsed.frames) {
         if (f.kind !== "motion") continue;
@@ -111,7 +133,7 @@ async function readIndexed(buf) {
     uncompressedBytes: reader.chunkIndexes.reduce((n, c) => n + Number(c.uncompressedSize), 0),
   };
   const windowed = await readWindow(reader, topics, s);
-  return { topics, statistics, chunks: reader.chunkIndexes.length, chunkIndexes, windowed, frames };
+  return { topics, statistics, chunks: reader.chunkIndexes.length, chunkIndexes, windowed, frames, health };
 }
 
 // One topic over the middle third of the run through the indexes: the same

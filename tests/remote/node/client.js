@@ -14,7 +14,10 @@
 //   {"serverInfo", "channels", "status":[...], "counts":{topic:n},
 //    "last":{topic:message}, "first":{topic:message}, "log_time_ordered":{topic:bool},
 //    "last_log_time_ns":{topic:"n"}, "closed":bool, "timed_out":bool,
-//    "frames":{port:{"motion","dropped","sum_dx","sum_dy"}}}   (from /odomice/frames)
+//    "frames":{port:{"motion","dropped","sum_dx","sum_dy"}},   (from /odomice/frames)
+//    "health":{"statuses":{index:{status:n}}, "reasons":{status:reason},
+//              "max_speed_mps":{index:[distinct]}, "max_sensor_speed_mps":{index:v},
+//              "coasted":n, "coasted_missing":n}}              (from /odomice/health)
 // --done-file F is created once N motion frames (all devices) have arrived
 // and then K (default 30) more /odomice/pose messages: the steps holding the
 // last frames have closed (a live server closes them 200 ms after the mice
@@ -69,6 +72,7 @@ const summary = {
   last_log_time_ns: {},
   errors: [],
   frames: {},
+  health: { statuses: {}, reasons: {}, max_speed_mps: {}, max_sensor_speed_mps: {}, coasted: 0, coasted_missing: 0 },
   closed: false,
   timed_out: false,
 };
@@ -154,6 +158,19 @@ client.on("message", ({ subscriptionId, timestamp, data }) => {
   }
   summary.counts[topic] += 1;
   summary.last[topic] = message;
+  if (topic === "/odomice/health") {
+    const h = summary.health;
+    if (message.coasted === true) h.coasted += 1;
+    else if (message.coasted !== false) h.coasted_missing += 1;
+    for (const m of message.mice) {
+      const st = (h.statuses[m.index] ??= {});
+      st[m.status] = (st[m.status] ?? 0) + 1;
+      h.reasons[m.status] = m.reason;
+      const limits = (h.max_speed_mps[m.index] ??= []);
+      if (!limits.includes(m.max_speed_mps)) limits.push(m.max_speed_mps);
+      h.max_sensor_speed_mps[m.index] = Math.max(h.max_sensor_speed_mps[m.index] ?? 0, m.sensor_speed_mps);
+    }
+  }
   if (topic === "/odomice/frames") {
     // What a remote estimator would consume: raw counts per device port.
     if (log) summary.devices = message.devices;
