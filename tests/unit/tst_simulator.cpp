@@ -101,6 +101,25 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// FNV-1a over every frame's stamp, device, kind and counts: a fingerprint of a stream.
+std::uint64_t checksum(const std::vector<Frame>& frames) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](std::int64_t v) {
+    for (int b = 0; b < 8; ++b) {
+      h ^= static_cast<std::uint64_t>(v >> (8 * b)) & 0xFFu;
+      h *= 1099511628211ull;
+    }
+  };
+  for (const Frame& f : frames) {
+    mix(f.t_us);
+    mix(f.device);
+    mix(static_cast<std::int64_t>(f.kind));
+    mix(f.dx);
+    mix(f.dy);
+  }
+  return h;
+}
+
 }  // namespace
 
 class TestSimulator : public QObject {
@@ -351,6 +370,45 @@ class TestSimulator : public QObject {
     }
   }
 
+  void existing_streams_unchanged_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<int>("scenario");
+    QTest::addColumn<int>("seed");
+    QTest::addColumn<double>("dropout");  // mouse 2's dropout_probability
+    QTest::addColumn<quint64>("expected");
+    QTest::addColumn<int>("frames");
+    // Computed from the simulator BEFORE the fault models of issue 17 were
+    // added (commit 86b71f7): without a fault key the streams must stay bit
+    // for bit what they were, so every recorded figure and golden file holds.
+    QTest::newRow("default arcs seed 1") << QStringLiteral("default.json") << int(Scenario::arcs) << 1 << 0.0
+                                         << quint64(0x5d41fe02304dc2e2ull) << 36613;
+    QTest::newRow("default square seed 3") << QStringLiteral("default.json") << int(Scenario::square) << 3 << 0.0
+                                           << quint64(0x855a71fd6dd83241ull) << 315922;
+    QTest::newRow("default spin seed 5") << QStringLiteral("default.json") << int(Scenario::spin) << 5 << 0.0
+                                         << quint64(0x30cd6fe76e0adc42ull) << 27655;
+    QTest::newRow("faulty arcs dropouts seed 2") << QStringLiteral("four-one-faulty.json") << int(Scenario::arcs) << 2
+                                                 << 0.1 << quint64(0xd055b52ba35f1e4dull) << 35794;
+  }
+  void existing_streams_unchanged() {
+    QFETCH(QString, file);
+    QFETCH(int, scenario);
+    QFETCH(int, seed);
+    QFETCH(double, dropout);
+    QFETCH(quint64, expected);
+    QFETCH(int, frames);
+    SimulatedRobot robot = load_robot(qPrintable(file));
+    robot.mice[1].dropout_probability = dropout;
+    SimulationOptions o;
+    o.scenario = static_cast<Scenario>(scenario);
+    o.seed = static_cast<std::uint64_t>(seed);
+    const Run r = run(robot, o);
+    const std::uint64_t sum = checksum(r.frames);
+    qInfo("%s: %zu frames, checksum 0x%016llx", QTest::currentDataTag(), r.frames.size(),
+          static_cast<unsigned long long>(sum));
+    QCOMPARE(static_cast<int>(r.frames.size()), frames);
+    QCOMPARE(quint64(sum), expected);
+  }
+
   void deterministic_for_a_seed() {
     const SimulatedRobot robot = default_simulated_robot();
     SimulationOptions o;
@@ -550,6 +608,23 @@ class TestSimulator : public QObject {
     QTest::newRow("misspelt key") << QStringLiteral(R"({"poll_rate": 500})") << ok << QStringLiteral("mice[1].simulation.poll_rate is not a simulation key");
     QTest::newRow("misspelt top key") << ok << QStringLiteral(R"({"surface": 1})") << QStringLiteral("simulation.surface is not");
     QTest::newRow("top not an object") << ok << QStringLiteral("7") << QStringLiteral("field simulation must");
+    QTest::newRow("max_speed negative") << QStringLiteral(R"({"max_speed_mps": -0.7})") << ok << QStringLiteral("mice[1].simulation.max_speed_mps must be a speed in [0, 20]");
+    QTest::newRow("lift_offs not an array") << QStringLiteral(R"({"lift_offs": {"t_s": 2}})") << ok << QStringLiteral("mice[1].simulation.lift_offs must be an array");
+    QTest::newRow("lift_off without duration") << QStringLiteral(R"({"lift_offs": [{"t_s": 2}]})") << ok << QStringLiteral("mice[1].simulation.lift_offs[0].duration_s is missing");
+    QTest::newRow("lift_off zero duration") << QStringLiteral(R"({"lift_offs": [{"t_s": 2, "duration_s": 0.1}, {"t_s": 3, "duration_s": 0}]})") << ok << QStringLiteral("mice[1].simulation.lift_offs[1].duration_s must be a duration");
+    QTest::newRow("lift_off before 0") << QStringLiteral(R"({"lift_offs": [{"t_s": -1, "duration_s": 0.2}]})") << ok << QStringLiteral("lift_offs[0].t_s must be >= 0");
+    QTest::newRow("lift_off misspelt") << QStringLiteral(R"({"lift_offs": [{"t": 2, "duration_s": 0.2}]})") << ok << QStringLiteral("lift_offs[0].t is not a simulation key");
+    QTest::newRow("lift_off_rate negative") << QStringLiteral(R"({"lift_off_rate_hz": -1})") << ok << QStringLiteral("mice[1].simulation.lift_off_rate_hz must be a rate");
+    QTest::newRow("lift_off_duration reversed") << QStringLiteral(R"({"lift_off_duration_s": [0.5, 0.1]})") << ok << QStringLiteral("mice[1].simulation.lift_off_duration_s must be [min, max]");
+    QTest::newRow("lift_off_duration one number") << QStringLiteral(R"({"lift_off_duration_s": 0.3})") << ok << QStringLiteral("mice[1].simulation.lift_off_duration_s must be an array of 2 numbers");
+    QTest::newRow("noise_gain zero") << QStringLiteral(R"({"noise_gain": 0})") << ok << QStringLiteral("mice[1].simulation.noise_gain must be a number in (0, 1000]");
+    QTest::newRow("stall_rate string") << QStringLiteral(R"({"stall_rate_hz": "often"})") << ok << QStringLiteral("mice[1].simulation.stall_rate_hz must be a number");
+    QTest::newRow("stall_s zero") << QStringLiteral(R"({"stall_s": 0})") << ok << QStringLiteral("mice[1].simulation.stall_s must be a duration in (0, 10]");
+    QTest::newRow("patches not an array") << ok << QStringLiteral(R"({"surface_patches": 1})") << QStringLiteral("simulation.surface_patches must be an array");
+    QTest::newRow("patch empty x") << ok << QStringLiteral(R"({"surface_patches": [{"x_m": [1, 1], "y_m": [0, 1], "scale": 1.1}]})") << QStringLiteral("simulation.surface_patches[0].x_m must be [min, max]");
+    QTest::newRow("patch without scale") << ok << QStringLiteral(R"({"surface_patches": [{"x_m": [0, 1], "y_m": [0, 1]}]})") << QStringLiteral("simulation.surface_patches[0].scale is missing");
+    QTest::newRow("patch scale 0") << ok << QStringLiteral(R"({"surface_patches": [{"x_m": [0, 1], "y_m": [0, 1], "scale": 0}]})") << QStringLiteral("simulation.surface_patches[0].scale must be a number in [0.1, 10]");
+    QTest::newRow("patch not an object") << ok << QStringLiteral(R"({"surface_patches": [3]})") << QStringLiteral("simulation.surface_patches[0] must be an object");
   }
   void bad_mice_files_name_the_field() {
     QFETCH(QString, simulation);
@@ -565,6 +640,102 @@ class TestSimulator : public QObject {
     QCOMPARE(robot.error().code, Errc::parse_error);
     const QString message = QString::fromStdString(robot.error().message);
     QVERIFY2(message.startsWith(QStringLiteral("bad.json: ")) && message.contains(field), qPrintable(message));
+  }
+
+  void fault_keys_are_read() {
+    auto robot = parse_simulated_robot(R"({"format": "odomice-calibration", "version": 1,
+        "simulation": {"surface_patches": [{"x_m": [0.5, 1.0], "y_m": [-0.2, 0.3], "scale": 0.97}]},
+        "mice": [
+          {"device": {"port": "a"}, "theta_rad": 0, "position_m": [0, 0.1], "counts_per_m": [60000, 60000]},
+          {"device": {"port": "b"}, "theta_rad": 0, "position_m": [0, -0.1], "counts_per_m": [60000, 60000],
+           "simulation": {"max_speed_mps": 0.7, "lift_offs": [{"t_s": 2.5, "duration_s": 0.3}],
+                          "lift_off_rate_hz": 0.4, "lift_off_duration_s": [0.1, 0.6], "noise_gain": 8,
+                          "stall_rate_hz": 0.5, "stall_s": 0.08}}]})", "faults.json");
+    QVERIFY2(robot.ok(), robot.ok() ? "" : robot.error().message.c_str());
+    const SimulatedMouse& m = robot->mice[1];
+    QCOMPARE(m.max_speed_mps, 0.7);
+    QCOMPARE(m.lift_offs.size(), std::size_t{1});
+    QCOMPARE(m.lift_offs[0].t_s, 2.5);
+    QCOMPARE(m.lift_offs[0].duration_s, 0.3);
+    QCOMPARE(m.lift_off_rate_hz, 0.4);
+    QCOMPARE(m.lift_off_min_s, 0.1);
+    QCOMPARE(m.lift_off_max_s, 0.6);
+    QCOMPARE(m.noise_gain, 8.0);
+    QCOMPARE(m.stall_rate_hz, 0.5);
+    QCOMPARE(m.stall_s, 0.08);
+    QCOMPARE(robot->surface_patches.size(), std::size_t{1});
+    const SurfacePatch& p = robot->surface_patches[0];
+    QVERIFY(p.x_min_m == 0.5 && p.x_max_m == 1.0 && p.y_min_m == -0.2 && p.y_max_m == 0.3 && p.scale == 0.97);
+    // Mouse 1 has no fault key: the defaults, which change nothing.
+    const SimulatedMouse& a = robot->mice[0];
+    QVERIFY(a.max_speed_mps == 0 && a.lift_offs.empty() && a.lift_off_rate_hz == 0 && a.noise_gain == 1 &&
+            a.stall_rate_hz == 0);
+  }
+
+  void fast_drive_is_match_like_data() {
+    QTest::addColumn<double>("duration_s");
+    QTest::addColumn<double>("expected_span_s");
+    QTest::newRow("default 20 s") << 0.0 << 20.0;
+    QTest::newRow("60 s") << 60.0 << 60.0;
+  }
+  void fast_drive_is_match_like() {
+    // Peaks ≥ 1.5 m/s and ≥ 4 rad/s from the truth (10 ms chords: the
+    // speed is their mean over 10 ms, 2.5 m/s² · 5 ms = 0.0125 m/s below
+    // the 1.6 m/s peak at worst); accelerations as a match robot's.
+    QFETCH(double, duration_s);
+    QFETCH(double, expected_span_s);
+    SimulationOptions o = ideal(Scenario::fast);
+    o.duration_s = duration_s;
+    o.truth_period_s = 0.005;
+    const Run r = run(load_robot("three-ideal-125hz.json"), o);
+    const double span = r.truth.back().t_s - r.truth.front().t_s;
+    QVERIFY2(span >= expected_span_s && span < expected_span_s + 2.5, qPrintable(QString::number(span)));
+    double v_max = 0, w_max = 0, a_max = 0, alpha_max = 0, prev_v = 0, prev_w = 0;
+    double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+    bool reversed = false, turned_cw = false;
+    for (std::size_t i = 1; i + 1 < r.truth.size(); ++i) {
+      const Pose2 &a = r.truth[i - 1].pose, &b = r.truth[i].pose;
+      const double dt = r.truth[i].t_s - r.truth[i - 1].t_s;
+      const double v = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) / dt;
+      const double w = std::remainder(b.phi_rad - a.phi_rad, 2 * kPi) / dt;
+      const double ahead = std::cos(a.phi_rad) * (b.x_m - a.x_m) + std::sin(a.phi_rad) * (b.y_m - a.y_m);
+      reversed = reversed || ahead < -1e-4;
+      turned_cw = turned_cw || w < -3;
+      if (i > 1) {
+        a_max = std::max(a_max, std::abs(v - prev_v) / dt);
+        alpha_max = std::max(alpha_max, std::abs(w - prev_w) / dt);
+      }
+      prev_v = v;
+      prev_w = w;
+      v_max = std::max(v_max, v);
+      w_max = std::max(w_max, std::abs(w));
+      x_min = std::min(x_min, b.x_m), x_max = std::max(x_max, b.x_m);
+      y_min = std::min(y_min, b.y_m), y_max = std::max(y_max, b.y_m);
+    }
+    qInfo("fast: %.1f s, peaks %.2f m/s %.2f rad/s, %.2f m/s² %.1f rad/s², x [%.2f, %.2f] y [%.2f, %.2f] m", span, v_max,
+          w_max, a_max, alpha_max, x_min, x_max, y_min, y_max);
+    QVERIFY2(v_max >= 1.5 && v_max <= 1.6 + 1e-6, qPrintable(QString::number(v_max)));
+    QVERIFY2(w_max >= 4.0 && w_max <= 5.0 + 1e-6, qPrintable(QString::number(w_max)));
+    // Chord speeds change by at most accel · dt between samples, so their
+    // differences bound the acceleration (+ a little for chord vs. arc).
+    QVERIFY2(a_max <= 2.5 * 1.01 && a_max >= 2.0, qPrintable(QString::number(a_max)));
+    QVERIFY2(alpha_max <= 18.0 * 1.01 && alpha_max >= 15.0, qPrintable(QString::number(alpha_max)));
+    QVERIFY(reversed && turned_cw);
+    // The robot's origin within 2.5 m × 1.5 m: a 0.3 m robot within ~3 m × 2 m.
+    QVERIFY2(x_max - x_min <= 2.5 + 1e-9 && y_max - y_min <= 1.5 + 1e-9, "stays on a table");
+  }
+
+  void bumpy_drive_at_normal_speed() {
+    const Run r = run(default_simulated_robot(), ideal(Scenario::bumpy));
+    const double span = r.truth.back().t_s - r.truth.front().t_s;
+    double v_max = 0;
+    for (std::size_t i = 1; i < r.truth.size(); ++i)
+      v_max = std::max(v_max, std::hypot(r.truth[i].pose.x_m - r.truth[i - 1].pose.x_m,
+                                         r.truth[i].pose.y_m - r.truth[i - 1].pose.y_m) /
+                                  (r.truth[i].t_s - r.truth[i - 1].t_s));
+    qInfo("bumpy: %.1f s at up to %.2f m/s", span, v_max);
+    QVERIFY2(span >= 30 && span < 40, qPrintable(QString::number(span)));
+    QVERIFY2(v_max >= 0.35 && v_max <= 0.4 + 1e-6, qPrintable(QString::number(v_max)));
   }
 
   void bad_calibration_part_and_missing_file() {
@@ -602,7 +773,8 @@ class TestSimulator : public QObject {
 
   void scenario_names_round_trip() {
     for (Scenario s : {Scenario::forward, Scenario::lateral, Scenario::spin, Scenario::square,
-                       Scenario::umbmark_cw, Scenario::umbmark_ccw, Scenario::arcs}) {
+                       Scenario::umbmark_cw, Scenario::umbmark_ccw, Scenario::arcs, Scenario::fast,
+                       Scenario::bumpy}) {
       auto parsed = parse_scenario(to_string(s));
       QVERIFY(parsed.ok());
       QCOMPARE(*parsed, s);

@@ -35,6 +35,31 @@
 // mouse each), and truth() (~100 poses per second) is computed on demand.
 // Free driving (arcs) repeats a 2.55 m pattern that turns 180° per pass, so
 // a long drive closes on itself every 2 passes, within a 1.75 m × 1.4 m box.
+// fast is a match robot's drive (straights to 1.6 m/s at 2.5 m/s², turns in
+// place to 5 rad/s at 18 rad/s² both ways, r 0.5 m arcs, a reverse), a
+// ~13 s pass closing on itself within 2.5 m × 1.5 m; bumpy is the arcs
+// pattern at 0.4 m/s over a mat with seams (SimulationOptions::seam_*).
+//
+// Real failures (issue 17), all off by default, each a key of the mice file:
+// - lift-off (fixed `lift_offs`, random `lift_off_rate_hz` while the robot
+//   drives, the bumpy drive's seams): the mouse sends nothing and its sensor
+//   registers nothing — the motion is lost, like a dropout, not delayed;
+// - tracking limit `max_speed_mps`: from 0.9 × it the sensor under-reads,
+//   linearly to 5 % short at it, and past it it loses track (as lifted);
+//   the speed is the sensor's own (translation + rotation) at each poll;
+// - wrong height `noise_gain`: the count noise × the gain;
+// - USB stall `stall_rate_hz` / `stall_s`: no poll for stall_s, then the
+//   next poll reports every count held — nothing is lost, only late;
+// - surface patch (SimulatedRobot::surface_patches, world frame with the
+//   robot starting at the origin facing +x): a sensor over it counts
+//   `scale` times as much while it is there.
+// simulated_faults() lists every such interval; the streams are made from
+// the same plan, so no frame of a mouse falls in its lifted or stalled
+// intervals. Their random draws use engines of their own: a robot without
+// fault keys streams bit for bit what it did before they existed. The plan
+// is made when the source is: memory grows with the fault intervals too, and
+// with surface patches or seams the sensor path is stepped 1 mm at a time
+// (~1 s per 10 km of path).
 #pragma once
 
 #include <cstdint>
@@ -49,12 +74,13 @@
 
 namespace odomice {
 
-enum class Scenario { forward, lateral, spin, square, umbmark_cw, umbmark_ccw, arcs };
+enum class Scenario { forward, lateral, spin, square, umbmark_cw, umbmark_ccw, arcs, fast, bumpy };
 const char* to_string(Scenario scenario) noexcept;
 Result<Scenario> parse_scenario(std::string_view name);
 
 // A fixed interval in which a mouse is off the surface (sends nothing; the
-// motion in it is lost). t_s on the stream clock (that of Source::truth()).
+// motion in it is lost). t_s on the stream clock (that of Source::truth(),
+// which starts at 1 s: kSimulationStartUs).
 struct LiftOff {
   double t_s = 0.0;
   double duration_s = 0.0;
@@ -101,7 +127,8 @@ struct SimulationOptions {
   double side_m = 0.5;            // square / umbmark side
   double speed_m_s = 0.05;        // square / umbmark linear speed
   double turn_rate_rad_s = 0.05;  // square / umbmark turn rate
-  double duration_s = 0.0;        // arcs: 0 = default length (~2.5 m of arcs)
+  double duration_s = 0.0;        // arcs, fast, bumpy: 0 = the default length
+                                  // (arcs ~2.5 m, fast 20 s, bumpy 30 s)
   bool noise = true;              // false: no count noise (see above)
   // Added by the simulator area (defaults as the paper's experiments):
   double push_speed_m_s = 0.1;    // forward / lateral push speed
@@ -111,6 +138,11 @@ struct SimulationOptions {
   double angular_accel_rad_s2 = 1.0;  // angular acceleration of every profile
   double idle_s = 0.2;            // still time at the start and at the end
   double truth_period_s = 0.01;   // spacing of truth() poses (plus the end)
+  // The bumpy drive's mat seams: world lines x, y = (k + ½)·seam_spacing_m;
+  // a sensor within seam_half_width_m of one is off the surface (for at
+  // most 0.2 s: along a seam it refocuses on the mat beside it).
+  double seam_spacing_m = 0.5;
+  double seam_half_width_m = 0.015;
 };
 
 // What the simulator did wrong on purpose, for scoring detection: one
@@ -125,10 +157,12 @@ const char* to_string(SimulatedFault fault) noexcept;
 struct FaultInterval {
   std::size_t mouse = 0;  // index into SimulatedRobot::mice
   SimulatedFault kind = SimulatedFault::lifted;
-  std::int64_t begin_us = 0, end_us = 0;
+  std::int64_t begin_us = 0, end_us = 0;  // [begin, end): a poll at end_us is outside
 };
 // Every fault interval of the run make_simulator(robot, options) streams
-// (deterministic for the seed), in time order of begin_us.
+// (deterministic for the seed), in time order of begin_us (then mouse).
+// Overlapping intervals of one mouse and kind are merged; one per patch
+// crossed. Empty when the robot or the options are invalid (read() fails).
 std::vector<FaultInterval> simulated_faults(const SimulatedRobot& robot,
                                             const SimulationOptions& options);
 
@@ -140,7 +174,12 @@ SimulatedRobot default_simulated_robot();
 
 // Reads mice from a calibration-schema JSON file; per-mouse "simulation"
 // objects may set poll_hz, jitter_us, noise_fraction, scale_error,
-// dropout_probability; a top-level "simulation" may set surface_scale.
+// dropout_probability, and the failures max_speed_mps, lift_offs
+// ([{"t_s", "duration_s"}]), lift_off_rate_hz, lift_off_duration_s
+// ([min, max]), noise_gain, stall_rate_hz, stall_s; a top-level
+// "simulation" may set surface_scale and surface_patches
+// ([{"x_m": [min, max], "y_m": [min, max], "scale"}]). Unknown keys there are
+// refused (a misspelt fault would silently be healthy).
 // Bad values give Errc::parse_error naming the file and the field. Device
 // fields left empty are filled as devices() reports them: port "sim-N", name
 // "odomice simulated mouse N", node "/dev/input/sim-N" (N from 1).

@@ -2,17 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include "seeds.hpp"
 
 namespace odomice::sim {
 namespace {
-
-// SplitMix64: independent, reproducible seeds for every mouse and purpose.
-std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t mouse, std::uint64_t purpose) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (1 + mouse * 4 + purpose);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 // Jitter is clamped so a mouse's reports never swap order.
 constexpr double kMaxJitterPeriods = 0.45;
@@ -21,7 +16,7 @@ constexpr double kMaxJitterPeriods = 0.45;
 
 MouseStream::MouseStream(const SimulatedMouse& mouse, double surface_scale,
                          const Trajectory& trajectory, bool count_noise, std::uint64_t seed,
-                         DeviceIndex index)
+                         DeviceIndex index, MouseFaultPlan faults)
     : segments_(trajectory.segments()),
       index_(index),
       period_s_(1.0 / mouse.poll_hz),
@@ -29,9 +24,13 @@ MouseStream::MouseStream(const SimulatedMouse& mouse, double surface_scale,
       t_end_us_(static_cast<std::int64_t>(std::llround(trajectory.t_end_s() * 1e6))),
       count_noise_(count_noise && mouse.noise_fraction > 0.0),
       dropout_probability_(mouse.dropout_probability),
-      timing_rng_(mix_seed(seed, index, 0)),
-      noise_rng_(mix_seed(seed, index, 1)),
-      dropout_rng_(mix_seed(seed, index, 2)) {
+      faults_(std::move(faults)),
+      has_faults_(!faults_.empty()),
+      max_speed_mps_(mouse.max_speed_mps),
+      patches_(faults_.patches.size()),
+      timing_rng_(mouse_seed(seed, index, SeedPurpose::timing)),
+      noise_rng_(mouse_seed(seed, index, SeedPurpose::noise)),
+      dropout_rng_(mouse_seed(seed, index, SeedPurpose::dropout)) {
   const MouseModel& m = mouse.truth;
   const double gain = surface_scale * mouse.scale_error;
   // Per segment, the counts are linear in its progress s: the sensor moves
@@ -49,8 +48,9 @@ MouseStream::MouseStream(const SimulatedMouse& mouse, double surface_scale,
     path += sc.path_rate_m * seg.profile.length;
   }
   // Path noise in metres, expressed in this mouse's counts along each axis.
-  noise_x_per_sqrt_m_ = mouse.noise_fraction * gain * m.counts_per_m.x;
-  noise_y_per_sqrt_m_ = mouse.noise_fraction * gain * m.counts_per_m.y;
+  // noise_gain last: × 1.0 leaves the product bit for bit what it was.
+  noise_x_per_sqrt_m_ = mouse.noise_fraction * gain * m.counts_per_m.x * mouse.noise_gain;
+  noise_y_per_sqrt_m_ = mouse.noise_fraction * gain * m.counts_per_m.y * mouse.noise_gain;
 
   phase_s_ = period_s_ * uniform_(timing_rng_);
   t_first_s_ = trajectory.t_start_s() + phase_s_;
@@ -67,6 +67,26 @@ void MouseStream::schedule_next() {
   }
   const auto t_us = static_cast<std::int64_t>(std::llround(t * 1e6));
   next_t_us_ = t_us > t_end_us_ ? kDone : t_us;
+}
+
+double MouseStream::tracked_fraction(std::int64_t t_us, const Segment& seg, const SegmentCounts& sc,
+                                     double t_s, bool& lost_track) {
+  lost_track = lifted_.contains(faults_.lifted, t_us);
+  if (lost_track) return 0.0;
+  double fraction = 1.0;
+  if (over_speed_.contains(faults_.over_speed, t_us)) {
+    // Per-poll sensor speed: the trapezoid's speed at the stamp. Inside the
+    // interval it is above kUnderReadFrom × the limit by construction.
+    const double ratio = sc.path_rate_m * seg.profile.speed_at(t_s - seg.t_start_s) / max_speed_mps_;
+    if (ratio > 1.0) {
+      lost_track = true;
+      return 0.0;
+    }
+    fraction = 1.0 - kUnderReadAtLimit * std::max(0.0, ratio - kUnderReadFrom) / (1.0 - kUnderReadFrom);
+  }
+  for (std::size_t p = 0; p < patches_.size(); ++p)
+    if (patches_[p].contains(faults_.patches[p].inside, t_us)) fraction *= faults_.patches[p].scale;
+  return fraction;
 }
 
 bool MouseStream::poll(Frame& out) {
@@ -87,8 +107,31 @@ bool MouseStream::poll(Frame& out) {
       last_path_m_ = path;
     }
   }
-  const auto total_x = static_cast<std::int64_t>(std::llround(sc.base_x + s * sc.rate_x + noise_x_));
-  const auto total_y = static_cast<std::int64_t>(std::llround(sc.base_y + s * sc.rate_y + noise_y_));
+  const double ideal_x = sc.base_x + s * sc.rate_x, ideal_y = sc.base_y + s * sc.rate_y;
+  bool lost_track = false, stalled = false;
+  if (has_faults_) {
+    const double fraction = tracked_fraction(t_us, seg, sc, t, lost_track);
+    if (fraction != 1.0) {  // the motion since the previous poll, partly or not registered
+      lost_x_ += (ideal_x - last_ideal_x_) * (1.0 - fraction);
+      lost_y_ += (ideal_y - last_ideal_y_) * (1.0 - fraction);
+    }
+    last_ideal_x_ = ideal_x;
+    last_ideal_y_ = ideal_y;
+    stalled = stalled_.contains(faults_.stalled, t_us);
+  }
+  // lost_ is 0.0 without faults: the sums are those of the original model.
+  const auto total_x = static_cast<std::int64_t>(std::llround(ideal_x + noise_x_ - lost_x_));
+  const auto total_y = static_cast<std::int64_t>(std::llround(ideal_y + noise_y_ - lost_y_));
+  if (lost_track) {  // no report, and the noise of the gap goes with the motion
+    sent_x_ = total_x;
+    sent_y_ = total_y;
+    schedule_next();
+    return false;
+  }
+  if (stalled) {  // no poll: the sensor holds its counts for the next one
+    schedule_next();
+    return false;
+  }
   const std::int64_t dx = total_x - sent_x_, dy = total_y - sent_y_;
   sent_x_ = total_x;
   sent_y_ = total_y;

@@ -4,7 +4,9 @@
 // robot-frame displacement (exact per trajectory segment), converted to
 // counts by MouseModel::counts_for() times the surface scale and the mouse's
 // scale_error, plus a random-walk count noise, quantised at every USB poll
-// with the remainder carried. See simulator.hpp for the models.
+// with the remainder carried. Its fault plan (fault_plan.hpp) says when it
+// is lifted, too fast, stalled or over a surface patch. See simulator.hpp
+// for the models.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "odomice/frame.hpp"
+#include "fault_plan.hpp"
 #include "odomice/simulator.hpp"
 #include "trajectory.hpp"
 
@@ -24,7 +27,7 @@ class MouseStream {
 
   // `trajectory` must outlive the stream.
   MouseStream(const SimulatedMouse& mouse, double surface_scale, const Trajectory& trajectory,
-              bool count_noise, std::uint64_t seed, DeviceIndex index);
+              bool count_noise, std::uint64_t seed, DeviceIndex index, MouseFaultPlan faults = {});
 
   // Stamp of the next poll, kDone after the last one.
   std::int64_t next_t_us() const noexcept { return next_t_us_; }
@@ -42,6 +45,11 @@ class MouseStream {
     double base_path_m;     // sensor path length at the segment's start
     double path_rate_m;     // sensor path per unit of progress
   };
+
+  // The fraction of this poll's motion the sensor registers (1 without
+  // faults); `lost_track` when it registers none: lifted, or past its limit.
+  double tracked_fraction(std::int64_t t_us, const Segment& seg, const SegmentCounts& sc,
+                          double t_s, bool& lost_track);
 
   const std::vector<Segment>& segments_;
   std::vector<SegmentCounts> counts_;
@@ -64,6 +72,17 @@ class MouseStream {
   double dropout_probability_;
 
   std::int64_t sent_x_ = 0, sent_y_ = 0;  // integer counts already reported (or lost)
+
+  // Faults: lost_ is the motion the sensor did not register (lifted, past
+  // its limit, under-read, a patch's scale), subtracted from the ideal
+  // counts; it stays exactly 0 without faults, so those streams do not change.
+  MouseFaultPlan faults_;
+  bool has_faults_;
+  double max_speed_mps_;
+  IntervalCursor lifted_, over_speed_, stalled_;
+  std::vector<IntervalCursor> patches_;
+  double lost_x_ = 0.0, lost_y_ = 0.0;
+  double last_ideal_x_ = 0.0, last_ideal_y_ = 0.0;
 
   std::mt19937_64 timing_rng_, noise_rng_, dropout_rng_;
   // One distribution per engine: normal_distribution caches a second draw.

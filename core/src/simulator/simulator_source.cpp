@@ -5,15 +5,17 @@
 #include <optional>
 #include <string>
 
+#include "fault_plan.hpp"
 #include "mouse_stream.hpp"
 #include "odomice/simulator.hpp"
+#include "robot_checks.hpp"
 #include "simulated_device.hpp"
 #include "trajectory.hpp"
 
 namespace odomice {
 namespace {
 
-constexpr std::array<std::pair<Scenario, const char*>, 7> kScenarioNames{{
+constexpr std::array<std::pair<Scenario, const char*>, 9> kScenarioNames{{
     {Scenario::forward, "forward"},
     {Scenario::lateral, "lateral"},
     {Scenario::spin, "spin"},
@@ -21,36 +23,16 @@ constexpr std::array<std::pair<Scenario, const char*>, 7> kScenarioNames{{
     {Scenario::umbmark_cw, "umbmark-cw"},
     {Scenario::umbmark_ccw, "umbmark-ccw"},
     {Scenario::arcs, "arcs"},
+    {Scenario::fast, "fast"},
+    {Scenario::bumpy, "bumpy"},
 }};
 
-// Robots built in code skip the file's checks: the same limits here.
-std::optional<Error> check_robot(const SimulatedRobot& robot) {
-  auto bad = [](std::string what) {
-    return Error{Errc::invalid_argument, "simulator: " + std::move(what)};
-  };
-  if (robot.mice.empty()) return bad("the robot has no mice");
-  if (robot.mice.size() > 256) return bad("more than 256 mice");
-  if (!std::isfinite(robot.surface_scale) || !(robot.surface_scale > 0.0))
-    return bad("surface_scale must be finite and > 0");
-  for (std::size_t i = 0; i < robot.mice.size(); ++i) {
-    const SimulatedMouse& m = robot.mice[i];
-    const std::string me = "mouse " + std::to_string(i) + ": ";
-    const MouseModel& t = m.truth;
-    if (!std::isfinite(t.theta_rad) || !std::isfinite(t.position_m.x) || !std::isfinite(t.position_m.y))
-      return bad(me + "theta_rad and position_m must be finite");
-    if (!std::isfinite(t.counts_per_m.x) || !std::isfinite(t.counts_per_m.y) ||
-        !(t.counts_per_m.x > 0.0) || !(t.counts_per_m.y > 0.0))
-      return bad(me + "counts_per_m must be finite and > 0");
-    if (!(m.poll_hz >= 1.0 && m.poll_hz <= 8000.0)) return bad(me + "poll_hz must be in [1, 8000]");
-    if (!(m.jitter_us >= 0.0) || !std::isfinite(m.jitter_us)) return bad(me + "jitter_us must be >= 0");
-    if (!(m.noise_fraction >= 0.0) || !std::isfinite(m.noise_fraction))
-      return bad(me + "noise_fraction must be >= 0");
-    if (!(m.scale_error > 0.0) || !std::isfinite(m.scale_error)) return bad(me + "scale_error must be > 0");
-    if (!(m.dropout_probability >= 0.0 && m.dropout_probability < 1.0))
-      return bad(me + "dropout_probability must be in [0, 1)");
-  }
-  return std::nullopt;
-}
+constexpr std::array<std::pair<SimulatedFault, const char*>, 4> kFaultNames{{
+    {SimulatedFault::lifted, "lifted"},
+    {SimulatedFault::over_speed, "over_speed"},
+    {SimulatedFault::stalled, "stalled"},
+    {SimulatedFault::patch, "patch"},
+}};
 
 class SimulatorSource final : public Source {
  public:
@@ -58,7 +40,7 @@ class SimulatorSource final : public Source {
       : options_(options), trajectory_(kSimulationStartUs * 1e-6) {
     for (std::size_t i = 0; i < robot.mice.size(); ++i)
       devices_.push_back(sim::device_info_for(robot.mice[i].truth, i));
-    if ((error_ = check_robot(robot))) return;
+    if ((error_ = sim::check_robot(robot))) return;
     auto trajectory = sim::build_trajectory(options, kSimulationStartUs * 1e-6);
     if (!trajectory) {
       error_ = trajectory.error();
@@ -68,7 +50,8 @@ class SimulatorSource final : public Source {
     mice_.reserve(robot.mice.size());
     for (std::size_t i = 0; i < robot.mice.size(); ++i)
       mice_.emplace_back(robot.mice[i], robot.surface_scale, trajectory_, options.noise,
-                         options.seed, static_cast<DeviceIndex>(i));
+                         options.seed, static_cast<DeviceIndex>(i),
+                         sim::plan_mouse_faults(robot, i, trajectory_, options));
   }
 
   std::vector<DeviceInfo> devices() const override { return devices_; }
@@ -122,6 +105,35 @@ const char* to_string(Scenario scenario) noexcept {
   for (const auto& [s, name] : kScenarioNames)
     if (s == scenario) return name;
   return "unknown";
+}
+
+const char* to_string(SimulatedFault fault) noexcept {
+  for (const auto& [f, name] : kFaultNames)
+    if (f == fault) return name;
+  return "unknown";
+}
+
+std::vector<FaultInterval> simulated_faults(const SimulatedRobot& robot,
+                                            const SimulationOptions& options) {
+  std::vector<FaultInterval> out;
+  if (sim::check_robot(robot)) return out;  // make_simulator's read() fails: no faults
+  auto trajectory = sim::build_trajectory(options, kSimulationStartUs * 1e-6);
+  if (!trajectory) return out;
+  for (std::size_t i = 0; i < robot.mice.size(); ++i) {
+    // The very plan the mouse's stream is given (SimulatorSource above).
+    const sim::MouseFaultPlan plan = sim::plan_mouse_faults(robot, i, *trajectory, options);
+    auto add = [&](SimulatedFault kind, const std::vector<sim::TimeInterval>& intervals) {
+      for (const sim::TimeInterval& t : intervals) out.push_back(FaultInterval{i, kind, t.begin_us, t.end_us});
+    };
+    add(SimulatedFault::lifted, plan.lifted);
+    add(SimulatedFault::over_speed, plan.over_speed);
+    add(SimulatedFault::stalled, plan.stalled);
+    for (const sim::PatchCrossings& p : plan.patches) add(SimulatedFault::patch, p.inside);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const FaultInterval& a, const FaultInterval& b) {
+    return a.begin_us != b.begin_us ? a.begin_us < b.begin_us : a.mouse < b.mouse;
+  });
+  return out;
 }
 
 Result<Scenario> parse_scenario(std::string_view name) {

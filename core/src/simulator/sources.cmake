@@ -1,7 +1,9 @@
 # Sources of the simulator area; owned by that area (target_sources on odomice_core).
 target_sources(odomice_core PRIVATE
   src/simulator/trajectory.cpp
+  src/simulator/fault_plan.cpp
   src/simulator/mouse_stream.cpp
+  src/simulator/robot_checks.cpp
   src/simulator/simulated_device.cpp
   src/simulator/simulated_robot_file.cpp
   src/simulator/simulator_source.cpp)

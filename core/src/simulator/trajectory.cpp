@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -45,6 +46,9 @@ Status check_options(const SimulationOptions& o) {
                  check_finite(o.idle_s, "idle_s"), check_finite(o.duration_s, "duration_s")})
     if (!s) return s;
   if (o.idle_s < 0.0) return Error{Errc::invalid_argument, "simulator: idle_s must be >= 0"};
+  if (auto s = check_positive(o.seam_spacing_m, "seam_spacing_m"); !s) return s;
+  if (!(o.seam_half_width_m >= 0.0 && o.seam_half_width_m < 0.5 * o.seam_spacing_m))
+    return Error{Errc::invalid_argument, "simulator: seam_half_width_m must be in [0, seam_spacing_m / 2)"};
   // A week of simulated driving is far beyond any use and keeps times exact in µs.
   if (o.duration_s < 0.0 || o.duration_s > 7 * 24 * 3600.0)
     return Error{Errc::invalid_argument, "simulator: duration_s must be in [0, 604800]"};
@@ -68,6 +72,59 @@ constexpr ArcPiece kArcsPattern[] = {
     {0.45 * kPi / 2, 1.0 / 0.45},        // left, r 0.45 m, 90°
     {0.30 * kPi / 2, 1.0 / 0.30},        // left, r 0.30 m, 90°
 };
+
+// The fast drive: a match robot's moves (DESIGN.md's sensors are rated
+// 0.7 m/s; a match robot drives 1–2 m/s and turns at several rad/s).
+constexpr double kFastSpeed_m_s = 1.6;
+constexpr double kFastAccel_m_s2 = 2.5;
+constexpr double kFastTurnRate_rad_s = 5.0;
+constexpr double kFastAngularAccel_rad_s2 = 18.0;
+constexpr double kFastDefaultDuration_s = 20.0;
+
+struct Piece {
+  StepTwist unit;  // per unit of progress
+  double amount;   // signed progress (metres, or radians for a turn in place)
+};
+
+// One pass closes on itself (the identity), inside 2.5 m × 1.5 m (robot
+// origin; 2.8 m × 1.8 m with a 0.3 m robot): straights reaching 1.6 m/s,
+// turns in place reaching 5 rad/s both ways, 90° arcs of r 0.5 m at up to
+// 1.4 m/s, a short reverse. ~13 s per pass.
+constexpr Piece kFastPattern[] = {
+    {{1, 0, 0}, 2.0},              // (0, 0) → (2, 0), 1.6 m/s
+    {{0, 0, 1}, kPi / 2},          // face +y
+    {{1, 0, 0}, 1.0},              // → (2, 1), 1.58 m/s
+    {{1, 0, 2.0}, 0.5 * kPi / 2},  // left arc r 0.5 m → (1.5, 1.5), facing −x
+    {{1, 0, 0}, 1.0},              // → (0.5, 1.5)
+    {{1, 0, 2.0}, 0.5 * kPi / 2},  // left arc → (0, 1), facing −y
+    {{1, 0, 0}, 1.0},              // → (0, 0)
+    {{0, 0, 1}, kPi / 2},          // face +x
+    {{0, 0, 1}, -kPi},             // half a turn clockwise ...
+    {{0, 0, 1}, kPi},              // ... and back
+    {{1, 0, 0}, -0.5},             // reverse
+    {{1, 0, 0}, 0.5},              // and forward to the start
+};
+
+// The bumpy drive: the arcs pattern at a normal speed over the seams.
+constexpr double kBumpySpeed_m_s = 0.4;
+constexpr double kBumpyTurnRate_rad_s = 1.6;  // 0.4 m/s on the r 0.25 m arc
+constexpr double kBumpyAccel_m_s2 = 0.5;
+constexpr double kBumpyAngularAccel_rad_s2 = 2.0;
+constexpr double kBumpyDefaultDuration_s = 30.0;
+
+// The speed and acceleration limits of a move along `unit`, from the
+// linear and the angular limits (an arc obeys both).
+struct Limits {
+  double speed, accel;
+};
+Limits limits_along(const StepTwist& unit, double speed, double turn_rate, double accel,
+                    double angular_accel) {
+  const double linear = std::hypot(unit.vx_m, unit.vy_m), angular = std::abs(unit.omega_rad);
+  Limits l{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  if (linear > 0) l = {speed / linear, accel / linear};
+  if (angular > 0) l = {std::min(l.speed, turn_rate / angular), std::min(l.accel, angular_accel / angular)};
+  return l;
+}
 
 }  // namespace
 
@@ -95,6 +152,14 @@ double SpeedProfile::progress_at(double t) const noexcept {
   const double left = duration_s() - t;
   if (left <= 0.0) return length;
   return length - 0.5 * accel * left * left;
+}
+
+double SpeedProfile::speed_at(double t) const noexcept {
+  if (length <= 0.0 || t <= 0.0) return 0.0;
+  if (t < t_ramp_s) return accel * t;
+  if (t < t_ramp_s + t_cruise_s) return peak;
+  const double left = duration_s() - t;
+  return left <= 0.0 ? 0.0 : accel * left;
 }
 
 void Trajectory::add_idle(double duration_s) {
@@ -178,17 +243,36 @@ Result<Trajectory> build_trajectory(const SimulationOptions& o, double t_start_s
       }
       break;
     }
-    case Scenario::arcs: {
-      const double motion_s = o.duration_s - 2.0 * o.idle_s;
+    case Scenario::arcs:
+    case Scenario::bumpy: {
+      const bool bumpy = o.scenario == Scenario::bumpy;
+      const double speed = bumpy ? kBumpySpeed_m_s : o.arcs_speed_m_s;
+      const double turn_rate = bumpy ? kBumpyTurnRate_rad_s : kArcsMaxTurnRate_rad_s;
+      const double accel = bumpy ? kBumpyAccel_m_s2 : o.accel_m_s2;
+      const double angular_accel = bumpy ? kBumpyAngularAccel_rad_s2 : o.angular_accel_rad_s2;
+      const double duration_s = bumpy && o.duration_s == 0.0 ? kBumpyDefaultDuration_s : o.duration_s;
+      const double motion_s = duration_s - 2.0 * o.idle_s;
       std::size_t i = 0;
       do {
         const ArcPiece& p = kArcsPattern[i % std::size(kArcsPattern)];
         const double k = std::abs(p.curvature_1_m);
-        const double v = k > 0 ? std::min(o.arcs_speed_m_s, kArcsMaxTurnRate_rad_s / k) : o.arcs_speed_m_s;
-        const double a = k > 0 ? std::min(o.accel_m_s2, o.angular_accel_rad_s2 / k) : o.accel_m_s2;
+        const double v = k > 0 ? std::min(speed, turn_rate / k) : speed;
+        const double a = k > 0 ? std::min(accel, angular_accel / k) : accel;
         tr.add_motion(StepTwist{1.0, 0.0, p.curvature_1_m}, p.length_m, v, a);
         ++i;
       } while (i < std::size(kArcsPattern) || tr.t_end_s() - tr.t_start_s() - o.idle_s < motion_s);
+      break;
+    }
+    case Scenario::fast: {
+      const double duration_s = o.duration_s == 0.0 ? kFastDefaultDuration_s : o.duration_s;
+      const double motion_s = duration_s - 2.0 * o.idle_s;
+      std::size_t i = 0;
+      while (tr.t_end_s() - tr.t_start_s() - o.idle_s < motion_s) {
+        const Piece& p = kFastPattern[i++ % std::size(kFastPattern)];
+        const Limits l = limits_along(p.unit, kFastSpeed_m_s, kFastTurnRate_rad_s, kFastAccel_m_s2,
+                                      kFastAngularAccel_rad_s2);
+        tr.add_motion(p.unit, p.amount, l.speed, l.accel);
+      }
       break;
     }
   }

@@ -28,6 +28,7 @@ struct SpeedProfile {
   static SpeedProfile trapezoid(double length, double max_speed, double accel);
   double duration_s() const noexcept { return 2.0 * t_ramp_s + t_cruise_s; }
   double progress_at(double t_s) const noexcept;  // clamped to [0, length]
+  double speed_at(double t_s) const noexcept;     // ds/dt, 0 outside the profile
 };
 
 struct Segment {

@@ -1,0 +1,208 @@
+#include "fault_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "seeds.hpp"
+
+namespace odomice::sim {
+namespace {
+
+std::int64_t to_us(double t_s) { return static_cast<std::int64_t>(std::llround(t_s * 1e6)); }
+
+// Sorts and joins overlapping or touching intervals; drops empty ones.
+std::vector<TimeInterval> merged(std::vector<TimeInterval> v) {
+  std::erase_if(v, [](const TimeInterval& i) { return i.end_us <= i.begin_us; });
+  std::sort(v.begin(), v.end(),
+            [](const TimeInterval& a, const TimeInterval& b) { return a.begin_us < b.begin_us; });
+  std::vector<TimeInterval> out;
+  for (const TimeInterval& i : v) {
+    if (!out.empty() && i.begin_us <= out.back().end_us)
+      out.back().end_us = std::max(out.back().end_us, i.end_us);
+    else
+      out.push_back(i);
+  }
+  return out;
+}
+
+// The sensor's displacement per unit of a segment's progress, robot frame.
+Vec2 sensor_direction(const Segment& seg, const Vec2& m) {
+  const StepTwist& u = seg.direction;
+  return Vec2{u.vx_m - u.omega_rad * m.y, u.vy_m + u.omega_rad * m.x};
+}
+
+Vec2 sensor_in_world(const Trajectory& tr, const Vec2& m, std::int64_t t_us) {
+  const Pose2 p = tr.pose_at(static_cast<double>(t_us) * 1e-6);
+  const double c = std::cos(p.phi_rad), s = std::sin(p.phi_rad);
+  return Vec2{p.x_m + c * m.x - s * m.y, p.y_m + s * m.x + c * m.y};
+}
+
+// Where a predicate of the sensor's world position holds, to the µs: sampled
+// every kCrossingStepM of the sensor's path (once per idle segment: the
+// sensor does not move), each change refined by bisection. A region the
+// sensor crosses in less than one step can be missed; seams and patches are
+// centimetres wide.
+constexpr double kCrossingStepM = 1e-3;
+
+template <class Inside>
+std::vector<TimeInterval> crossings(const Trajectory& tr, const Vec2& m, Inside inside) {
+  std::vector<TimeInterval> out;
+  const auto& segments = tr.segments();
+  if (segments.empty()) return out;
+  auto at = [&](std::int64_t t_us) { return inside(sensor_in_world(tr, m, t_us)); };
+  std::int64_t t_us = to_us(tr.t_start_s());
+  bool in = at(t_us);
+  if (in) out.push_back(TimeInterval{t_us, t_us});
+  for (const Segment& seg : segments) {
+    const std::int64_t end_us = to_us(seg.t_end_s());
+    const Vec2 d = sensor_direction(seg, m);
+    const double peak_speed_m_s = std::hypot(d.x, d.y) * seg.profile.peak;
+    const std::int64_t step_us =
+        peak_speed_m_s > 0.0 ? std::max<std::int64_t>(1, to_us(kCrossingStepM / peak_speed_m_s))
+                             : std::max<std::int64_t>(1, end_us - t_us);
+    while (t_us < end_us) {
+      const std::int64_t next_us = std::min(end_us, t_us + step_us);
+      if (at(next_us) != in) {
+        std::int64_t lo = t_us, hi = next_us;  // at(lo) == in, at(hi) != in
+        while (hi - lo > 1) {
+          const std::int64_t mid = lo + (hi - lo) / 2;
+          (at(mid) == in ? lo : hi) = mid;
+        }
+        in = !in;
+        if (in)
+          out.push_back(TimeInterval{hi, hi});
+        else
+          out.back().end_us = hi;
+      }
+      t_us = next_us;
+    }
+  }
+  if (in) out.back().end_us = t_us + 1;  // still inside at the very end
+  return out;
+}
+
+// Sensor speed above kUnderReadFrom × the limit: the speed is the sensor's
+// path rate times the trapezoid's speed, so the crossings are exact.
+std::vector<TimeInterval> over_speed(const Trajectory& tr, const Vec2& m, double max_speed_mps) {
+  std::vector<TimeInterval> out;
+  if (!(max_speed_mps > 0.0)) return out;
+  for (const Segment& seg : tr.segments()) {
+    const Vec2 d = sensor_direction(seg, m);
+    const double rate_m = std::hypot(d.x, d.y);
+    if (!(rate_m > 0.0) || seg.profile.length <= 0.0) continue;
+    const double threshold = kUnderReadFrom * max_speed_mps / rate_m;  // in progress per second
+    if (!(seg.profile.peak > threshold)) continue;
+    const double t_up_s = threshold / seg.profile.accel;  // on the ramp up, and as long before the end
+    out.push_back(TimeInterval{to_us(seg.t_start_s + t_up_s),
+                               to_us(seg.t_start_s + seg.profile.duration_s() - t_up_s)});
+  }
+  return merged(std::move(out));
+}
+
+// The stretches in which the robot drives (segments with motion), for
+// lift-offs that happen only while it moves.
+struct DrivingTime {
+  std::vector<const Segment*> driving;
+  double total_s = 0.0;
+
+  explicit DrivingTime(const Trajectory& tr) {
+    for (const Segment& seg : tr.segments())
+      if (seg.profile.length > 0.0) {
+        driving.push_back(&seg);
+        total_s += seg.profile.duration_s();
+      }
+  }
+  // The stream time at `tau_s` of driving (tau_s < total_s).
+  double stream_time(double tau_s) const {
+    for (const Segment* seg : driving) {
+      if (tau_s < seg->profile.duration_s()) return seg->t_start_s + tau_s;
+      tau_s -= seg->profile.duration_s();
+    }
+    return driving.empty() ? 0.0 : driving.back()->t_end_s();
+  }
+};
+
+// A Poisson process of rate `rate_hz` over `span_s`, each event lasting
+// `duration(engine)`: the one function behind both the stream and the truth.
+template <class Duration, class ToStream>
+std::vector<TimeInterval> poisson_intervals(std::uint64_t seed, double rate_hz, double span_s,
+                                            Duration duration, ToStream to_stream) {
+  std::vector<TimeInterval> out;
+  if (!(rate_hz > 0.0) || !(span_s > 0.0)) return out;
+  std::mt19937_64 engine(seed);
+  std::exponential_distribution<double> gap(rate_hz);
+  for (double tau = gap(engine); tau < span_s; tau += gap(engine)) {
+    const double begin_s = to_stream(tau);
+    out.push_back(TimeInterval{to_us(begin_s), to_us(begin_s + duration(engine))});
+  }
+  return out;
+}
+
+}  // namespace
+
+bool MouseFaultPlan::empty() const noexcept {
+  return lifted.empty() && over_speed.empty() && stalled.empty() &&
+         std::all_of(patches.begin(), patches.end(),
+                     [](const PatchCrossings& p) { return p.inside.empty(); });
+}
+
+bool scenario_has_seams(const SimulationOptions& options) noexcept {
+  return options.scenario == Scenario::bumpy;
+}
+
+SeamGrid seam_grid(const SimulationOptions& options) noexcept {
+  SeamGrid grid;
+  grid.spacing_m = options.seam_spacing_m;
+  grid.half_width_m = options.seam_half_width_m;
+  grid.offset_m = 0.5 * options.seam_spacing_m;  // the robot starts between seams
+  return grid;
+}
+
+MouseFaultPlan plan_mouse_faults(const SimulatedRobot& robot, std::size_t mouse,
+                                 const Trajectory& tr, const SimulationOptions& options) {
+  const SimulatedMouse& sm = robot.mice[mouse];
+  const Vec2 m = sm.truth.position_m;
+  MouseFaultPlan plan;
+
+  std::vector<TimeInterval> lifted;
+  for (const LiftOff& l : sm.lift_offs)
+    lifted.push_back(TimeInterval{to_us(l.t_s), to_us(l.t_s + l.duration_s)});
+  const DrivingTime driving(tr);
+  const double min_s = sm.lift_off_min_s, max_s = sm.lift_off_max_s;
+  for (const TimeInterval& i : poisson_intervals(
+           fault_seed(options.seed, mouse, FaultStream::lift_offs), sm.lift_off_rate_hz, driving.total_s,
+           [&](std::mt19937_64& e) { return std::uniform_real_distribution<double>(min_s, max_s)(e); },
+           [&](double tau) { return driving.stream_time(tau); }))
+    lifted.push_back(i);
+  if (scenario_has_seams(options)) {
+    const SeamGrid g = seam_grid(options);
+    auto near_seam = [&](double v) { return std::abs(std::remainder(v - g.offset_m, g.spacing_m)) <= g.half_width_m; };
+    const std::int64_t max_us = to_us(g.max_lift_s);
+    for (TimeInterval i : crossings(tr, m, [&](Vec2 p) { return near_seam(p.x) || near_seam(p.y); })) {
+      i.end_us = std::min(i.end_us, i.begin_us + max_us);
+      lifted.push_back(i);
+    }
+  }
+  plan.lifted = merged(std::move(lifted));
+
+  plan.over_speed = over_speed(tr, m, sm.max_speed_mps);
+
+  const double stall_s = sm.stall_s;
+  const double t0_s = tr.t_start_s();
+  plan.stalled = merged(poisson_intervals(
+      fault_seed(options.seed, mouse, FaultStream::stalls), sm.stall_rate_hz, tr.t_end_s() - t0_s,
+      [&](std::mt19937_64&) { return stall_s; }, [&](double tau) { return t0_s + tau; }));
+
+  for (const SurfacePatch& p : robot.surface_patches) {
+    PatchCrossings c;
+    c.scale = p.scale;
+    c.inside = crossings(tr, m, [&](Vec2 s) {
+      return s.x >= p.x_min_m && s.x <= p.x_max_m && s.y >= p.y_min_m && s.y <= p.y_max_m;
+    });
+    plan.patches.push_back(std::move(c));
+  }
+  return plan;
+}
+
+}  // namespace odomice::sim
