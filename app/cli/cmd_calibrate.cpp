@@ -55,8 +55,12 @@ void print_result(const CalibrationResult& r, const std::optional<Calibration>& 
                 s.position_m.x * 1e3, m.position_m.y * 1e3, s.position_m.y * 1e3, m.counts_per_m.x,
                 s.counts_per_m.x, m.counts_per_m.y, s.counts_per_m.y);
   }
-  for (const ManeuverResidual& res : r.residuals)
-    std::printf("residual %s %s: %.3f mm RMS\n", to_string(res.kind), res.origin.c_str(), res.rms_m * 1e3);
+  for (const ManeuverResidual& res : r.residuals) {
+    if (!res.used)  // the warning above says why (a mouse lifted off or went too fast)
+      std::printf("residual %s %s: not used\n", to_string(res.kind), res.origin.c_str());
+    else
+      std::printf("residual %s %s: %.3f mm RMS\n", to_string(res.kind), res.origin.c_str(), res.rms_m * 1e3);
+  }
   if (!previous) return;
   for (const MouseDifference& d : compare_calibrations(r.calibration, *previous)) {
     if (d.previous < 0) {

@@ -6,3 +6,5 @@ odomice_add_qtest(tst_calibration_export SOURCES unit/tst_calibration_export.cpp
 odomice_add_qtest(tst_cli_calibrate SOURCES cli/tst_cli_calibrate.cpp LABELS cli)
 add_dependencies(tst_cli_calibrate odomice)
 odomice_add_qtest(tst_umbmark SOURCES unit/tst_umbmark.cpp LABELS unit)
+odomice_add_qtest(tst_calibration_tracking SOURCES unit/tst_calibration_tracking.cpp LABELS unit)
+odomice_add_qtest(tst_calibration_rejects SOURCES unit/tst_calibration_rejects.cpp LABELS unit)

@@ -19,6 +19,10 @@ IssueRemedy remedy_of(CalibrationIssueCode code) {
     case C::missing_forward:
     case C::missing_spin:
     case C::silent_in_forward:
+    case C::lifted_in_required:
+    case C::over_speed_in_required:
+    case C::lifted_mouse:
+    case C::over_speed_mouse:
     case C::silent_mouse:
     case C::mouse_at_spin_centre:
     case C::crooked_push:

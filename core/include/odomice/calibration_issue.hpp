@@ -10,6 +10,7 @@
 // value is enough); the message is only shown, and may be reworded freely.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,8 @@ enum class CalibrationIssueCode {
   missing_forward,        // no forward push
   missing_spin,           // no spin
   silent_in_forward,      // a mouse sent (almost) nothing during the forward push
+  lifted_in_required,     // the only forward push / spin: a mouse lifted off (not usable)
+  over_speed_in_required, // the only forward push / spin: a mouse exceeded its tracking speed
   // Warnings: a calibration, with something to check.
   silent_mouse,           // a mouse was silent in a lateral push or drive (left out there)
   mouse_at_spin_centre,   // a mouse barely moved in the spin (at the centre, or lifted)
@@ -36,6 +39,8 @@ enum class CalibrationIssueCode {
   two_mice,               // a faulty mouse cannot be detected
   collinear_mice,         // the mice are (nearly) on one line
   crooked_push,           // a push was not straight
+  lifted_mouse,           // a mouse lifted off in a maneuver: that maneuver is not used
+  over_speed_mouse,       // a mouse exceeded its tracking speed: that maneuver is not used
   spin_turns_mismatch,    // the previous calibration measures other turns than given
   dpi_mismatch,           // a fitted resolution is far off udev's MOUSE_DPI
 };
@@ -50,6 +55,11 @@ struct CalibrationIssue {
   CalibrationIssueCode code = CalibrationIssueCode::undetermined;
   std::optional<ManeuverKind> maneuver;  // the maneuver concerned; none: layout or the whole fit
   std::string message;                   // for people: shown, logged, written to files
+  // The mouse (index into CalibrationInput::mice) and the moment (seconds
+  // after the maneuver's first frame) an issue is about, where it has them
+  // (lifted / over-speed mice).
+  std::optional<std::size_t> mouse = std::nullopt;
+  std::optional<double> at_s = std::nullopt;
 };
 
 }  // namespace odomice

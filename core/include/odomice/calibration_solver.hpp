@@ -59,6 +59,20 @@ struct CountSum {
   double dy = 0.0;  // REL_Y counts
 };
 
+// A stretch of a maneuver in which one mouse sent nothing although the
+// other mice kept reporting and their motion says it moved: lifted off (a
+// seam, a bump) or past its tracking speed. Found by ManeuverRecorder
+// from the mice's own reports (their positions are not known yet): only
+// silences longer than max(50 ms, 10 of its report periods) in which at
+// least 8 counts, and half of what it should have counted, are missing.
+struct TrackingGap {
+  std::size_t mouse = 0;
+  double begin_s = 0.0;          // its last report before, seconds after the maneuver's first frame
+  double duration_s = 0.0;       // to its first report after (or the maneuver's end)
+  double expected_counts = 0.0;  // what it should have counted meanwhile (the others' motion)
+  double reported_counts = 0.0;  // what its first report after the silence held
+};
+
 struct Maneuver {
   ManeuverKind kind = ManeuverKind::forward;
   double distance_m = 0.0;  // forward (> 0 ahead) / lateral (> 0 to the left)
@@ -68,7 +82,20 @@ struct Maneuver {
   std::vector<double> path_counts;           // per mouse: Σ hypot(dx, dy) over its frames
   std::vector<std::vector<CountSum>> steps;  // [step][mouse], time-aligned
   double duration_s = 0.0;
+  // Evidence that a mouse did not track (resolution-free: counts, seconds;
+  // the solver judges it with the best resolution and limit it knows).
+  std::vector<TrackingGap> gaps;  // in time order
+  // [step][mouse] on the grid of `steps`: the mouse's highest own count rate
+  // (path counts per second over kSpeedWindowReports consecutive reports,
+  // over at least that many report periods) in windows starting in the step.
+  std::vector<std::vector<double>> peak_counts_per_s;
+  double steps_begin_s = 0.0;  // where step 0 begins, seconds after the first frame (≤ 0)
+  double step_s = kCalibrationStepS;  // length of each step
 };
+
+// A mouse's own speed counts as over its limit only when sustained over
+// this many reports (one fast report is a USB burst, not a lost sensor).
+inline constexpr int kSpeedWindowReports = 5;
 
 // Collects frames of one maneuver. Frames of devices mapped to -1 and
 // markers other than `dropped` are ignored; a dropped marker makes finish()
@@ -125,6 +152,7 @@ struct ManeuverResidual {
   std::string origin;
   double rms_m = 0.0;              // RMS over mice (drives: over mice and steps)
   std::vector<double> per_mouse_m; // RMS per mouse
+  bool used = true;                // false: rejected (a mouse lifted or too fast), not fitted
 };
 
 struct CalibrationResult {
@@ -137,9 +165,22 @@ struct CalibrationResult {
   int iterations = 0;      // Levenberg–Marquardt iterations (0 for paper)
 };
 
+// Why `maneuver` cannot be used (codes lifted_mouse / over_speed_mouse, one
+// issue per faulty mouse, its first fault, naming the mouse and the moment):
+// a mouse sent nothing while the others' motion says it moved (a TrackingGap;
+// over_speed_mouse when the speed it was moved at exceeded its limit), or
+// its own speed exceeded its limit over kSpeedWindowReports reports. Speeds
+// use each mouse's resolution and max_speed_mps from input.reference
+// (matched by port), else udev's MOUSE_DPI and kDefaultMaxSensorSpeedMps,
+// else 1000 dpi. solve_calibration leaves such a maneuver out (its residual
+// has used = false) and warns; when it was the only forward push or spin
+// the solve fails (lifted_in_required / over_speed_in_required).
+std::vector<CalibrationIssue> maneuver_tracking_issues(const CalibrationInput& input, const Maneuver& maneuver);
+
 // The first reason solve_calibration refuses `input` (a code of the solve
 // error group: missing forward or spin, zero distance / turns, a mouse
-// silent during the forward push, count vectors of the wrong size), or none.
+// silent during the forward push, every forward push or spin rejected by
+// maneuver_tracking_issues(), count vectors of the wrong size), or none.
 std::optional<CalibrationIssue> check_calibration_input(const CalibrationInput& input);
 
 // Fails exactly when check_calibration_input() names an issue: then with

@@ -172,6 +172,7 @@ Calibration calibration_with_metadata(const CalibrationResult& result, const Cal
     const ManeuverResidual& r = result.residuals[j];
     json jm = {{"kind", to_string(m.kind)}, {"origin", m.origin}, {"residual_rms_m", r.rms_m},
                {"residual_per_mouse_m", r.per_mouse_m}};
+    if (!r.used) jm["used"] = false;  // rejected: a mouse lifted off or went too fast (see "warnings")
     if (m.kind == ManeuverKind::forward || m.kind == ManeuverKind::lateral) jm["distance_m"] = m.distance_m;
     if (m.kind == ManeuverKind::spin) jm["turns"] = m.turns;
     maneuvers.push_back(std::move(jm));

@@ -15,6 +15,8 @@ const char* to_string(CalibrationIssueCode code) noexcept {
     case C::missing_forward: return "missing_forward";
     case C::missing_spin: return "missing_spin";
     case C::silent_in_forward: return "silent_in_forward";
+    case C::lifted_in_required: return "lifted_in_required";
+    case C::over_speed_in_required: return "over_speed_in_required";
     case C::silent_mouse: return "silent_mouse";
     case C::mouse_at_spin_centre: return "mouse_at_spin_centre";
     case C::axes_tied: return "axes_tied";
@@ -23,6 +25,8 @@ const char* to_string(CalibrationIssueCode code) noexcept {
     case C::two_mice: return "two_mice";
     case C::collinear_mice: return "collinear_mice";
     case C::crooked_push: return "crooked_push";
+    case C::lifted_mouse: return "lifted_mouse";
+    case C::over_speed_mouse: return "over_speed_mouse";
     case C::spin_turns_mismatch: return "spin_turns_mismatch";
     case C::dpi_mismatch: return "dpi_mismatch";
   }
@@ -40,6 +44,8 @@ bool is_solve_error(CalibrationIssueCode code) noexcept {
     case C::missing_forward:
     case C::missing_spin:
     case C::silent_in_forward:
+    case C::lifted_in_required:
+    case C::over_speed_in_required:
       return true;
     default:
       return false;

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "odomice/calibration_solver.hpp"
+#include "tracking_evidence.hpp"
 
 namespace odomice {
 namespace {
@@ -22,9 +23,7 @@ double report_period_us(const std::vector<std::int64_t>& stamps) {
   return std::clamp(gaps[gaps.size() / 2], 1'000.0, 8'500.0);
 }
 
-struct Interval {
-  double begin_us, end_us, dx, dy;
-};
+using calib::Interval;
 
 }  // namespace
 
@@ -87,7 +86,7 @@ Result<Maneuver> ManeuverRecorder::finish(ManeuverKind kind, double value,
   if (frames_.empty()) return m;
 
   // Per mouse: the intervals over which each frame's counts accrued.
-  std::vector<std::vector<Interval>> intervals(mouse_count_);
+  std::vector<calib::MouseReports> reports(mouse_count_);
   std::vector<std::vector<std::int64_t>> stamps(mouse_count_);
   for (const Frame& f : frames_) stamps[f.device].push_back(f.t_us);
   std::vector<double> period_us(mouse_count_);
@@ -100,7 +99,7 @@ Result<Maneuver> ManeuverRecorder::finish(ManeuverKind kind, double value,
   for (const Frame& f : frames_) {
     const double end = static_cast<double>(f.t_us);
     const double begin = std::max(previous_us[f.device], end - period_us[f.device]);
-    intervals[f.device].push_back(Interval{begin, end, double(f.dx), double(f.dy)});
+    reports[f.device].intervals.push_back(Interval{begin, end, double(f.dx), double(f.dy)});
     previous_us[f.device] = end;
   }
 
@@ -111,7 +110,7 @@ Result<Maneuver> ManeuverRecorder::finish(ManeuverKind kind, double value,
   const auto n_steps = static_cast<std::size_t>(std::ceil((t1 - t0) / step_us));
   m.steps.assign(n_steps, std::vector<CountSum>(mouse_count_));
   for (std::size_t i = 0; i < mouse_count_; ++i) {
-    const auto& iv = intervals[i];
+    const auto& iv = reports[i].intervals;
     for (const Interval& v : iv) {
       // Spread v over the steps it overlaps.
       const double len = v.end_us - v.begin_us;
@@ -127,6 +126,14 @@ Result<Maneuver> ManeuverRecorder::finish(ManeuverKind kind, double value,
       }
     }
   }
+  // Did every mouse track? (tracking_evidence.hpp)
+  for (std::size_t i = 0; i < mouse_count_; ++i) reports[i].period_us = period_us[i];
+  const double first_us = static_cast<double>(frames_.front().t_us);
+  m.steps_begin_s = (t0 - first_us) * 1e-6;
+  m.step_s = step_s_;
+  m.gaps = calib::find_tracking_gaps(reports, t0, t1);
+  for (TrackingGap& g : m.gaps) g.begin_s = std::max(0.0, g.begin_s + m.steps_begin_s);  // from the first frame
+  m.peak_counts_per_s = calib::peak_count_rates(reports, t0, step_us, n_steps);
   return m;
 }
 

@@ -9,6 +9,8 @@
 #include "odomice/estimator.hpp"
 #include "odomice/log.hpp"
 #include "odomice/pose.hpp"
+#include "issue_text.hpp"
+#include "tracking_check.hpp"
 #include "paper_method.hpp"
 #include "problem.hpp"
 
@@ -55,19 +57,8 @@ constexpr double kAxisRatioSigma = 0.02;
 // sensor positions is below 1 % of the larger (variance ratio 1e-4).
 constexpr double kCollinearRatio = 1e-2;
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-std::string mouse_name(const CalibrationInput& in, std::size_t i) {
-  std::string s = "mouse " + std::to_string(i + 1);
-  const DeviceRef& d = in.mice[i];
-  if (!d.port.empty()) s += " (" + d.port + ")";
-  else if (!d.node.empty()) s += " (" + d.node + ")";
-  return s;
-}
+using calib::fmt;
+using calib::mouse_name;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -81,9 +72,49 @@ CalibrationIssue make_issue(Code code, std::optional<ManeuverKind> maneuver, std
   return CalibrationIssue{code, maneuver, std::move(message)};
 }
 
-const Maneuver& first(const CalibrationInput& in, ManeuverKind kind) {
-  return *std::find_if(in.maneuvers.begin(), in.maneuvers.end(),
-                       [kind](const Maneuver& m) { return m.kind == kind; });
+// Which maneuvers a mouse lifted off or went too fast in (tracking_check.hpp):
+// those are not used.
+struct Rejections {
+  std::vector<std::vector<calib::TrackingFault>> faults;  // per maneuver
+  explicit Rejections(const CalibrationInput& in) {
+    for (const Maneuver& m : in.maneuvers) faults.push_back(calib::tracking_faults(in, m));
+  }
+  bool usable(std::size_t j) const { return faults[j].empty(); }
+};
+
+// The first usable maneuver of a kind; check_required() made sure there is one.
+const Maneuver& first(const CalibrationInput& in, const Rejections& rejected, ManeuverKind kind) {
+  for (std::size_t j = 0; j < in.maneuvers.size(); ++j)
+    if (in.maneuvers[j].kind == kind && rejected.usable(j)) return in.maneuvers[j];
+  return in.maneuvers.front();  // not reached after check_required()
+}
+
+CalibrationIssue fault_issue(const calib::TrackingFault& f, Code lifted, Code over_speed, ManeuverKind kind,
+                             std::string message) {
+  CalibrationIssue issue = make_issue(f.over_speed ? over_speed : lifted, kind, std::move(message));
+  issue.mouse = f.mouse;
+  issue.at_s = f.at_s;
+  return issue;
+}
+
+// A forward push and a spin are needed: when a mouse lifted off or went too
+// fast in every one recorded, nothing can be calibrated.
+std::optional<CalibrationIssue> check_required(const CalibrationInput& in, const Rejections& rejected) {
+  for (ManeuverKind kind : {ManeuverKind::forward, ManeuverKind::spin}) {
+    std::optional<std::size_t> rejected_one;
+    bool usable = false;
+    for (std::size_t j = 0; j < in.maneuvers.size(); ++j) {
+      if (in.maneuvers[j].kind != kind) continue;
+      if (rejected.usable(j)) usable = true;
+      else if (!rejected_one) rejected_one = j;
+    }
+    if (usable || !rejected_one) continue;
+    const calib::TrackingFault& f = rejected.faults[*rejected_one].front();
+    return fault_issue(f, Code::lifted_in_required, Code::over_speed_in_required, kind,
+                       f.what + "; without a usable " + to_string(kind) + " nothing can be calibrated: " + f.remedy +
+                           ", then record the " + to_string(kind) + " again");
+  }
+  return std::nullopt;
 }
 
 // The shape of the input: mice, vector sizes, values, the maneuvers needed.
@@ -119,9 +150,9 @@ std::optional<CalibrationIssue> check_shape(const CalibrationInput& in) {
 }
 
 // A mouse silent in the forward push has no θ: nothing to calibrate.
-std::optional<CalibrationIssue> check_forward_counts(const CalibrationInput& in) {
+std::optional<CalibrationIssue> check_forward_counts(const CalibrationInput& in, const Rejections& rejected) {
   const std::size_t k = in.mice.size();
-  const Maneuver& forward = first(in, ManeuverKind::forward);
+  const Maneuver& forward = first(in, rejected, ManeuverKind::forward);
   for (std::size_t i = 0; i < k; ++i) {
     std::vector<double> others;
     for (std::size_t o = 0; o < k; ++o)
@@ -141,9 +172,12 @@ std::optional<CalibrationIssue> check_forward_counts(const CalibrationInput& in)
 class Warnings {
  public:
   explicit Warnings(std::vector<CalibrationIssue>& out) : out_(out) {}
-  void operator()(Code code, std::optional<ManeuverKind> maneuver, std::string message) {
+  void operator()(Code code, std::optional<ManeuverKind> maneuver, std::string message,
+                  std::optional<std::size_t> mouse = std::nullopt, std::optional<double> at_s = std::nullopt) {
     log_warning(message);
     out_.push_back(make_issue(code, maneuver, std::move(message)));
+    out_.back().mouse = mouse;
+    out_.back().at_s = at_s;
   }
 
  private:
@@ -296,9 +330,20 @@ Result<CalibrationMethod> parse_calibration_method(const std::string& name) {
   return Error{Errc::invalid_argument, "unknown calibration method '" + name + "' (joint or paper)"};
 }
 
+std::vector<CalibrationIssue> maneuver_tracking_issues(const CalibrationInput& in, const Maneuver& m) {
+  std::vector<CalibrationIssue> out;
+  for (const calib::TrackingFault& f : calib::tracking_faults(in, m))
+    out.push_back(fault_issue(f, Code::lifted_mouse, Code::over_speed_mouse, m.kind,
+                              f.what + "; this " + to_string(m.kind) + " is not used: " + f.remedy +
+                                  ", then record it again"));
+  return out;
+}
+
 std::optional<CalibrationIssue> check_calibration_input(const CalibrationInput& in) {
   if (auto shape = check_shape(in)) return shape;
-  return check_forward_counts(in);
+  const Rejections rejected(in);
+  if (auto required = check_required(in, rejected)) return required;
+  return check_forward_counts(in, rejected);
 }
 
 Result<CalibrationResult> solve_calibration(const CalibrationInput& in, CalibrationMethod method) {
@@ -307,8 +352,9 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
   CalibrationResult result;
   result.method = method;
   Warnings warn(result.warnings);
-  const Maneuver& forward = first(in, ManeuverKind::forward);
-  const Maneuver& spin = first(in, ManeuverKind::spin);
+  const Rejections rejected(in);
+  const Maneuver& forward = first(in, rejected, ManeuverKind::forward);
+  const Maneuver& spin = first(in, rejected, ManeuverKind::spin);
 
   const std::vector<MouseModel> start = calib::paper_solution(forward, spin);
 
@@ -316,8 +362,14 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
   // spin (a sensor at the centre of rotation legitimately barely moves).
   std::vector<std::vector<bool>> active(in.maneuvers.size(), std::vector<bool>(k, true));
   for (std::size_t j = 0; j < in.maneuvers.size(); ++j) {
+    if (rejected.usable(j)) continue;
+    active[j].assign(k, false);
+    for (CalibrationIssue& issue : maneuver_tracking_issues(in, in.maneuvers[j]))
+      warn(issue.code, issue.maneuver, std::move(issue.message), issue.mouse, issue.at_s);
+  }
+  for (std::size_t j = 0; j < in.maneuvers.size(); ++j) {
     const Maneuver& m = in.maneuvers[j];
-    if (m.kind == ManeuverKind::forward) continue;
+    if (m.kind == ManeuverKind::forward || !rejected.usable(j)) continue;
     std::vector<double> path(k);
     for (std::size_t i = 0; i < k; ++i) path[i] = m.path_counts[i] / start[i].counts_per_m.x;
     for (std::size_t i = 0; i < k; ++i) {
@@ -338,9 +390,9 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
     }
   }
 
-  const bool has_lateral = std::any_of(in.maneuvers.begin(), in.maneuvers.end(), [](const Maneuver& m) {
-    return m.kind == ManeuverKind::lateral;
-  });
+  bool has_lateral = false;
+  for (std::size_t j = 0; j < in.maneuvers.size(); ++j)
+    has_lateral = has_lateral || (in.maneuvers[j].kind == ManeuverKind::lateral && rejected.usable(j));
   std::vector<MouseModel> mice = start;
   bool singular = false;
   if (method == CalibrationMethod::paper) {
@@ -403,8 +455,10 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
            "the mice are (nearly) on one line: outliers along that line cannot be told from rotation; "
            "spread the mice over the robot's underside");
   }
+  for (std::size_t j = 0; j < in.maneuvers.size(); ++j) result.residuals[j].used = rejected.usable(j);
   for (std::size_t j = 0; j < in.maneuvers.size(); ++j) {
     const Maneuver& m = in.maneuvers[j];
+    if (!rejected.usable(j)) continue;
     if (m.kind == ManeuverKind::forward || m.kind == ManeuverKind::lateral)
       check_straight(in, m, mice, active[j], warn);
     if (m.kind == ManeuverKind::spin) check_spin(in, m, warn);

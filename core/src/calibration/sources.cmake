@@ -2,6 +2,8 @@
 target_sources(odomice_core PRIVATE
   src/calibration/issue.cpp
   src/calibration/maneuver.cpp
+  src/calibration/tracking_evidence.cpp
+  src/calibration/tracking_check.cpp
   src/calibration/problem.cpp
   src/calibration/paper_method.cpp
   src/calibration/solver.cpp
