@@ -4,6 +4,7 @@ add_executable(odomice
   cli_support.cpp
   recording_summary.cpp
   cmd_simulate.cpp
+  fault_report.cpp
   cmd_info.cpp
   cmd_track.cpp
   cmd_calibrate.cpp

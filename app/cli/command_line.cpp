@@ -21,19 +21,22 @@ namespace {
 CLI::App* add_simulate(CLI::App& app, SimulateArgs& args) {
   auto* sub = app.add_subcommand("simulate", "Write a recording of the simulated robot driving a scenario");
   sub->add_option("--scenario", args.scenario,
-                  "forward|lateral|spin|square|umbmark-cw|umbmark-ccw|arcs")->required();
+                  "forward|lateral|spin|square|umbmark-cw|umbmark-ccw|arcs|fast|bumpy")->required();
   sub->add_option("--mice", args.mice_path,
                   "Mice in the calibration schema, with optional \"simulation\" keys (default: built-in 4 mice)");
   sub->add_option("--seed", args.seed, "Random seed (same seed, same recording)");
   sub->add_option("-o,--output", args.output, "Recording to write (libinput-record YAML)")->required();
   sub->add_option("--truth", args.truth, "Also write the true path as CSV (t_s,x_m,y_m,phi_rad)");
+  sub->add_option("--faults", args.faults,
+                  "Also write the simulated faults as CSV (mouse,kind,begin_s,end_s; mouse from 1)");
   sub->add_option("--distance", args.options.distance_m, "forward/lateral push length in metres")
       ->capture_default_str()->check(CLI::Range(0.01, 10.0));
   sub->add_option("--turns", args.options.turns, "spin: signed number of turns (CCW > 0)")
       ->capture_default_str()->check(CLI::Range(-20.0, 20.0));
   sub->add_option("--side", args.options.side_m, "square/umbmark side in metres")
       ->capture_default_str()->check(CLI::Range(0.05, 10.0));
-  sub->add_option("--duration", args.options.duration_s, "arcs: seconds of driving (0 = about 2.5 m)")
+  sub->add_option("--duration", args.options.duration_s,
+                  "arcs, fast, bumpy: seconds of driving (0 = arcs about 2.5 m, fast 20 s, bumpy 30 s)")
       ->check(CLI::Range(0.0, 86400.0));
   sub->add_flag("--ideal", args.ideal, "Ideal mice: no count noise (quantisation only)");
   return sub;

@@ -22,6 +22,7 @@ struct SimulateArgs {
   std::uint64_t seed = 1;
   std::string output;
   std::string truth;
+  std::string faults;  // --faults: simulated_faults() as CSV
   SimulationOptions options;
   bool ideal = false;
 };

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "all_frames.hpp"
 #include "odomice/pose_csv.hpp"
 #include "process_run.hpp"
 
@@ -105,6 +106,71 @@ class TestCli : public QObject {
     QFile f(path("poses.csv"));
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(to_stdout.out, QString::fromUtf8(f.readAll()));
+  }
+
+  void simulate_writes_the_faults_data() {
+    QTest::addColumn<QString>("mice");
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<QString>("summary");  // in the stderr line
+    QTest::addColumn<QString>("kinds");    // every kind the CSV holds
+    QTest::newRow("one lifting, arcs") << QStringLiteral("mice/five-one-lifting.json") << QStringLiteral("arcs")
+                                       << QStringLiteral("mouse 3: ") << QStringLiteral("lifted");
+    QTest::newRow("slow sensor, fast") << QStringLiteral("mice/five-slow-sensor.json") << QStringLiteral("fast")
+                                       << QStringLiteral("mouse 2: over speed ") << QStringLiteral("over_speed");
+    QTest::newRow("general, bumpy") << QStringLiteral("mice/five-general.json") << QStringLiteral("bumpy")
+                                    << QStringLiteral("mouse 5: ") << QStringLiteral("lifted");
+  }
+  void simulate_writes_the_faults() {
+    // --faults writes simulated_faults() (mouse from 1, seconds on the
+    // recording's clock); the recording has no frame of a mouse inside its
+    // lifted intervals, nor past the limit of the slow one for long.
+    QFETCH(QString, mice);
+    QFETCH(QString, scenario);
+    QFETCH(QString, summary);
+    QFETCH(QString, kinds);
+    Run sim = run_cli({QStringLiteral("simulate"), QStringLiteral("--scenario"), scenario, QStringLiteral("--mice"),
+                       resource(qPrintable(mice)), QStringLiteral("--duration"), QStringLiteral("30"),
+                       QStringLiteral("-o"), path("faulty.yaml"), QStringLiteral("--faults"), path("faults.csv")});
+    QVERIFY2(sim.exit_code == 0, qPrintable(sim.err));
+    QVERIFY2(sim.err.startsWith(QStringLiteral("odomice: simulated faults: ")) && sim.err.contains(summary) &&
+                 sim.err.trimmed().count(QLatin1Char('\n')) == 0,
+             qPrintable(sim.err));
+    QFile f(path("faults.csv"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QCOMPARE(lines.value(0), QStringLiteral("mouse,kind,begin_s,end_s"));
+    QVERIFY(lines.size() > 5);
+    const auto rec = odomice::test::read_recording(path("faulty.yaml").toStdString());
+    QVERIFY2(rec.error.empty(), rec.error.c_str());
+    for (int i = 1; i < lines.size(); ++i) {
+      const QStringList cells = lines[i].split(QLatin1Char(','));
+      QCOMPARE(cells.size(), 4);
+      QCOMPARE(cells[1], kinds);
+      bool ok_m = false, ok_b = false, ok_e = false;
+      const int mouse = cells[0].toInt(&ok_m);
+      const double begin_s = cells[2].toDouble(&ok_b), end_s = cells[3].toDouble(&ok_e);
+      QVERIFY(ok_m && ok_b && ok_e && mouse >= 1 && mouse <= 5 && begin_s >= 1.0 && end_s > begin_s);
+      if (cells[1] != QStringLiteral("lifted")) continue;
+      const auto begin_us = std::llround(begin_s * 1e6), end_us = std::llround(end_s * 1e6);
+      for (const odomice::Frame& fr : rec.frames)
+        QVERIFY2(fr.device != mouse - 1 || fr.t_us < begin_us || fr.t_us >= end_us, qPrintable(lines[i]));
+    }
+  }
+
+  void simulate_faults_to_an_unwritable_file() {
+    Run sim = run_cli({QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("forward"),
+                       QStringLiteral("-o"), path("ok.yaml"), QStringLiteral("--faults"),
+                       QStringLiteral("/nonexistent-dir/faults.csv")});
+    QCOMPARE(sim.exit_code, 1);
+    QVERIFY2(sim.err.startsWith(QStringLiteral("odomice: ")) && sim.err.contains(QStringLiteral("/nonexistent-dir/faults.csv")),
+             qPrintable(sim.err));
+    // A healthy robot has no fault to report: the CSV is just its header, stderr stays quiet.
+    Run healthy = run_cli({QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("forward"),
+                           QStringLiteral("-o"), path("ok.yaml"), QStringLiteral("--faults"), path("none.csv")});
+    QVERIFY2(healthy.exit_code == 0 && healthy.err.isEmpty(), qPrintable(healthy.err));
+    QFile f(path("none.csv"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), QByteArray("mouse,kind,begin_s,end_s\n"));
   }
 
   void track_csv_names_each_mouse_health() {
