@@ -184,6 +184,87 @@ class TestCliCalibrate : public QObject {
     QCOMPARE(check.exit_code, 0);
   }
 
+  // A maneuver in which a mouse lifted off or went too fast (issue 17,
+  // item 3): the forward push — nothing can be calibrated without it —
+  // fails with exit 2 and one stderr line naming the recording, the mouse,
+  // the moment and what to do, and -o is left as it was; a lateral push is
+  // left out with a warning and the calibration made without it.
+  void rejected_maneuvers() {
+    // default.json's mouse 3 lifts off at 3.0 s (in the push's motion) for
+    // 0.3 s; its mouse 2 tracks only to 0.05 m/s (pushed at 0.1 m/s), and the
+    // previous calibration at -o says so.
+    QJsonObject lifting = QJsonDocument::fromJson(read_all(mice_file())).object();
+    QJsonArray mice = lifting.value(QStringLiteral("mice")).toArray();
+    QJsonObject third = mice[2].toObject(), sim = third.value(QStringLiteral("simulation")).toObject();
+    sim.insert(QStringLiteral("lift_offs"), QJsonArray{QJsonObject{{QStringLiteral("t_s"), 3.0}, {QStringLiteral("duration_s"), 0.3}}});
+    third.insert(QStringLiteral("simulation"), sim);
+    mice[2] = third;
+    lifting.insert(QStringLiteral("mice"), mice);
+    QJsonObject slow = QJsonDocument::fromJson(read_all(mice_file())).object();
+    mice = slow.value(QStringLiteral("mice")).toArray();
+    QJsonObject second = mice[1].toObject();
+    sim = second.value(QStringLiteral("simulation")).toObject();
+    sim.insert(QStringLiteral("max_speed_mps"), 0.05);
+    second.insert(QStringLiteral("simulation"), sim);
+    second.insert(QStringLiteral("max_speed_mps"), 0.05);
+    mice[1] = second;
+    slow.insert(QStringLiteral("mice"), mice);
+    for (auto [name, doc] : {std::pair{"lifting.json", lifting}, {"slow-sensor.json", slow}}) {
+      QFile f(path(name));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(QJsonDocument(doc).toJson());
+    }
+    auto simulate_with = [&](const char* scenario, const char* file, const char* out) {
+      Run r = cli({QStringLiteral("simulate"), QStringLiteral("--scenario"), QString::fromLatin1(scenario),
+                   QStringLiteral("--mice"), path(file), QStringLiteral("-o"), path(out)});
+      QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    };
+    simulate_with("forward", "lifting.json", "fwd-lifted.yaml");
+    simulate_with("lateral", "lifting.json", "lat-lifted.yaml");
+    simulate_with("forward", "slow-sensor.json", "fwd-fast.yaml");
+    auto calibrate = [&](const QString& forward, const QStringList& more, const char* out) {
+      return cli(QStringList{QStringLiteral("calibrate"), QStringLiteral("--forward"), forward,
+                             QStringLiteral("--distance"), QStringLiteral("0.55"), QStringLiteral("--spin"),
+                             path("spin.yaml"), QStringLiteral("--turns"), QStringLiteral("1")} +
+                 more + QStringList{QStringLiteral("-o"), path(out)});
+    };
+
+    Run r = calibrate(path("fwd-lifted.yaml"), {}, "lifted.json");
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.count(QLatin1Char('\n')) == 1, qPrintable(r.err));
+    QVERIFY2(r.err.contains(QStringLiteral("fwd-lifted.yaml: mouse 3 (sim-3) lifted off at ")) &&
+                 r.err.contains(QStringLiteral(" s into the forward push: it sent nothing for 0.3")) &&
+                 r.err.contains(QStringLiteral("without a usable forward push nothing can be calibrated")) &&
+                 r.err.contains(QStringLiteral("mount height")),
+             qPrintable(r.err));
+    // The moment: 3.0 s on the stream clock, the push's first report at ~1.2 s.
+    const double at_s = r.err.section(QStringLiteral("lifted off at "), 1).section(QLatin1Char(' '), 0, 0).toDouble();
+    QVERIFY2(at_s > 1.7 && at_s < 1.85, qPrintable(r.err));
+    QVERIFY(!QFile::exists(path("lifted.json")));
+
+    r = calibrate(path("fwd.yaml"), {QStringLiteral("--lateral"), path("lat-lifted.yaml"),
+                                     QStringLiteral("--lateral-distance"), QStringLiteral("0.55")},
+                  "without-lateral.json");
+    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    QVERIFY2(r.err.contains(QStringLiteral("lat-lifted.yaml: mouse 3 (sim-3) lifted off at ")) &&
+                 r.err.contains(QStringLiteral("this lateral push is not used")),
+             qPrintable(r.err));
+    QVERIFY2(r.out.contains(QStringLiteral("residual lateral push ") + path("lat-lifted.yaml") + QStringLiteral(": not used")) &&
+                 r.out.contains(QStringLiteral("(c_x = c_y)")),
+             qPrintable(r.out));
+
+    // Too fast: the previous calibration (at -o) gives mouse 2's limit.
+    QVERIFY(QFile::copy(path("slow-sensor.json"), path("previous.json")));
+    const QByteArray before = read_all(path("previous.json"));
+    r = calibrate(path("fwd-fast.yaml"), {}, "previous.json");
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.contains(QStringLiteral("fwd-fast.yaml: mouse 2 (sim-2) lost track at ")) &&
+                 r.err.contains(QStringLiteral("above its tracking limit of 0.05 m/s")) &&
+                 r.err.contains(QStringLiteral("drive slower (below 0.05 m/s)")),
+             qPrintable(r.err));
+    QCOMPARE(read_all(path("previous.json")), before);
+  }
+
   void export_yaml_and_json() {
     const QString cal = QStringLiteral(ODOMICE_RESOURCES_DIR "/mice/default.json");
     Run y = cli({QStringLiteral("export"), QStringLiteral("--format"), QStringLiteral("yaml"), cal,

@@ -13,6 +13,7 @@
 #include "all_frames.hpp"
 #include "odomice/calibration_issue.hpp"
 #include "odomice/calibration_solver.hpp"
+#include "odomice/calibration_steps.hpp"
 #include "odomice/simulator.hpp"
 
 using namespace odomice;
@@ -52,9 +53,12 @@ double longest_silence_s(const std::vector<Frame>& frames, std::size_t mice) {
   return longest;
 }
 
-Maneuver record(const SimulatedRobot& robot, const SimulationOptions& o, double* longest_s = nullptr) {
+// first_s: the maneuver's first frame on the stream clock (its moments count from it).
+Maneuver record(const SimulatedRobot& robot, const SimulationOptions& o, double* longest_s = nullptr,
+                double* first_s = nullptr) {
   const auto sim = odomice::test::simulate_all(robot, o);
   if (longest_s) *longest_s = std::max(*longest_s, longest_silence_s(sim.frames, robot.mice.size()));
+  if (first_s && !sim.frames.empty()) *first_s = double(sim.frames.front().t_us) * 1e-6;
   ManeuverRecorder rec(robot.mice.size(), identity(robot.mice.size()));
   for (const Frame& f : sim.frames) rec.push(f);
   const double value = o.scenario == Scenario::spin ? o.turns : o.distance_m;
@@ -89,18 +93,25 @@ class TestCalibrationRejects : public QObject {
     QTest::newRow("default robot") << QStringLiteral("default.json") << false;
     QTest::newRow("default robot, slow") << QStringLiteral("default.json") << true;
     QTest::newRow("three mice, 125 Hz") << QStringLiteral("three-ideal-125hz.json") << false;
+    QTest::newRow("five general mice, with the fast drive") << QStringLiteral("five-general.json") << false;
   }
   void healthy_maneuvers_are_never_rejected() {
     QFETCH(QString, mice);
     QFETCH(bool, slow);
     const SimulatedRobot robot = robot_from(mice.toLatin1().constData());
-    const CalibrationInput in = input_for(robot);
+    CalibrationInput in = input_for(robot);
+    // Its sensors track to 3 m/s and its calibration says so: the fast
+    // drive (1.6 m/s, 5 rad/s) is within their limits.
+    const bool fast = mice == QStringLiteral("five-general.json");
+    if (fast) in.reference = calibration_of(robot);
     int maneuvers = 0, rejected = 0;
     double longest_s = 0.0;
     QString why;
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-      for (Scenario s : {Scenario::forward, Scenario::lateral, Scenario::spin, Scenario::arcs, Scenario::square}) {
+      for (Scenario s : {Scenario::forward, Scenario::lateral, Scenario::spin, Scenario::arcs, Scenario::square,
+                         Scenario::fast}) {
         if (slow && (s == Scenario::arcs || s == Scenario::square)) continue;
+        if (!fast && s == Scenario::fast) continue;
         SimulationOptions o;
         o.scenario = s;
         o.seed = seed;
@@ -125,6 +136,172 @@ class TestCalibrationRejects : public QObject {
     // Crawling, the silences the rule looks at do occur (over 10 periods of
     // 125 Hz): they pass because counts are compared, not for want of them.
     if (slow) QVERIFY2(longest_s > 0.08, qPrintable(QString::number(longest_s)));
+  }
+
+  // A mouse lifting off for 0.3 s during the motion of each maneuver kind,
+  // 10 seeds (the mouse and the moment vary): every one rejected, naming
+  // that mouse, the moment within ±50 ms of the simulator's truth.
+  void lift_off_is_rejected_data() {
+    QTest::addColumn<int>("scenario");
+    QTest::addColumn<double>("first_lift_s");  // stream clock; + 0.4 s per seed
+    QTest::newRow("forward push") << int(Scenario::forward) << 1.6;
+    QTest::newRow("lateral push") << int(Scenario::lateral) << 1.6;
+    QTest::newRow("spin") << int(Scenario::spin) << 2.0;
+    QTest::newRow("free drive (arcs)") << int(Scenario::arcs) << 2.0;
+  }
+  void lift_off_is_rejected() {
+    QFETCH(int, scenario);
+    QFETCH(double, first_lift_s);
+    const SimulatedRobot healthy = robot_from("default.json");
+    const CalibrationInput in = input_for(healthy);
+    double worst_error_s = 0.0;
+    int detected = 0;
+    QString misses;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      SimulatedRobot robot = healthy;
+      const std::size_t mouse = seed % robot.mice.size();
+      const double lift_s = first_lift_s + 0.4 * double(seed);
+      robot.mice[mouse].lift_offs = {LiftOff{lift_s, 0.3}};
+      SimulationOptions o;
+      o.scenario = static_cast<Scenario>(scenario);
+      o.seed = seed;
+      double first_s = 0.0;
+      const Maneuver m = record(robot, o, nullptr, &first_s);
+      const auto issues = maneuver_tracking_issues(in, m);
+      const auto hit = std::find_if(issues.begin(), issues.end(), [&](const CalibrationIssue& i) { return i.mouse == mouse; });
+      if (issues.size() != 1 || hit == issues.end() || hit->code != CalibrationIssueCode::lifted_mouse) {
+        misses += QStringLiteral("seed %1, mouse %2 at %3 s: %4 issue(s) %5\n")
+                      .arg(seed).arg(mouse + 1).arg(lift_s).arg(issues.size())
+                      .arg(issues.empty() ? QString() : QString::fromStdString(issues.front().message));
+        continue;
+      }
+      ++detected;
+      const double error_s = *hit->at_s - (lift_s - first_s);
+      worst_error_s = std::max(worst_error_s, std::abs(error_s));
+      const QString name = QStringLiteral("mouse %1 (sim-%1) lifted off at").arg(mouse + 1);
+      QVERIFY2(QString::fromStdString(hit->message).contains(name), hit->message.c_str());
+    }
+    qInfo("%s: %d of 10 lift-offs found, moment off by at most %.1f ms", to_string(static_cast<Scenario>(scenario)),
+          detected, worst_error_s * 1e3);
+    QVERIFY2(detected == 10, qPrintable(misses));
+    QVERIFY2(worst_error_s <= 0.050, qPrintable(QString::number(worst_error_s)));
+  }
+
+  // A push faster than a mouse's true tracking limit (it under-reads from
+  // 0.9 × and sends nothing past it): rejected as over-speed naming that
+  // mouse, with the limit from the previous calibration (0.3 m/s here, a
+  // push at 0.5 m/s), or the default 0.7 m/s (a push at 1 m/s; the mice
+  // without a limit in the simulator are over the default one by their own
+  // counts, and say so too).
+  void too_fast_push_is_rejected_data() {
+    QTest::addColumn<bool>("previous");
+    QTest::newRow("limit from the previous calibration") << true;
+    QTest::newRow("default limit") << false;
+  }
+  void too_fast_push_is_rejected() {
+    QFETCH(bool, previous);
+    const SimulatedRobot healthy = robot_from("default.json");
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      SimulatedRobot robot = healthy;
+      const std::size_t mouse = seed % robot.mice.size();
+      CalibrationInput in = input_for(robot);
+      SimulationOptions o;
+      o.scenario = Scenario::forward;
+      o.seed = seed;
+      if (previous) {
+        for (auto& m : robot.mice) m.max_speed_mps = 3.0;
+        robot.mice[mouse].max_speed_mps = 0.3;
+        Calibration cal = calibration_of(robot);
+        for (auto& m : cal.mice) m.max_speed_mps = 3.0;
+        cal.mice[mouse].max_speed_mps = 0.3;
+        in.reference = cal;
+        o.push_speed_m_s = 0.5;
+        o.accel_m_s2 = 1.0;
+      } else {
+        robot.mice[mouse].max_speed_mps = kDefaultMaxSensorSpeedMps;
+        o.push_speed_m_s = 1.0;
+        o.accel_m_s2 = 2.0;
+      }
+      double first_s = 0.0;
+      const Maneuver m = record(robot, o, nullptr, &first_s);
+      const auto issues = maneuver_tracking_issues(in, m);
+      if (previous) QCOMPARE(issues.size(), std::size_t(1));
+      else QCOMPARE(issues.size(), robot.mice.size());
+      const auto hit = std::find_if(issues.begin(), issues.end(), [&](const CalibrationIssue& i) { return i.mouse == mouse; });
+      QVERIFY(hit != issues.end());
+      QCOMPARE(hit->code, CalibrationIssueCode::over_speed_mouse);
+      const QString text = QString::fromStdString(hit->message);
+      const QString limit = previous ? QStringLiteral("0.30") : QStringLiteral("0.70");
+      QVERIFY2(text.contains(QStringLiteral("mouse %1 (sim-%1) lost track at").arg(mouse + 1)) &&
+                   text.contains(QStringLiteral("above its tracking limit of %1 m/s").arg(limit)) &&
+                   text.contains(QStringLiteral("drive slower (below %1 m/s)").arg(limit)),
+               qPrintable(text));
+      // The moment: when its speed passed the limit (the simulator's
+      // over-speed interval begins at 0.9 × it, ~0.03 s before at 1 m/s²).
+      const auto faults = simulated_faults(robot, o);
+      const auto truth = std::find_if(faults.begin(), faults.end(), [&](const FaultInterval& f) {
+        return f.mouse == mouse && f.kind == SimulatedFault::over_speed;
+      });
+      QVERIFY(truth != faults.end());
+      const double error_s = *hit->at_s - (double(truth->begin_us) * 1e-6 - first_s);
+      QVERIFY2(std::abs(error_s) < 0.1, qPrintable(QString::number(error_s)));
+    }
+  }
+
+  // The solver on simulated maneuvers: a lift-off in the forward push fails
+  // the solve naming the mouse; in the lateral push the calibration is made
+  // without it.
+  void solver_leaves_out_the_lifted_maneuver() {
+    const SimulatedRobot healthy = robot_from("default.json");
+    SimulatedRobot lifting = healthy;
+    lifting.mice[2].lift_offs = {LiftOff{3.0, 0.3}};
+    auto make = [](const SimulatedRobot& r, Scenario s, std::uint64_t seed) {
+      SimulationOptions o;
+      o.scenario = s;
+      o.seed = seed;
+      return record(r, o);
+    };
+    CalibrationInput in = input_for(healthy);
+    in.maneuvers = {make(lifting, Scenario::forward, 1), make(healthy, Scenario::lateral, 2),
+                    make(healthy, Scenario::spin, 3)};
+    auto issue = check_calibration_input(in);
+    QVERIFY(issue && issue->code == CalibrationIssueCode::lifted_in_required && issue->mouse == std::size_t(2));
+    QVERIFY(!solve_calibration(in).ok());
+    in.maneuvers[0] = make(healthy, Scenario::forward, 1);
+    in.maneuvers[1] = make(lifting, Scenario::lateral, 2);
+    auto r = solve_calibration(in);
+    QVERIFY2(r.ok(), r.ok() ? "" : r.error().message.c_str());
+    QVERIFY(!r->residuals[1].used && r->axes_tied);
+  }
+
+  // The step machine (what the wizard binds to): a recorded forward push in
+  // which mouse 3 lifted off has that issue at once, before any solve; a
+  // solve over it fails with the solve error naming the step to redo.
+  void steps_say_which_maneuver_to_redo() {
+    SimulatedRobot robot = robot_from("default.json");
+    robot.mice[2].lift_offs = {LiftOff{3.0, 0.3}};
+    const auto devices = make_simulator(robot, SimulationOptions{})->devices();
+    CalibrationSteps steps(devices, std::nullopt, "/nonexistent/never-written.json");
+    QVERIFY(steps.choose_mice({0, 1, 2, 3}).ok());
+    for (Scenario s : {Scenario::forward, Scenario::spin}) {
+      QVERIFY(steps.start().ok());
+      SimulationOptions o;
+      o.scenario = s;
+      for (const Frame& f : odomice::test::simulate_all(robot, o).frames) steps.push(f);
+      QVERIFY(steps.stop(s == Scenario::spin ? 1.0 : 0.55).ok());
+      if (s == Scenario::forward) {
+        const auto issues = steps.tracking_issues(CalibrationStep::forward);
+        QCOMPARE(issues.size(), std::size_t(1));
+        QCOMPARE(issues[0].code, CalibrationIssueCode::lifted_mouse);
+        QVERIFY2(issues[0].message.find("mouse 3 (sim-3) lifted off at") != std::string::npos, issues[0].message.c_str());
+      }
+      QVERIFY(steps.next().ok());
+    }
+    QVERIFY(steps.skip().ok() && steps.skip().ok());
+    QVERIFY(!steps.solve().ok());
+    QVERIFY(steps.solve_error().has_value());
+    QVERIFY(steps.solve_error()->maneuver == ManeuverKind::forward || steps.solve_error()->maneuver == ManeuverKind::spin);
+    QVERIFY(steps.solve_error()->code == CalibrationIssueCode::lifted_in_required);
   }
 };
 

@@ -90,6 +90,12 @@ class CalibrationSteps {
   const std::vector<DeviceInfo>& devices() const noexcept { return devices_; }
   const std::vector<std::size_t>& chosen() const noexcept { return chosen_; }
   const std::optional<Maneuver>& maneuver(CalibrationStep s) const;
+  // Why a step's recorded maneuver cannot be used: a mouse lifted off or
+  // went past its tracking speed (maneuver_tracking_issues(), with the
+  // previous calibration's resolutions and limits, else udev's DPI); empty
+  // when it is fine or nothing is recorded. solve() leaves such a maneuver
+  // out, and fails when it is the forward push or the spin.
+  std::vector<CalibrationIssue> tracking_issues(CalibrationStep s) const;
   const std::optional<Calibration>& previous() const noexcept { return previous_; }
   const std::string& save_path() const noexcept { return save_path_; }
   void set_save_path(std::string path) { save_path_ = std::move(path); }
@@ -99,6 +105,7 @@ class CalibrationSteps {
   bool is_maneuver(CalibrationStep s) const noexcept;
   Status wrong_step(const char* what) const;
   double seed_counts_per_m(std::size_t mouse) const;
+  CalibrationInput input_without_maneuvers() const;  // the chosen mice, their DPI, the previous calibration
 
   std::vector<DeviceInfo> devices_;
   std::optional<Calibration> previous_;

@@ -215,16 +215,27 @@ LiveManeuver CalibrationSteps::live() const {
   return l;
 }
 
+CalibrationInput CalibrationSteps::input_without_maneuvers() const {
+  CalibrationInput in;
+  for (std::size_t d : chosen_) {
+    in.mice.push_back(DeviceRef{devices_[d].port, devices_[d].name, devices_[d].node});
+    in.mouse_dpi.push_back(devices_[d].mouse_dpi);
+  }
+  in.reference = previous_;
+  return in;
+}
+
+std::vector<CalibrationIssue> CalibrationSteps::tracking_issues(CalibrationStep s) const {
+  const std::optional<Maneuver>& m = maneuver(s);
+  if (!m) return {};
+  return maneuver_tracking_issues(input_without_maneuvers(), *m);
+}
+
 Status CalibrationSteps::solve(CalibrationMethod method) {
   if (step_ != CalibrationStep::solve) return wrong_step("solve");
-  input_ = CalibrationInput{};
-  for (std::size_t d : chosen_) {
-    input_.mice.push_back(DeviceRef{devices_[d].port, devices_[d].name, devices_[d].node});
-    input_.mouse_dpi.push_back(devices_[d].mouse_dpi);
-  }
+  input_ = input_without_maneuvers();
   for (const auto* m : {&forward_, &spin_, &lateral_, &drive_})
     if (*m) input_.maneuvers.push_back(**m);
-  input_.reference = previous_;
   solve_error_ = check_calibration_input(input_);
   if (solve_error_) return Error{Errc::invalid_argument, solve_error_->message};
   auto r = solve_calibration(input_, method);
