@@ -25,6 +25,7 @@ add_library(odomice_ui STATIC
 # libodomice_ui.a (still one library to link).
 add_library(odomice_ui_model OBJECT
   model/source_opening.cpp model/source_opening.hpp
+  model/simulator_faults.cpp model/simulator_faults.hpp
   model/step_batch.hpp model/step_buffer.hpp
   model/acquisition_worker.cpp model/acquisition_worker.hpp
   model/path_decimator.cpp model/path_decimator.hpp
@@ -70,6 +71,7 @@ target_sources(odomice_ui PRIVATE
 target_sources(odomice_ui PRIVATE
   actions/exporters.cpp actions/exporters.hpp
   actions/source_actions.cpp actions/source_actions.hpp
+  actions/simulator_actions.cpp actions/simulator_actions.hpp
   actions/export_actions.cpp actions/export_actions.hpp
   actions/ab_compare_action.cpp actions/ab_compare_action.hpp
   actions/record_action.cpp actions/record_action.hpp

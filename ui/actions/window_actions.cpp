@@ -10,6 +10,7 @@
 #include "actions/calibration_actions.hpp"
 #include "actions/export_actions.hpp"
 #include "actions/record_action.hpp"
+#include "actions/simulator_actions.hpp"
 #include "actions/source_actions.hpp"
 #include "dialogs/end_mark_dialog.hpp"
 #include "tracking_session.hpp"
@@ -134,6 +135,7 @@ void build_window_actions(QMainWindow* window, const WindowParts& parts) {
   build_file_menu(window, parts);
   build_view_menu(window, parts, follow);
   build_analysis_menu(window, parts);
+  (new SimulatorActions(parts.session, parts.sources, window))->addMenu(window->menuBar());
   parts.calibration->addMenu(window->menuBar());
   window->menuBar()->addMenu(QObject::tr("&Window"))->addActions(parts.dock_toggles);
 }

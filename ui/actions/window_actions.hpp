@@ -1,7 +1,9 @@
 // build_window_actions: the main window's toolbars (Source, View) and menus
-// (File, View, Analysis, Calibration, Window) — which action sits where and
-// which part it triggers. The parts do the work (SourceActions,
-// ExportActions, AbCompareAction, CalibrationActions, RecordAction, the views);
+// (File, View, Analysis, Simulator, Calibration, Window) — which action sits
+// where and which part it triggers. The parts do the work (SourceActions,
+// ExportActions, AbCompareAction, CalibrationActions, RecordAction, the
+// views; the Simulator menu's SimulatorActions is made here, on the session
+// and SourceActions);
 // this only places and connects their actions.
 #pragma once
 

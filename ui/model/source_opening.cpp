@@ -30,14 +30,10 @@ Result<std::unique_ptr<Source>> open_origin(const SourceSpec& spec, std::vector<
                                             std::function<LiveCounters()>& live_counters) {
   switch (spec.kind) {
     case SourceKind::simulator: {
-      SimulatedRobot robot = default_simulated_robot();
-      if (!spec.simulator_mice_path.empty()) {
-        auto loaded = load_simulated_robot(spec.simulator_mice_path);
-        if (!loaded) return std::move(loaded).error();
-        robot = std::move(*loaded);
-      }
-      true_mice = calibration_of(robot).mice;
-      return make_simulator(robot, spec.simulation);
+      auto robot = simulated_robot(spec);
+      if (!robot) return std::move(robot).error();
+      true_mice = calibration_of(*robot).mice;
+      return make_simulator(*robot, spec.simulation);
     }
     case SourceKind::recording:
       if (spec.recording_path.empty()) return Error{Errc::invalid_argument, "no recording chosen"};
@@ -65,6 +61,16 @@ Result<std::unique_ptr<Source>> open_origin(const SourceSpec& spec, std::vector<
 }
 
 }  // namespace
+
+Result<SimulatedRobot> simulated_robot(const SourceSpec& spec) {
+  SimulatedRobot robot = default_simulated_robot();
+  if (!spec.simulator_mice_path.empty()) {
+    auto loaded = load_simulated_robot(spec.simulator_mice_path);
+    if (!loaded) return std::move(loaded).error();
+    robot = std::move(*loaded);
+  }
+  return with_faults(std::move(robot), spec.simulator_faults);
+}
 
 Result<OpenedSource> open_source(const SourceSpec& spec) {
   OpenedSource opened;

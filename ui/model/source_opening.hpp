@@ -15,6 +15,7 @@
 #include "odomice/estimator.hpp"
 #include "odomice/simulator.hpp"
 #include "odomice/source.hpp"
+#include "model/simulator_faults.hpp"
 
 namespace odomice::ui {
 
@@ -28,6 +29,7 @@ struct SourceSpec {
   std::string simulator_mice_path;  // simulator: empty = default_simulated_robot()
   std::string remote_address = "127.0.0.1:8765";  // kind == remote: HOST:PORT of `odomice serve`
   SimulationOptions simulation = default_gui_simulation();
+  SimulatorFaults simulator_faults;  // simulator: the Simulator menu's faults, applied to its robot
   EstimatorOptions estimator;
 
   static SimulationOptions default_gui_simulation() {
@@ -58,6 +60,10 @@ struct OpenedSource {
 };
 
 Result<OpenedSource> open_source(const SourceSpec& spec);
+
+// The robot a simulator spec drives: its mice file (or the built-in robot)
+// with the spec's simulator_faults applied.
+Result<SimulatedRobot> simulated_robot(const SourceSpec& spec);
 
 // True when at least one mouse is plugged in (discovery errors: false).
 bool live_mice_present();
