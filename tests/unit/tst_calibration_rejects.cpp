@@ -92,13 +92,19 @@ class TestCalibrationRejects : public QObject {
     QTest::addColumn<bool>("slow");
     QTest::newRow("default robot") << QStringLiteral("default.json") << false;
     QTest::newRow("default robot, slow") << QStringLiteral("default.json") << true;
+    QTest::newRow("default robot, USB stalls") << QStringLiteral("stalls") << false;
     QTest::newRow("three mice, 125 Hz") << QStringLiteral("three-ideal-125hz.json") << false;
     QTest::newRow("five general mice, with the fast drive") << QStringLiteral("five-general.json") << false;
   }
   void healthy_maneuvers_are_never_rejected() {
     QFETCH(QString, mice);
     QFETCH(bool, slow);
-    const SimulatedRobot robot = robot_from(mice.toLatin1().constData());
+    // USB stalls: every mouse's reports held for 0.1 s about once a second,
+    // then sent in one (longer than the 50 ms and 10-period bar; nothing lost).
+    const bool stalls = mice == QStringLiteral("stalls");
+    SimulatedRobot robot = robot_from(stalls ? "default.json" : mice.toLatin1().constData());
+    for (SimulatedMouse& m : robot.mice)
+      if (stalls) m.stall_rate_hz = 1.0, m.stall_s = 0.1;
     CalibrationInput in = input_for(robot);
     // Its sensors track to 3 m/s and its calibration says so: the fast
     // drive (1.6 m/s, 5 rad/s) is within their limits.
@@ -133,9 +139,10 @@ class TestCalibrationRejects : public QObject {
     qInfo("%s: %d of %d healthy maneuvers rejected; longest silence of a mouse %.0f ms", qPrintable(mice), rejected,
           maneuvers, longest_s * 1e3);
     QVERIFY2(rejected == 0, qPrintable(why));
-    // Crawling, the silences the rule looks at do occur (over 10 periods of
-    // 125 Hz): they pass because counts are compared, not for want of them.
-    if (slow) QVERIFY2(longest_s > 0.08, qPrintable(QString::number(longest_s)));
+    // Crawling or stalled, the silences the rule looks at do occur (over 10
+    // periods of 125 Hz): they pass because counts are compared, not for
+    // want of them.
+    if (slow || stalls) QVERIFY2(longest_s > 0.08, qPrintable(QString::number(longest_s)));
   }
 
   // A mouse lifting off for 0.3 s during the motion of each maneuver kind,

@@ -82,11 +82,16 @@ struct Rejections {
   bool usable(std::size_t j) const { return faults[j].empty(); }
 };
 
-// The first usable maneuver of a kind; check_required() made sure there is one.
+// The first usable maneuver of a kind, else the first of that kind
+// (check_shape() made sure there is one; check_required() that it is usable).
 const Maneuver& first(const CalibrationInput& in, const Rejections& rejected, ManeuverKind kind) {
-  for (std::size_t j = 0; j < in.maneuvers.size(); ++j)
-    if (in.maneuvers[j].kind == kind && rejected.usable(j)) return in.maneuvers[j];
-  return in.maneuvers.front();  // not reached after check_required()
+  const Maneuver* any = nullptr;
+  for (std::size_t j = 0; j < in.maneuvers.size(); ++j) {
+    if (in.maneuvers[j].kind != kind) continue;
+    if (rejected.usable(j)) return in.maneuvers[j];
+    if (!any) any = &in.maneuvers[j];
+  }
+  return any ? *any : in.maneuvers.front();
 }
 
 CalibrationIssue fault_issue(const calib::TrackingFault& f, Code lifted, Code over_speed, ManeuverKind kind,
@@ -342,8 +347,9 @@ std::vector<CalibrationIssue> maneuver_tracking_issues(const CalibrationInput& i
 std::optional<CalibrationIssue> check_calibration_input(const CalibrationInput& in) {
   if (auto shape = check_shape(in)) return shape;
   const Rejections rejected(in);
-  if (auto required = check_required(in, rejected)) return required;
-  return check_forward_counts(in, rejected);
+  // A mouse silent throughout the push says more than its silences do.
+  if (auto silent = check_forward_counts(in, rejected)) return silent;
+  return check_required(in, rejected);
 }
 
 Result<CalibrationResult> solve_calibration(const CalibrationInput& in, CalibrationMethod method) {

@@ -34,6 +34,11 @@ constexpr double kShapeTolerance = 0.25;
 // reporting late sends the whole motion in its next report: none missing).
 constexpr double kMinMissingCounts = 8.0;
 constexpr double kMinMissingFraction = 0.5;
+// ... and at least this fraction of the mouse's whole path in the maneuver:
+// less biases its resolution by less than the calibration's own accuracy
+// (0.1–0.3 %). A USB stall holding the last counts past the end of the
+// recording loses 15–30 counts of a 35 000-count push (0.04 %).
+constexpr double kMinMissingPathFraction = 1e-3;
 
 struct Counts {
   double dx = 0.0, dy = 0.0;
@@ -112,6 +117,8 @@ std::vector<TrackingGap> find_tracking_gaps(const std::vector<MouseReports>& mic
     const auto& iv = mice[i].intervals;
     if (iv.empty()) continue;  // silent throughout: the solver's silent-mouse checks say so
     const double bar_us = std::max(kMinGapUs, kMinGapPeriods * mice[i].period_us);
+    double path_counts = 0.0;
+    for (const Interval& v : iv) path_counts += std::hypot(v.dx, v.dy);
     // Silences: before its first report, between reports, after its last.
     auto look = [&](double a_us, double b_us) {
       if (b_us - a_us <= bar_us) return;
@@ -119,7 +126,8 @@ std::vector<TrackingGap> find_tracking_gaps(const std::vector<MouseReports>& mic
       if (expected < 0.0) return;
       const double reported = cum[i].over(a_us, b_us).norm();
       const double missing = expected - reported;
-      if (missing < std::max(kMinMissingCounts, kMinMissingFraction * expected)) return;
+      if (missing < std::max({kMinMissingCounts, kMinMissingFraction * expected, kMinMissingPathFraction * path_counts}))
+        return;
       gaps.push_back(TrackingGap{i, (a_us - start_us) * 1e-6, (b_us - a_us) * 1e-6, expected, reported});
     };
     // A silence ends with the burst of reports USB may deliver after a
