@@ -347,6 +347,71 @@ class TestCalibrationWizard : public QObject {
     click(w.button(QWizard::CancelButton));
   }
 
+  // A mouse that lifted off during the push (issue 17, item 3): the push
+  // page marks the step "needs redo" at once, naming the mouse and the
+  // moment, with Redo enabled; Redo discards the recording.
+  void lifted_mouse_needs_redo() {
+    CalibrationOptions o = simulator_options(path("lifted.json").toStdString());
+    o.robot.mice[1].lift_offs = {LiftOff{3.0, 0.3}};  // stream clock: the push moves from 1.2 s to ~7 s
+    W w(std::move(o));
+    w.show();
+    next(w, W::kForward);
+    record(w, 0.55, StepState::needs_redo);
+    const QString state = page_text(w.currentPage(), "state");
+    QVERIFY2(state.contains(QStringLiteral("needs redo")) &&
+                 state.contains(QStringLiteral("mouse 2 (sim-2) lifted off at 1.")) &&
+                 state.contains(QStringLiteral("s into the forward push")),
+             qPrintable(state));
+    const QString message = page_text(w.currentPage(), "message");
+    QVERIFY2(message.contains(QStringLiteral("Redo this step")) && message.contains(QStringLiteral("mount height")),
+             qPrintable(message));
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), StepState::needs_redo);
+    const auto cause = w.context()->cause(CalibrationStep::forward);
+    QVERIFY(cause && cause->code == CalibrationIssueCode::lifted_mouse && cause->mouse == std::size_t(1));
+    QVERIFY(button(w.currentPage(), "redo")->isEnabled());
+    click(button(w.currentPage(), "redo"));
+    QCOMPARE(w.context()->state(CalibrationStep::forward), StepState::todo);
+    QVERIFY(!w.context()->steps().has_recording());
+    click(w.button(QWizard::CancelButton));
+  }
+
+  // A mouse lifting off in the free drive only (at 9 s: after the push, the
+  // half-turn spin and the lateral push have ended): the drive page needs a
+  // redo; going on anyway, the solve does not use the drive — its residual
+  // reads "not used", the warning names the mouse — and still calibrates.
+  void lifted_drive_is_not_used() {
+    CalibrationOptions o = simulator_options(path("lifted-drive.json").toStdString());
+    o.robot.mice[3].lift_offs = {LiftOff{9.0, 0.3}};
+    W w(std::move(o));
+    w.show();
+    next(w, W::kForward);
+    record(w, 0.55);
+    next(w, W::kSpin);
+    record(w, 0.5);
+    next(w, W::kLateral);
+    record(w, 0.55);
+    next(w, W::kDrive);
+    record(w, 0.0, StepState::needs_redo);
+    QVERIFY2(page_text(w.currentPage(), "state").contains(QStringLiteral("mouse 4 (sim-4) lifted off at")),
+             qPrintable(page_text(w.currentPage(), "state")));
+    QVERIFY(button(w.currentPage(), "redo")->isEnabled());
+    next(w, W::kResults);
+    QVERIFY(w.context()->steps().result().has_value());
+    const auto& result = *w.context()->steps().result();
+    QCOMPARE(result.residuals.size(), std::size_t(4));
+    QVERIFY(!result.residuals[3].used);  // forward, spin, lateral, drive
+    QVERIFY(result.residuals[0].used && result.residuals[1].used && result.residuals[2].used);
+    auto* residuals = w.currentPage()->findChild<QListWidget*>(QStringLiteral("residuals"));
+    QVERIFY(residuals);
+    QVERIFY2(residuals->item(3)->text().contains(QStringLiteral("not used")), qPrintable(residuals->item(3)->text()));
+    const QStringList list = warnings(w);
+    QVERIFY2(list.filter(QStringLiteral("mouse 4 (sim-4) lifted off at")).size() == 1 &&
+                 list.filter(QStringLiteral("this free drive is not used")).size() == 1,
+             qPrintable(list.join(QLatin1Char('\n'))));
+    QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::drive), StepState::needs_redo);
+    click(w.button(QWizard::CancelButton));
+  }
+
   // Live origin: frames come from the live source on the wizard's timer; a
   // moving mouse lights up on the Mice page; Start … Stop records the push.
   void live_mice_push() {

@@ -200,6 +200,10 @@ void ResultsPage::showResult() {
                                "to pushes, spins and driving). Go Back to the lateral push to calibrate them apart.")
                           : tr("Both axis resolutions of every mouse were calibrated (the lateral push separates them)."));
   for (const ManeuverResidual& r : result->residuals) {
+    if (!r.used) {  // a mouse lifted off or went too fast: its warning says which and when
+      residuals_->addItem(tr("%1: not used (see the warnings)").arg(QString::fromStdString(r.origin)));
+      continue;
+    }
     QStringList per;
     for (double v : r.per_mouse_m) per << QString::number(v * 1e3, 'f', 2);
     residuals_->addItem(tr("%1: %2 mm   (per mouse: %3 mm)")
@@ -208,7 +212,7 @@ void ResultsPage::showResult() {
                             .arg(per.join(QStringLiteral(", "))));
   }
   const bool exact = std::all_of(result->residuals.begin(), result->residuals.end(),
-                                 [](const ManeuverResidual& r) { return r.rms_m < kExactFitM; });
+                                 [](const ManeuverResidual& r) { return !r.used || r.rms_m < kExactFitM; });
   if (exact)
     residuals_->addItem(tr("0 mm is no check here: a forward push and a spin give 4 numbers per mouse for its 4 "
                            "unknowns, so they fit exactly whatever happened. A free drive or a lateral push "

@@ -193,6 +193,10 @@ void CalibrationContext::finishManeuver(const Status& feed_status) {
     return;
   }
   QStringList problems;
+  // A mouse that lifted off or went too fast: the solve would not use
+  // this maneuver (the first such issue is the step's cause).
+  const std::vector<CalibrationIssue> tracking = steps_->tracking_issues(step);
+  for (const CalibrationIssue& issue : tracking) problems << QString::fromStdString(issue.message);
   for (std::size_t m : l.silent_mice) problems << tr("mouse %1 was silent (lifted? unplugged?)").arg(m + 1);
   const bool push = step == CalibrationStep::forward || step == CalibrationStep::lateral;
   if (push && l.straightness < kStraightEnough)
@@ -200,8 +204,11 @@ void CalibrationContext::finishManeuver(const Status& feed_status) {
   const QString summary = tr("%1 frames, %2 s").arg(l.frames).arg(l.duration_s, 0, 'f', 1);
   if (problems.isEmpty())
     setState(step, StepState::done, summary);
-  else
-    setState(step, StepState::needs_redo, problems.join(QStringLiteral("; ")));
+  else {
+    states_[step] = {StepState::needs_redo, problems.join(QStringLiteral("; ")),
+                     tracking.empty() ? std::nullopt : std::optional<CalibrationIssue>(tracking.front())};
+    emit changed();
+  }
   emit maneuverEnded(problems.isEmpty(), problems.isEmpty() ? tr("Recorded. Go on with Next, or Redo it.")
                                                             : tr("Redo this step: %1").arg(problems.join(QStringLiteral("; "))));
 }
