@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "odomice/estimator.hpp"
+#include "synthetic_mice.hpp"
 
 // Counts every allocation of the process, so a test can assert that push()
 // allocates nothing in steady state.
@@ -37,117 +38,10 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 using namespace odomice;
+using namespace odomice::test;
 
 namespace {
 
-constexpr std::int64_t kStartUs = 1'000'000;   // first poll
-constexpr double kIdleS = 0.2;                  // still before and after the motion
-
-struct SynthMouse {
-  MouseModel model;
-  double poll_hz = 125.0;
-  double phase = 0.0;       // fraction of a period
-  double scale = 1.0;       // faulty: counts multiplied
-};
-
-// Three mice like the paper's Table 1, per-axis resolutions, at 125 / 500 /
-// 1000 Hz and different polling phases.
-std::vector<SynthMouse> three_mice() {
-  std::vector<SynthMouse> v(3);
-  v[0].model.theta_rad = 3.1363567;
-  v[0].model.position_m = {0.0782, -0.1294};
-  v[0].model.counts_per_m = {63300.0, 64200.0};
-  v[0].poll_hz = 125;
-  v[0].phase = 0.1;
-  v[1].model.theta_rad = 3.1346113;
-  v[1].model.position_m = {-0.0803, -0.1298};
-  v[1].model.counts_per_m = {67400.0, 66300.0};
-  v[1].poll_hz = 500;
-  v[1].phase = 0.77;
-  v[2].model.theta_rad = 3.1381020;
-  v[2].model.position_m = {-0.0846, 0.1910};
-  v[2].model.counts_per_m = {67000.0, 68200.0};
-  v[2].poll_hz = 1000;
-  v[2].phase = 0.4;
-  return v;
-}
-
-struct Synth {
-  std::vector<Frame> frames;  // time ordered
-  Pose2 truth;                // final pose
-  std::int64_t t_end_us = 0;
-};
-
-// Constant body twist `rate` (per second) for `motion_s`, between idles.
-// Mouse i is polled at kStartUs + (phase + k) / poll_hz; each report holds
-// the rounded cumulative counts minus those already sent; no frame when
-// nothing changed. `keep(i, t_us)` can drop frames (lifted mouse, lost events).
-template <class Keep>
-Synth synthesize(const std::vector<SynthMouse>& mice, const StepTwist& rate, double motion_s,
-                 Keep keep) {
-  Synth s;
-  const double t_move = kStartUs * 1e-6 + kIdleS;
-  const double t_end = t_move + motion_s + kIdleS;
-  s.t_end_us = static_cast<std::int64_t>(t_end * 1e6);
-  for (std::size_t i = 0; i < mice.size(); ++i) {
-    const SynthMouse& sm = mice[i];
-    const Vec2& m = sm.model.position_m;
-    const Vec2 vel{rate.vx_m - rate.omega_rad * m.y, rate.vy_m + rate.omega_rad * m.x};
-    long sent_x = 0, sent_y = 0;
-    for (long k = 0;; ++k) {
-      const double t = kStartUs * 1e-6 + (sm.phase + static_cast<double>(k)) / sm.poll_hz;
-      if (t > t_end) break;
-      const double tau = std::clamp(t - t_move, 0.0, motion_s);
-      const Vec2 c = sm.model.counts_for(Vec2{vel.x * tau, vel.y * tau});
-      const long cx = std::lround(c.x * sm.scale), cy = std::lround(c.y * sm.scale);
-      const auto t_us = static_cast<std::int64_t>(std::llround(t * 1e6));
-      if ((cx != sent_x || cy != sent_y) && keep(i, t_us))
-        s.frames.push_back(Frame{t_us, static_cast<DeviceIndex>(i), FrameKind::motion,
-                                 static_cast<std::int32_t>(cx - sent_x),
-                                 static_cast<std::int32_t>(cy - sent_y)});
-      sent_x = cx;  // a lost report loses its counts; a lifted mouse sees nothing
-      sent_y = cy;
-    }
-  }
-  std::stable_sort(s.frames.begin(), s.frames.end(),
-                   [](const Frame& a, const Frame& b) { return a.t_us < b.t_us; });
-  s.truth = integrate_se2(Pose2{}, StepTwist{rate.vx_m * motion_s, rate.vy_m * motion_s,
-                                             rate.omega_rad * motion_s});
-  return s;
-}
-Synth synthesize(const std::vector<SynthMouse>& mice, const StepTwist& rate, double motion_s) {
-  return synthesize(mice, rate, motion_s, [](std::size_t, std::int64_t) { return true; });
-}
-
-std::vector<MouseModel> models(const std::vector<SynthMouse>& mice) {
-  std::vector<MouseModel> v;
-  for (const auto& m : mice) v.push_back(m.model);
-  return v;
-}
-
-void insert_sorted(std::vector<Frame>& frames, const Frame& f) {
-  auto it = std::upper_bound(frames.begin(), frames.end(), f,
-                             [](const Frame& a, const Frame& b) { return a.t_us < b.t_us; });
-  frames.insert(it, f);
-}
-
-struct Tracked {
-  Pose2 pose;
-  std::vector<Step> steps;  // copies
-};
-
-Tracked track(const std::vector<SynthMouse>& mice, const std::vector<Frame>& frames,
-              EstimatorOptions o, std::vector<int> device_to_mouse = {0, 1, 2}) {
-  Estimator est(models(mice), device_to_mouse, o);
-  Tracked r;
-  const StepCallback cb = [&](const Step& s) { r.steps.push_back(s); };
-  for (const Frame& f : frames) est.push(f, cb);
-  est.finish(cb);
-  r.pose = est.pose();
-  return r;
-}
-
-double position_error(const Pose2& a, const Pose2& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
 
 // The constant-twist drives (forward, arc, spin, diagonal arc) at each step
 // period: the columns period_ms, vx, vy (m/s) and omega (rad/s).
@@ -310,7 +204,7 @@ class TestEstimatorStream : public QObject {
   }
 
   void silent_mouse_is_flagged_and_excluded() {
-    // Mouse 1 lifted at 1.2 s (no marker, no frames) while the robot drives.
+    // Mouse 1 (500 Hz) lifted at 1.2 s (no marker, no frames) while the robot drives.
     const auto mice = three_mice();
     const std::int64_t t_lift = kStartUs + 1'200'000;
     const Synth s = synthesize(mice, StepTwist{0.2, 0.0, -0.3}, 3.0,
@@ -321,26 +215,23 @@ class TestEstimatorStream : public QObject {
     for (const Step& st : r.steps) {
       const double since = st.t_s - t_lift * 1e-6;
       if (since < 0.0 && st.health[1] == MouseHealth::silent) silent_before = true;
-      if (since > kSilentAfterS + 0.05 && st.t_s < s.t_end_us * 1e-6 - kIdleS) {
+      // Every step that begins after the lift (its end >= one 10 ms step
+      // later) has no counts of mouse 1 while the two moving others say it
+      // moved ~130 counts, and mouse 1 has been quiet for > 2 of its 2 ms
+      // periods: left out at once (kLiftCounts), until the end of the motion.
+      if (since > 0.0101 && st.t_s < s.t_end_us * 1e-6 - kIdleS) {
         QVERIFY2(st.health[1] == MouseHealth::silent, qPrintable(QString::number(st.t_s)));
         QCOMPARE(st.active[1], std::uint8_t{0});
         flagged_in_time = true;
       }
-      // Until then it is an outlier (k = 3): its zero disagrees with the others.
-      if (since > 0.02 && since < kSilentAfterS && st.health[1] != MouseHealth::silent)
-        QCOMPARE(st.outlier[1], std::uint8_t{1});
     }
     QVERIFY(flagged_in_time);
     QVERIFY(!silent_before);
     // The lift falls inside a step: that step's partial disagreement (~70 µm)
     // is below the threshold (~160 µm), so it leaks into the heading once —
     // at most threshold / baseline ≈ 0.5 mrad, ~0.2 mm over the 0.36 m left.
-    // Without exclusion the lifted mouse's zeros would cost far more (next check).
     const double err = position_error(r.pose, s.truth);
     QVERIFY2(err < 0.25e-3, qPrintable(QStringLiteral("%1 um").arg(err * 1e6)));
-    o.reject_outliers = false;
-    const double err_kept = position_error(track(mice, s.frames, o).pose, s.truth);
-    QVERIFY2(err_kept > 4 * err, qPrintable(QStringLiteral("%1 um").arg(err_kept * 1e6)));
   }
 
   void dropped_marker_excludes_nearby_counts() {

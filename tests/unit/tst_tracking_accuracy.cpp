@@ -3,6 +3,8 @@
 // paper's square experiment over several seeds (its Table 2).
 #include <QTest>
 
+#include <array>
+
 #include <cmath>
 #include <numeric>
 #include <vector>
@@ -20,7 +22,24 @@ struct Run {
   double heading_err_rad = 0.0;
   std::size_t moving_steps = 0;
   std::vector<std::size_t> outlier_steps;  // per mouse, among the moving steps
+  // Per mouse, among the moving steps: how often it was left out for any
+  // reason (outlier, silent, saturated, noisy, ...), and as a text for qInfo.
+  std::vector<std::size_t> excluded_steps;
+  std::vector<std::array<std::size_t, 8>> health_steps;
   std::size_t steps = 0;
+  std::size_t coasted_steps = 0;
+
+  QByteArray health_summary() const {
+    QByteArray out;
+    for (std::size_t i = 0; i < health_steps.size(); ++i) {
+      out += "mouse " + QByteArray::number(qulonglong(i + 1)) + ":";
+      for (std::size_t h = 1; h < health_steps[i].size(); ++h)
+        if (health_steps[i][h])
+          out += QByteArray(" ") + to_string(MouseHealth(h)) + " " + QByteArray::number(qulonglong(health_steps[i][h]));
+      out += "; ";
+    }
+    return out + "coasted " + QByteArray::number(qulonglong(coasted_steps));
+  }
 };
 
 // All of a simulator's frames, generated once (deterministic per seed).
@@ -41,12 +60,19 @@ Run track(const Recording& rec, const SimulatedRobot& robot, const EstimatorOpti
   Estimator est(mice, device_to_mouse, options);
   Run run;
   run.outlier_steps.assign(mice.size(), 0);
+  run.excluded_steps.assign(mice.size(), 0);
+  run.health_steps.assign(mice.size(), {});
   const StepCallback cb = [&](const Step& s) {
     ++run.steps;
+    run.coasted_steps += s.coasted ? 1 : 0;
     if (std::hypot(s.twist.vx_m, s.twist.vy_m) > 1e-4 * options.period_s / 0.01 ||
         std::abs(s.twist.omega_rad) > 1e-3 * options.period_s / 0.01) {
       ++run.moving_steps;
-      for (std::size_t i = 0; i < mice.size(); ++i) run.outlier_steps[i] += s.outlier[i];
+      for (std::size_t i = 0; i < mice.size(); ++i) {
+        run.outlier_steps[i] += s.outlier[i];
+        run.excluded_steps[i] += excluded(s.health[i]) ? 1 : 0;
+        ++run.health_steps[i][std::min<std::size_t>(7, static_cast<std::size_t>(s.health[i]))];
+      }
     }
   };
   for (const Frame& f : rec.frames) est.push(f, cb);
@@ -140,6 +166,8 @@ class TestTrackingAccuracy : public QObject {
           period_ms, all4.error_m * 1e3, good3.error_m * 1e3, no_rejection.error_m * 1e3,
           100 * flagged, all4.moving_steps, all4.outlier_steps[0], all4.outlier_steps[1],
           all4.outlier_steps[3]);
+    qInfo("  health: %s", all4.health_summary().constData());
+    qInfo("  health without rejection: %s", no_rejection.health_summary().constData());
     // Within 2x of the good mice alone (+0.5 mm: both are ~1 mm-level noise
     // walks, and a ratio of two small noisy numbers needs an absolute floor).
     QVERIFY2(all4.error_m <= 2.0 * good3.error_m + 0.5e-3,

@@ -24,10 +24,24 @@
 // method sums each frame into the step containing its timestamp, as the
 // paper's "reading period" did (no alignment, no latency).
 //
-// Health: a mouse is left out of a step's fit while it is removed (between
-// device_removed and device_added), for the frames around a dropped marker
-// (its counts there are incomplete), and while silent (no counts for
-// kSilentAfterS although the fitted motion says it moved >= kSilentCounts).
+// Health (docs/design.md#mouse-health): a mouse is left out of a step's fit
+// while it is removed (between device_removed and device_added), for the
+// frames around a dropped marker (its counts there are incomplete), and
+//  - silent (lifted): it sent nothing while the fit of the mice that moved
+//    says it should have counted kLiftCounts, and it has been quiet for two
+//    of its report periods — at once, not after a delay; with fewer than two
+//    moving others, after kSilentAfterS and kSilentCounts of fitted motion.
+//    The step it comes back in is left out too (it holds only the part after
+//    its return); its first counts are not spread back over the gap;
+//  - saturated: the step's twist moves its sensor faster than
+//    kSaturationFraction of its max_speed_mps, or its latest report did and
+//    it fell quiet (lost track); the step is refitted without it;
+//  - noisy: its residual (clipped at the step threshold) stays kNoisyRatio
+//    times the other mice's over ~kNoiseWindowS without a bias (a biased
+//    mouse — a wrong scale — is the outlier tests' business).
+// When fewer than two trusted mice remain, saturated mice that still report
+// are kept (flagged); with none, the step is `coasted`: the last twist goes
+// on for at most kCoastS (one remaining mouse gives the translation).
 // A report that would mean the sensor moved faster than kMaxSensorSpeedMps
 // (a glitching sensor, e.g. ±32767 counts) is discarded like a SYN_DROPPED:
 // the mouse is left out around it and shows `dropped`.
@@ -115,6 +129,23 @@ inline constexpr double kCoastS = 0.5;
 inline constexpr double kSilentAfterS = 0.3;    // no counts for this long ...
 inline constexpr double kSilentCounts = 10.0;   // ... while it should have moved this many
 inline constexpr double kDroppedHealthS = 1.0;  // a dropped marker shows this long
+// Lift-off: a mouse that sent nothing while the fit of the mice that moved
+// says it should have counted kLiftCounts (a healthy mouse lags its true
+// motion by under one count per axis: it reports every whole count) and that
+// has not reported for two of its report periods is left out at once.
+inline constexpr double kLiftCounts = 4.0;
+// Saturation: from this fraction of its max_speed_mps a sensor is left out
+// (real sensors start to under-read a little below their rated limit).
+inline constexpr double kSaturationFraction = 0.9;
+// Noise: RMS residual over ~kNoiseWindowS of motion, against the median of
+// the other mice's; entering at kNoisyRatio, leaving below kNoisyClearRatio,
+// never below kNoisyMinCounts of the mouse's own counts (quantisation).
+inline constexpr double kNoiseWindowS = 1.0;
+inline constexpr double kNoiseMinWeight = 0.3;  // ~0.35 s of motion before judging
+inline constexpr double kNoisyRatio = 3.0;
+inline constexpr double kNoisyClearRatio = 2.0;
+inline constexpr double kNoisyMinCounts = 3.0;
+inline constexpr double kNoisyMaxBias2 = 0.25;  // mean² / mean square: above, a bias, not noise
 // No optical mouse tracks faster (fast gaming sensors: 6 m/s; office mice
 // ~1 m/s) and no EUROBOT robot drives faster than ~2 m/s. A report's counts
 // accrued over at most the time since the mouse's previous report, taken

@@ -40,6 +40,20 @@ struct MouseState {
   bool silent = false;
   double last_moved_us = kNever;  // end of the last step with counts
   Vec2 expected_m;                // what the fit says it should have counted since
+  double expected_slack_m = 0.0;  // how much of that the others' timing leaves unsure
+
+  double max_speed_mps = kDefaultMaxSensorSpeedMps;
+  bool saturated = false;
+  // Left out for sending nothing (silent, or lost track past its limit):
+  // the step it comes back in holds only the part after its return.
+  bool lost = false;
+
+  // Persistent noise: exponentially weighted mean of the squared residual
+  // over the steps in which the mouse was a moving measurement.
+  double residual2_ewma_m2 = 0.0;
+  Vec2 residual_ewma_m;           // the residual's mean vector: a bias, not noise
+  double ewma_weight = 0.0;       // how much data the means hold (0–1)
+  bool noisy = false;
 };
 
 }  // namespace
@@ -68,6 +82,18 @@ struct Estimator::Impl {
   std::vector<Vec2> d;
   std::vector<std::uint8_t> eligible, in_drop;
   std::vector<double> timing_m;  // per mouse: displacement of uncertain timing in the step
+  // Scratch of the lift-off and saturation tests.
+  std::vector<std::uint8_t> others_eligible, lift_summed, scratch_outlier;
+  std::vector<std::uint8_t> returning_mask;  // back from silence in this step
+  std::vector<std::uint8_t> measured;  // complete counts (the window's input), trusted or not
+  std::vector<Vec2> residual_vec_m;
+  std::vector<double> noise_scratch;
+  // The twists of the last two steps with >= 2 trusted mice: the last one
+  // may hold only part of the motion (the mice lost track inside it), so
+  // coasting continues the one before.
+  StepTwist last_fitted_twist, before_fitted_twist;
+  double last_fitted_us = kNever;
+  std::size_t mapped_count = 0;
   // provisional_pose(): quantisation weights as the step fit's, and scratch.
   std::vector<double> quant_weight;
   std::vector<Vec2> prov_pos, prov_d;
@@ -97,6 +123,11 @@ struct Estimator::Impl {
     for (int idx : device_to_mouse)
       if (idx >= 0 && static_cast<std::size_t>(idx) < n) ms[idx].mapped = true;
     for (std::size_t i = 0; i < n; ++i) {
+      mapped_count += ms[i].mapped ? 1 : 0;
+      ms[i].max_speed_mps = options.max_sensor_speed_mps > 0.0 ? options.max_sensor_speed_mps
+                                                               : mice[i].max_speed_mps;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
       ms[i].per_count_x = mice[i].displacement_m(1.0, 0.0);
       ms[i].per_count_y = mice[i].displacement_m(0.0, 1.0);
       ms[i].c_mean = 0.5 * (std::abs(mice[i].counts_per_m.x) + std::abs(mice[i].counts_per_m.y));
@@ -114,6 +145,13 @@ struct Estimator::Impl {
     eligible.assign(n, 0);
     in_drop.assign(n, 0);
     timing_m.assign(n, 0.0);
+    others_eligible.assign(n, 0);
+    lift_summed.assign(n, 0);
+    measured.assign(n, 0);
+    returning_mask.assign(n, 0);
+    residual_vec_m.assign(n, Vec2{});
+    scratch_outlier.assign(n, 0);
+    noise_scratch.reserve(n);
     for (const MouseModel& m : mice) {
       const double cx = std::abs(m.counts_per_m.x), cy = std::abs(m.counts_per_m.y);
       quant_weight.push_back(1.0 / (1.0 / (cx * cx) + 1.0 / (cy * cy)));
@@ -358,13 +396,13 @@ struct Estimator::Impl {
         sum_path[i] -= slot_path[i];
         if (!slot_ok[i]) --not_ok[i];
       }
-      slot_ok[i] = eligible[i];
-      slot_d[i] = eligible[i] ? d[i] : Vec2{};
-      slot_path[i] = eligible[i] ? std::hypot(d[i].x, d[i].y) : 0.0;
+      slot_ok[i] = measured[i];
+      slot_d[i] = measured[i] ? d[i] : Vec2{};
+      slot_path[i] = measured[i] ? std::hypot(d[i].x, d[i].y) : 0.0;
       sum_d[i].x += slot_d[i].x;
       sum_d[i].y += slot_d[i].y;
       sum_path[i] += slot_path[i];
-      slot_timing[i] = eligible[i] ? timing_m[i] : 0.0;
+      slot_timing[i] = measured[i] ? timing_m[i] : 0.0;
       if (!slot_ok[i]) ++not_ok[i];
       window_ok[i] = not_ok[i] == 0;
     }
@@ -375,6 +413,147 @@ struct Estimator::Impl {
     const std::size_t oldest = window_fill == window_steps ? window_next : 0;
     for (std::size_t i = 0; i < n; ++i)
       edge_timing[i] = slot_timing[i] + ring_timing[oldest * n + i];
+  }
+
+  // Lift-off (estimator.hpp, Health): a mapped, measuring mouse with no
+  // counts in the step is tested against the fit of the mice that moved —
+  // never against a fit its own zero pulls down. What it should have counted
+  // since it last moved is summed as a vector (a mouse at the rotation centre
+  // sums to ~0); once that is kLiftCounts and it has not reported for two of
+  // its report periods (a late report is not a lift-off), it is left out.
+  void detect_lift_off(double s1) {
+    const std::size_t n = ms.size();
+    std::size_t moving = 0, zero = 0;
+    double slack_m = 0.0;  // the moving others' counts of unsure timing (a start or a stop)
+    for (std::size_t i = 0; i < n; ++i) {
+      others_eligible[i] = 0;
+      lift_summed[i] = 0;
+      if (!measured[i]) continue;
+      if (d[i].x != 0.0 || d[i].y != 0.0) {
+        if (!eligible[i]) continue;
+        others_eligible[i] = 1;
+        slack_m = std::max(slack_m, timing_m[i]);
+        ++moving;
+      } else {
+        ++zero;
+      }
+    }
+    if (zero == 0 || moving < 2) return;
+    const est::StepFitter::Result others =
+        fitter.run(d, others_eligible, timing_m, est::WindowSums{}, scratch_outlier);
+    if (others.fitted < 2) return;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!measured[i] || others_eligible[i] || d[i].x != 0.0 || d[i].y != 0.0) continue;
+      MouseState& m = ms[i];
+      const Vec2 p = others.model.predict(mice[i].position_m);
+      m.expected_m.x += p.x;
+      m.expected_m.y += p.y;
+      m.expected_slack_m += slack_m;
+      lift_summed[i] = 1;
+      const Vec2 c = mice[i].counts_for(m.expected_m);
+      const double slack_counts = m.expected_slack_m * m.c_mean;
+      const double quiet_us = m.t_prev_us >= 0 ? s1 - static_cast<double>(m.t_prev_us) : s1 - origin_us;
+      if (std::hypot(c.x, c.y) >= kLiftCounts + slack_counts && quiet_us > 2.0 * m.period.estimate_us()) {
+        m.silent = m.lost = true;
+        eligible[i] = measured[i] = 0;
+      }
+    }
+  }
+
+  // The sensor speed of a mouse's latest report, m/s.
+  double report_speed_mps(const MouseState& m) const {
+    return std::hypot(m.rate_x * m.m_per_count_x, m.rate_y * m.m_per_count_y) * 1e6;
+  }
+
+  // Saturation: a sensor the fit says moves faster than kSaturationFraction
+  // of its limit under-reads or loses track; it is left out and the step
+  // refitted, so the others' speed decides (at most twice: leaving a mouse
+  // out can only raise the fitted speeds of the rest).
+  est::StepFitter::Result fit_step(const est::WindowSums& window) {
+    const std::size_t n = ms.size();
+    const double dt_s = period_us * 1e-6;
+    est::StepFitter::Result fit = fitter.run(d, eligible, timing_m, window, step.outlier);
+    for (int pass = 0; pass < 2; ++pass) {
+      std::size_t over_count = 0, trusted = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 p = fit.model.predict(mice[i].position_m);
+        ms[i].saturated = std::hypot(p.x, p.y) > kSaturationFraction * ms[i].max_speed_mps * dt_s;
+        if (!eligible[i]) continue;
+        if (ms[i].saturated) ++over_count; else ++trusted;
+      }
+      if (over_count == 0) break;
+      if (trusted < std::min<std::size_t>(2, mapped_count)) break;  // what remains: keep them
+      for (std::size_t i = 0; i < n; ++i)
+        if (ms[i].saturated) eligible[i] = 0;
+      fit = fitter.run(d, eligible, timing_m, window, step.outlier);
+    }
+    return fit;
+  }
+
+  // Persistent noise: a mouse whose RMS residual over the last ~kNoiseWindowS
+  // of driving is kNoisyRatio times the median of the others' (and above
+  // kNoisyMinCounts of its own counts, so a coarse mouse's quantisation is
+  // not noise) is left out until it falls below kNoisyClearRatio.
+  void update_noise() {
+    const std::size_t n = ms.size();
+    const double alpha = std::min(1.0, period_us * 1e-6 / kNoiseWindowS);
+    for (std::size_t i = 0; i < n; ++i) {
+      MouseState& m = ms[i];
+      const bool measured = m.mapped && !m.removed_in_step && !in_drop[i] && !m.silent &&
+                            !m.saturated && (d[i].x != 0.0 || d[i].y != 0.0);
+      if (!measured) continue;
+      // Clipped at the step's outlier threshold: one spike (the step a
+      // mouse lifts in) is an outlier, not noise; noise is many such steps.
+      Vec2 r = residual_vec_m[i];
+      const double len = std::hypot(r.x, r.y), clip = std::max(step.threshold_m, 1e-12);
+      if (len > clip) r = Vec2{r.x * clip / len, r.y * clip / len};
+      m.residual2_ewma_m2 += alpha * (r.x * r.x + r.y * r.y - m.residual2_ewma_m2);
+      m.residual_ewma_m.x += alpha * (r.x - m.residual_ewma_m.x);
+      m.residual_ewma_m.y += alpha * (r.y - m.residual_ewma_m.y);
+      m.ewma_weight += alpha * (1.0 - m.ewma_weight);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      MouseState& m = ms[i];
+      if (!m.mapped || m.ewma_weight < kNoiseMinWeight) {
+        m.noisy = false;
+        continue;
+      }
+      noise_scratch.clear();
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i && ms[j].mapped && ms[j].ewma_weight >= kNoiseMinWeight && !ms[j].noisy)
+          noise_scratch.push_back(ms[j].residual2_ewma_m2);
+      if (noise_scratch.size() < 2) {
+        m.noisy = false;
+        continue;
+      }
+      std::nth_element(noise_scratch.begin(), noise_scratch.begin() + noise_scratch.size() / 2,
+                       noise_scratch.end());
+      const double others_rms = std::sqrt(noise_scratch[noise_scratch.size() / 2]);
+      const double rms = std::sqrt(m.residual2_ewma_m2);
+      const double floor_m = kNoisyMinCounts / m.c_min;
+      const double ratio = m.noisy ? kNoisyClearRatio : kNoisyRatio;
+      // Noise averages out; a bias (a wrong scale: the residual follows the
+      // motion) does not, and is the outlier tests' business. Random
+      // residuals leave the mean vector at ~sqrt(α/2) of the RMS.
+      const double bias2 = m.residual_ewma_m.x * m.residual_ewma_m.x + m.residual_ewma_m.y * m.residual_ewma_m.y;
+      m.noisy = rms > floor_m && rms > ratio * others_rms && bias2 < kNoisyMaxBias2 * m.residual2_ewma_m2;
+    }
+  }
+
+  // Fewer than two trusted mice: one that remains gives the translation with
+  // the last fitted rotation; none, the last twist — for at most kCoastS,
+  // then the robot is taken as still.
+  StepTwist coast_twist(double s1) const {
+    if (last_fitted_us == kNever || s1 - last_fitted_us > kCoastS * 1e6) return StepTwist{};
+    StepTwist t = before_fitted_twist;
+    for (std::size_t i = 0; i < ms.size(); ++i) {
+      if (!eligible[i] || step.outlier[i]) continue;
+      const Vec2& m = mice[i].position_m;  // d = V + Ω·J·m
+      t.vx_m = d[i].x + t.omega_rad * m.y;
+      t.vy_m = d[i].y - t.omega_rad * m.x;
+      break;
+    }
+    return t;
   }
 
   void close_step(const StepCallback& cb) {
@@ -390,41 +569,81 @@ struct Estimator::Impl {
       d[i] = Vec2{m.per_count_x.x * cx + m.per_count_y.x * cy,
                   m.per_count_x.y * cx + m.per_count_y.y * cy};
       const bool moved = cx != 0.0 || cy != 0.0;
+      const bool returning = moved && m.lost;
+      returning_mask[i] = returning;
       if (moved) {
+        m.lost = false;
         m.silent = false;
         m.last_moved_us = s1;
         m.expected_m = Vec2{};
+        m.expected_slack_m = 0.0;
       }
       in_drop[i] = m.drop_end_us > s0 && m.drop_begin_us < s1;
-      eligible[i] = m.mapped && !m.removed_in_step && !in_drop[i] && !m.silent;
+      measured[i] = m.mapped && !m.removed_in_step && !in_drop[i] && !m.silent && !returning;
+      eligible[i] = measured[i] && !m.noisy;
     }
+    // A sensor past its limit that now sends nothing lost track: its zero is
+    // no measurement (the robot cannot stop within one step from there).
+    // Its own latest report says as much when the fit does not yet (the step
+    // it lost track in holds only part of the motion).
+    for (std::size_t i = 0; i < n; ++i) {
+      MouseState& m = ms[i];
+      if (!measured[i] || d[i].x != 0.0 || d[i].y != 0.0) continue;
+      const double quiet_us = m.t_prev_us >= 0 ? s1 - static_cast<double>(m.t_prev_us) : 0.0;
+      if (quiet_us > 2.0 * m.period.estimate_us() &&
+          report_speed_mps(m) > kSaturationFraction * m.max_speed_mps)
+        m.saturated = true;
+      if (m.saturated) {
+        eligible[i] = measured[i] = 0;
+        m.lost = true;
+      }
+    }
+    detect_lift_off(s1);
     update_window();
     est::WindowSums window;
     if (options.outlier_window_s > 0.0) window = est::WindowSums{&sum_d, &sum_path, &edge_timing, &window_ok};
-    const est::StepFitter::Result fit = fitter.run(d, eligible, timing_m, window, step.outlier);
-    // Silence: the fitted motion says a mouse without counts should have moved.
+    const est::StepFitter::Result fit = fit_step(window);
+    step.coasted = fit.fitted < std::min<std::size_t>(2, mapped_count);
+    est::StepModel used = fit.model;
+    if (options.method == Method::twist && step.coasted) {
+      used.twist = coast_twist(s1);
+      // Still too fast for the mice that lost track: they stay saturated.
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 p = used.predict(mice[i].position_m);
+        ms[i].saturated = std::hypot(p.x, p.y) > kSaturationFraction * ms[i].max_speed_mps * period_us * 1e-6;
+      }
+    }
     for (std::size_t i = 0; i < n; ++i) {
       MouseState& m = ms[i];
-      const Vec2 p = fit.model.predict(mice[i].position_m);
+      const Vec2 p = used.predict(mice[i].position_m);
       step.sensor_speed_mps[i] = std::hypot(p.x, p.y) / (period_us * 1e-6);
       if (m.mapped && !m.removed_in_step) {
-        step.residual_m[i] = std::hypot(d[i].x - p.x, d[i].y - p.y);
+        residual_vec_m[i] = Vec2{d[i].x - p.x, d[i].y - p.y};
+        step.residual_m[i] = std::hypot(residual_vec_m[i].x, residual_vec_m[i].y);
         if (d[i].x == 0.0 && d[i].y == 0.0 && !in_drop[i]) {
-          // The displacement it should have counted since, summed as a
-          // vector: a mouse at the rotation centre sums fit noise to ~0.
           if (m.last_moved_us == kNever) m.last_moved_us = s0;
-          m.expected_m.x += p.x;
-          m.expected_m.y += p.y;
-          if (s1 - m.last_moved_us > kSilentAfterS * 1e6 &&
+          if (!lift_summed[i]) {  // detect_lift_off() had no fit of moving others
+            m.expected_m.x += p.x;
+            m.expected_m.y += p.y;
+          }
+          // Silence without a fit of moving others (fewer than two moved):
+          // the slow rule, against the fitted motion of everyone.
+          if (!m.silent && s1 - m.last_moved_us > kSilentAfterS * 1e6 &&
               std::hypot(m.expected_m.x, m.expected_m.y) * m.c_mean >= kSilentCounts)
-            m.silent = true;
+            m.silent = m.lost = true;
         }
       } else {
         step.residual_m[i] = 0.0;
       }
+    }
+    update_noise();
+    for (std::size_t i = 0; i < n; ++i) {
+      MouseState& m = ms[i];
       MouseHealth h = MouseHealth::ok;
       if (step.outlier[i]) h = MouseHealth::outlier;
-      if (m.silent) h = MouseHealth::silent;
+      if (m.noisy) h = MouseHealth::noisy;
+      if (m.silent || returning_mask[i]) h = MouseHealth::silent;
+      if (m.saturated) h = MouseHealth::saturated;  // a lost track past the limit is saturation
       if (in_drop[i] || (m.last_drop_us <= s1 && s1 - m.last_drop_us <= kDroppedHealthS * 1e6))
         h = MouseHealth::dropped;
       if (!m.mapped || m.removed_in_step) h = MouseHealth::removed;
@@ -432,7 +651,12 @@ struct Estimator::Impl {
       step.active[i] = eligible[i];
     }
     if (options.method == Method::twist) {
-      step.twist = fit.model.twist;
+      step.twist = used.twist;
+      if (!step.coasted) {
+        before_fitted_twist = last_fitted_twist;
+        last_fitted_twist = step.twist;
+        last_fitted_us = s1;
+      }
       pose = integrate_se2(pose, step.twist);
     } else {
       // Paper Eq. 1: φ += ω, X += R(φ_new)·T.
