@@ -15,6 +15,7 @@ add_library(odomice_ui STATIC
   startup.cpp startup.hpp
   app_settings.cpp app_settings.hpp
   mouse_colors.hpp
+  health_style.cpp health_style.hpp
   main_window.cpp main_window.hpp)
 
 # model/: the GUI's data without Qt — the acquisition thread and the batch it
@@ -32,6 +33,7 @@ add_library(odomice_ui_model OBJECT
   model/sleeve_simplifier.hpp
   model/mouse_activity.cpp model/mouse_activity.hpp
   model/track_history.cpp model/track_history.hpp
+  model/health_spans.cpp model/health_spans.hpp
   model/rerun.cpp model/rerun.hpp)
 target_include_directories(odomice_ui_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(odomice_ui_model PUBLIC odomice::core PRIVATE odomice_warnings)
@@ -52,6 +54,8 @@ target_sources(odomice_ui PRIVATE
   views/path_view.cpp views/path_view.hpp
   views/time_plot.cpp views/time_plot.hpp
   views/residual_plot.cpp views/residual_plot.hpp
+  views/health_timeline.cpp views/health_timeline.hpp
+  views/speed_gauge.cpp views/speed_gauge.hpp
   views/twist_plot.cpp views/twist_plot.hpp
   views/replay_bar.cpp views/replay_bar.hpp
   views/source_combo.cpp views/source_combo.hpp

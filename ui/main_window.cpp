@@ -6,6 +6,7 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QTableView>
+#include <QVBoxLayout>
 
 #include "actions/ab_compare_action.hpp"
 #include "actions/calibration_actions.hpp"
@@ -15,17 +16,33 @@
 #include "actions/window_actions.hpp"
 #include "app_settings.hpp"
 #include "tracking_session.hpp"
+#include "views/health_timeline.hpp"
 #include "views/live_status.hpp"
 #include "views/mice_table_model.hpp"
 #include "views/path_view.hpp"
 #include "views/replay_bar.hpp"
 #include "views/residual_plot.hpp"
 #include "views/source_combo.hpp"
+#include "views/speed_gauge.hpp"
 #include "views/status_line.hpp"
 #include "views/twist_plot.hpp"
 
 namespace odomice::ui {
 namespace {
+
+// Widgets stacked in one dock, the first taking the spare height.
+QWidget* stacked(QWidget* parent, std::initializer_list<QWidget*> widgets) {
+  auto* box = new QWidget(parent);
+  auto* layout = new QVBoxLayout(box);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  int stretch = 1;
+  for (QWidget* w : widgets) {
+    layout->addWidget(w, stretch);
+    stretch = 0;
+  }
+  return box;
+}
 
 QDockWidget* dock(QMainWindow* window, const QString& title, const QString& name, QWidget* widget) {
   auto* d = new QDockWidget(title, window);
@@ -51,14 +68,20 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   mice_view_->horizontalHeader()->setStretchLastSection(true);
   mice_view_->setMinimumWidth(500);
   mice_view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  speed_gauge_ = new SpeedGauge(session, this);
   residual_plot_ = new ResidualPlot(session, this);
+  health_timeline_ = new HealthTimeline(session, this);
   twist_plot_ = new TwistPlot(session, this);
   TimePlot::link(residual_plot_, twist_plot_);
-  residual_plot_->setMinimumHeight(170);
-  twist_plot_->setMinimumHeight(170);
+  TimePlot::link(residual_plot_, health_timeline_);
+  TimePlot::link(health_timeline_, twist_plot_);
+  health_timeline_->alignWith(residual_plot_);
+  residual_plot_->setMinimumHeight(150);
+  twist_plot_->setMinimumHeight(150);
 
-  auto* mice_dock = dock(this, tr("Mice"), QStringLiteral("mice_dock"), mice_view_);
-  auto* residual_dock = dock(this, tr("Residuals"), QStringLiteral("residual_dock"), residual_plot_);
+  auto* mice_dock = dock(this, tr("Mice"), QStringLiteral("mice_dock"), stacked(this, {mice_view_, speed_gauge_}));
+  auto* residual_dock = dock(this, tr("Residuals and health"), QStringLiteral("residual_dock"),
+                             stacked(this, {residual_plot_, health_timeline_}));
   auto* twist_dock = dock(this, tr("Twist"), QStringLiteral("twist_dock"), twist_plot_);
   splitDockWidget(mice_dock, residual_dock, Qt::Vertical);
   splitDockWidget(residual_dock, twist_dock, Qt::Vertical);
@@ -93,6 +116,7 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   connect(replay_bar_, &ReplayBar::speedRequested, session, &TrackingSession::setSpeed);
   connect(replay_bar_, &ReplayBar::seekRequested, session, &TrackingSession::seek);
   connect(residual_plot_, &TimePlot::seekRequested, session, &TrackingSession::seek);
+  connect(health_timeline_, &TimePlot::seekRequested, session, &TrackingSession::seek);
   connect(twist_plot_, &TimePlot::seekRequested, session, &TrackingSession::seek);
   connect(session, &TrackingSession::sourceChanged, this, &MainWindow::onSourceChanged);
   connect(session, &TrackingSession::updated, this, &MainWindow::onUpdated);
@@ -105,7 +129,7 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   if (!restoreGeometry(settings_->geometry())) resize(1380, 860);
   // First run: the table needs a row per mouse, the plots the rest.
   if (!restoreState(settings_->windowState()))
-    resizeDocks({mice_dock, residual_dock, twist_dock}, {170, 320, 300}, Qt::Vertical);
+    resizeDocks({mice_dock, residual_dock, twist_dock}, {200, 400, 240}, Qt::Vertical);
   onSourceChanged();
 }
 
@@ -129,9 +153,14 @@ void MainWindow::onSourceChanged() {
   source_combo_->setCurrentKind(session_->spec().kind);
   mice_model_->reload();
   mice_view_->resizeColumnsToContents();
+  // Every mouse's row in sight without scrolling.
+  mice_view_->setMinimumHeight(mice_view_->horizontalHeader()->height() + 2 * mice_view_->frameWidth() +
+                               mice_view_->verticalHeader()->length());
   path_view_->sourceChanged();
   residual_plot_->sourceChanged();
+  health_timeline_->sourceChanged();
   twist_plot_->sourceChanged();
+  speed_gauge_->sourceChanged();
   replay_bar_->refresh();
   live_status_->refresh();
   path_view_->estimatedCurve()->setName(tr("estimated path (A: %1, %2)")
@@ -141,8 +170,11 @@ void MainWindow::onSourceChanged() {
 void MainWindow::onUpdated() {
   path_view_->refresh();
   residual_plot_->refresh();
+  health_timeline_->refresh();
   twist_plot_->refresh();
   mice_model_->refresh();
+  speed_gauge_->refresh();
+  status_->showCoasting(session_->history().last_coasted(), session_->history().coasted_steps());
   replay_bar_->refresh();
   live_status_->refresh();
   status_->showPose(session_->history().pose());

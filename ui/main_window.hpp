@@ -25,6 +25,7 @@ class AppSettings;
 class CalibrationActions;
 class CalibrationWizard;
 class ExportActions;
+class HealthTimeline;
 class LiveStatus;
 class MiceTableModel;
 class PathView;
@@ -32,6 +33,7 @@ class ReplayBar;
 class ResidualPlot;
 class SourceActions;
 class SourceCombo;
+class SpeedGauge;
 class StatusLine;
 class TrackingSession;
 class TwistPlot;
@@ -47,6 +49,9 @@ class MainWindow : public QMainWindow {
 
   PathView* pathView() const { return path_view_; }
   ResidualPlot* residualPlot() const { return residual_plot_; }
+  HealthTimeline* healthTimeline() const { return health_timeline_; }
+  SpeedGauge* speedGauge() const { return speed_gauge_; }
+  StatusLine* statusLine() const { return status_; }
   TwistPlot* twistPlot() const { return twist_plot_; }
   MiceTableModel* miceModel() const { return mice_model_; }
   SourceCombo* sourceCombo() const { return source_combo_; }
@@ -79,6 +84,8 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<AppSettings> settings_;
   PathView* path_view_ = nullptr;
   ResidualPlot* residual_plot_ = nullptr;
+  HealthTimeline* health_timeline_ = nullptr;
+  SpeedGauge* speed_gauge_ = nullptr;
   TwistPlot* twist_plot_ = nullptr;
   MiceTableModel* mice_model_ = nullptr;
   QTableView* mice_view_ = nullptr;

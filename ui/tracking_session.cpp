@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "model/acquisition_worker.hpp"
+#include "odomice/speed_limit.hpp"
 
 namespace odomice::ui {
 
@@ -46,7 +47,9 @@ Status TrackingSession::start(const SourceSpec& spec, double fast_forward_until_
 void TrackingSession::resetRun(const std::vector<MouseModel>& mice) {
   truth_drawn_ = 0;
   truth_path_.clear();
-  history_.reset(mice);
+  // Each mouse with the speed limit the estimator holds it to (the gauge
+  // and the table's tooltip compare its sensor speed with it).
+  history_.reset(with_speed_limits(mice, spec_.estimator));
   activity_.reset(mice.size());
   start_time_s_ = stream_time_s_ = 0.0;
   finished_ = false;

@@ -15,3 +15,4 @@ odomice_add_qtest(tst_remote_serve_gui SOURCES gui/tst_remote_serve_gui.cpp gui/
 add_dependencies(tst_remote_serve_gui odomice)
 odomice_add_qtest(tst_wizard_guidance SOURCES gui/tst_wizard_guidance.cpp gui/wizard_test_support.hpp LABELS gui LIBS odomice_ui TIMEOUT 60)
 odomice_add_qtest(tst_simulator_menu SOURCES gui/tst_simulator_menu.cpp LABELS gui LIBS odomice_ui TIMEOUT 120)
+odomice_add_qtest(tst_health_views SOURCES gui/tst_health_views.cpp gui/gui_test_support.hpp LABELS gui LIBS odomice_ui TIMEOUT 120)

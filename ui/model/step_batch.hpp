@@ -23,6 +23,7 @@ struct StepRow {
   StepTwist twist;
   double duration_s = 0.0;
   double threshold_m = 0.0;
+  bool coasted = false;  // no mouse trusted: the pose continued the last motion
 };
 
 struct StepBatch {
@@ -31,6 +32,7 @@ struct StepBatch {
   std::vector<double> residual_m;       // steps.size() × mouse_count
   std::vector<MouseHealth> health;      // steps.size() × mouse_count
   std::vector<std::uint8_t> outlier;    // steps.size() × mouse_count
+  std::vector<double> sensor_speed_mps; // steps.size() × mouse_count
   // Per calibrated mouse, over the frames read since the previous batch.
   std::vector<std::uint64_t> frames;
   std::vector<double> abs_counts;       // Σ |dx| + |dy|
@@ -64,6 +66,7 @@ struct StepBatch {
     residual_m.clear();
     health.clear();
     outlier.clear();
+    sensor_speed_mps.clear();
     frames.assign(mice, 0);
     abs_counts.assign(mice, 0.0);
     frames_total = 0;
@@ -96,6 +99,7 @@ struct StepBatch {
       residual_m.resize(std::size_t(kept) * mouse_count);
       health.resize(std::size_t(kept) * mouse_count);
       outlier.resize(std::size_t(kept) * mouse_count);
+      sensor_speed_mps.resize(std::size_t(kept) * mouse_count);
       // The checkpoint holds the resets before step `kept` for sure, one
       // exactly at it only if it was taken after that reset: its reset count
       // says which (dropping such a reset left the path unrestarted while
@@ -114,6 +118,11 @@ struct StepBatch {
       }
     }
     for (const long at : more.reset_positions()) resets_at.push_back(long(steps.size()) + at);
+    // Hand-made batches (tests, benchmarks) may leave the speeds out: pad
+    // with 0 so every step's speeds stay at their step.
+    sensor_speed_mps.resize(steps.size() * mouse_count);
+    sensor_speed_mps.insert(sensor_speed_mps.end(), more.sensor_speed_mps.begin(), more.sensor_speed_mps.end());
+    sensor_speed_mps.resize((steps.size() + more.steps.size()) * mouse_count);
     steps.insert(steps.end(), more.steps.begin(), more.steps.end());
     residual_m.insert(residual_m.end(), more.residual_m.begin(), more.residual_m.end());
     health.insert(health.end(), more.health.begin(), more.health.end());
@@ -131,11 +140,12 @@ struct StepBatch {
   }
 
   void append(const Step& step) {
-    steps.push_back({step.t_s, step.pose, step.twist, step.duration_s, step.threshold_m});
+    steps.push_back({step.t_s, step.pose, step.twist, step.duration_s, step.threshold_m, step.coasted});
     for (std::size_t i = 0; i < mouse_count; ++i) {
       residual_m.push_back(i < step.residual_m.size() ? step.residual_m[i] : 0.0);
       health.push_back(i < step.health.size() ? step.health[i] : MouseHealth::ok);
       outlier.push_back(i < step.outlier.size() ? step.outlier[i] : 0);
+      sensor_speed_mps.push_back(i < step.sensor_speed_mps.size() ? step.sensor_speed_mps[i] : 0.0);
     }
   }
 };

@@ -26,6 +26,9 @@ void TrackHistory::reset(std::vector<MouseModel> mice) {
   residual_m_.assign(k, {});
   outlier_.assign(k, {});
   health_.assign(k, {});
+  sensor_speed_mps_.assign(k, {});
+  coasted_.clear();
+  coasted_steps_ = 0;
   tracks_.assign(k, PathDecimator(1e-3, 8));
   outliers_.clear();
   path_starts_.clear();
@@ -87,6 +90,8 @@ void TrackHistory::append(const StepBatch& batch) {
     speed_m_s_.push_back(std::hypot(row.twist.vx_m, row.twist.vy_m) / dt);
     turn_rate_rad_s_.push_back(row.twist.omega_rad / dt);
     threshold_m_.push_back(row.threshold_m);
+    coasted_.push_back(row.coasted ? 1 : 0);
+    coasted_steps_ += row.coasted ? 1 : 0;
     pose_ = row.pose;
     append_path_point(step);
     for (std::size_t i = 0; i < k; ++i) {
@@ -94,6 +99,8 @@ void TrackHistory::append(const StepBatch& batch) {
       residual_m_[i].push_back(batch.residual_m[at]);
       outlier_[i].push_back(batch.outlier[at]);
       health_[i].push_back(batch.health[at]);
+      // Hand-made batches may have no speeds (0: not known).
+      sensor_speed_mps_[i].push_back(at < batch.sensor_speed_mps.size() ? batch.sensor_speed_mps[at] : 0.0);
       // Every outlier step: the status light shows each one, so does the path.
       if (batch.outlier[at]) {
         const PathDecimator& track = tracks_[i];
@@ -117,6 +124,9 @@ void TrackHistory::truncate(std::size_t n, std::size_t resets) {
   for (auto& r : residual_m_) r.resize(n);
   for (auto& o : outlier_) o.resize(n);
   for (auto& h : health_) h.resize(n);
+  for (auto& v : sensor_speed_mps_) v.resize(n);
+  coasted_.resize(n);
+  coasted_steps_ = std::size_t(std::count(coasted_.begin(), coasted_.end(), std::uint8_t{1}));
   // Pose resets after the checkpoint never happened (the estimator resumes
   // from a state before them).
   bool drop_resets = false;
@@ -173,10 +183,13 @@ std::string TrackHistory::check() const {
   for (const auto* v : {&x_m_, &y_m_, &phi_rad_, &vx_m_, &vy_m_, &omega_rad_, &duration_s_, &speed_m_s_,
                         &turn_rate_rad_s_, &threshold_m_})
     if (v->size() != n) return "a per-step series has " + std::to_string(v->size()) + " of " + std::to_string(n) + " steps";
-  if (residual_m_.size() != k || outlier_.size() != k || health_.size() != k || tracks_.size() != k)
+  if (coasted_.size() != n) return "the coasted series has " + std::to_string(coasted_.size()) + " of " + std::to_string(n) + " steps";
+  if (residual_m_.size() != k || outlier_.size() != k || health_.size() != k || sensor_speed_mps_.size() != k ||
+      tracks_.size() != k)
     return "per-mouse series for " + std::to_string(residual_m_.size()) + " of " + std::to_string(k) + " mice";
   for (std::size_t i = 0; i < k; ++i)
-    if (residual_m_[i].size() != n || outlier_[i].size() != n || health_[i].size() != n)
+    if (residual_m_[i].size() != n || outlier_[i].size() != n || health_[i].size() != n ||
+        sensor_speed_mps_[i].size() != n)
       return "mouse " + std::to_string(i) + "'s series are not " + std::to_string(n) + " steps long";
   for (std::size_t s = 1; s < n; ++s)
     if (!(t_s_[s] >= t_s_[s - 1])) return "time goes back at step " + std::to_string(s);
@@ -202,6 +215,11 @@ double TrackHistory::last_residual_m(std::size_t mouse) const {
   return r.empty() ? 0.0 : r.back();
 }
 
+double TrackHistory::last_sensor_speed_mps(std::size_t mouse) const {
+  const auto& v = sensor_speed_mps_[mouse];
+  return v.empty() ? 0.0 : v.back();
+}
+
 bool TrackHistory::write_csv(std::FILE* out) const {
   const std::size_t k = mice_.size();
   PoseCsvWriter csv(out, k);
@@ -209,6 +227,7 @@ bool TrackHistory::write_csv(std::FILE* out) const {
   Step step;
   step.residual_m.resize(k);
   step.outlier.resize(k);
+  step.health.resize(k);
   for (std::size_t s = 0; s < t_s_.size(); ++s) {
     step.t_s = t_s_[s];
     step.pose = {x_m_[s], y_m_[s], phi_rad_[s]};
@@ -218,7 +237,9 @@ bool TrackHistory::write_csv(std::FILE* out) const {
     for (std::size_t i = 0; i < k; ++i) {
       step.residual_m[i] = residual_m_[i][s];
       step.outlier[i] = outlier_[i][s];
+      step.health[i] = health_[i][s];
     }
+    step.coasted = coasted_[s] != 0;
     csv.write(step);
   }
   return !csv.failed();

@@ -46,7 +46,13 @@ class TrackHistory {
   const std::vector<double>& speed_m_s() const { return speed_m_s_; }
   const std::vector<double>& turn_rate_rad_s() const { return turn_rate_rad_s_; }
   const std::vector<double>& threshold_m() const { return threshold_m_; }
+  const std::vector<double>& duration_s() const { return duration_s_; }
+  const std::vector<std::uint8_t>& coasted() const { return coasted_; }  // 1: no mouse trusted
   const std::vector<double>& residual_m(std::size_t mouse) const { return residual_m_[mouse]; }
+  const std::vector<MouseHealth>& health_series(std::size_t mouse) const { return health_[mouse]; }
+  // The speed of the mouse's sensor over the floor the step's motion
+  // implies, m/s; mice()[mouse].max_speed_mps is the limit it is held to.
+  const std::vector<double>& sensor_speed_mps(std::size_t mouse) const { return sensor_speed_mps_[mouse]; }
 
   // Since the last pose reset.
   const PathDecimator& path() const { return path_; }
@@ -70,6 +76,11 @@ class TrackHistory {
     return health_[mouse].empty() ? MouseHealth::ok : health_[mouse].back();
   }
   double last_residual_m(std::size_t mouse) const;
+  double last_sensor_speed_mps(std::size_t mouse) const;
+  double last_threshold_m() const { return threshold_m_.empty() ? 0.0 : threshold_m_.back(); }
+  bool last_coasted() const { return !coasted_.empty() && coasted_.back() != 0; }
+  // Coasted steps in the history (a count that a truncation lowers too).
+  std::size_t coasted_steps() const { return coasted_steps_; }
 
   // Writes the whole run as a pose CSV (DESIGN.md §5, PoseCsvWriter columns).
   bool write_csv(std::FILE* out) const;
@@ -84,6 +95,9 @@ class TrackHistory {
   std::vector<std::vector<double>> residual_m_;
   std::vector<std::vector<std::uint8_t>> outlier_;
   std::vector<std::vector<MouseHealth>> health_;  // per mouse, per step
+  std::vector<std::vector<double>> sensor_speed_mps_;  // per mouse, per step
+  std::vector<std::uint8_t> coasted_;
+  std::size_t coasted_steps_ = 0;
   // Path restarts: the step a path (and the tracks) begin at, and whether it
   // starts with the origin point (a new run) or the step's pose (a pose reset).
   struct PathStart {

@@ -5,7 +5,9 @@
 #include <QIcon>
 #include <QPainter>
 #include <QPixmap>
+#include <QStringList>
 
+#include "health_style.hpp"
 #include "mouse_colors.hpp"
 #include "tracking_session.hpp"
 
@@ -33,30 +35,30 @@ MiceTableModel::MiceTableModel(const TrackingSession* session, QObject* parent)
 int MiceTableModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : rows_; }
 int MiceTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
 
-QString MiceTableModel::health_label(MouseHealth health) {
-  switch (health) {
-    case MouseHealth::ok: return tr("ok");
-    case MouseHealth::outlier: return tr("outlier");
-    case MouseHealth::silent: return tr("silent");
-    case MouseHealth::dropped: return tr("dropped events");
-    case MouseHealth::removed: return tr("unplugged");
-    case MouseHealth::saturated: return tr("too fast");
-    case MouseHealth::noisy: return tr("noisy");
-  }
-  return {};
-}
+QString MiceTableModel::health_label(MouseHealth health) { return ui::health_label(health); }
+QColor MiceTableModel::health_color(MouseHealth health) { return ui::health_color(health); }
 
-QColor MiceTableModel::health_color(MouseHealth health) {
-  switch (health) {
-    case MouseHealth::ok: return QColor(40, 170, 70);
-    case MouseHealth::outlier: return QColor(220, 50, 40);
-    case MouseHealth::silent: return QColor(240, 170, 0);
-    case MouseHealth::dropped: return QColor(240, 120, 0);
-    case MouseHealth::removed: return QColor(120, 120, 120);
-    case MouseHealth::saturated: return QColor(170, 60, 200);
-    case MouseHealth::noisy: return QColor(200, 90, 140);
-  }
-  return {};
+QString MiceTableModel::tooltip(std::size_t mouse) const {
+  const TrackHistory& history = session_->history();
+  const MouseModel& model = history.mice()[mouse];
+  const MouseHealth health = history.health(mouse);
+  QStringList lines;
+  if (session_->activity().moving_alone(mouse)) lines << tr("Only this mouse is moving");
+  // Which device: the calibration's record of it (what was matched).
+  lines << tr("%1 — port %2, node %3")
+               .arg(model.device.name.empty() ? tr("mouse %1").arg(mouse + 1) : QString::fromStdString(model.device.name),
+                    model.device.port.empty() ? tr("(none)") : QString::fromStdString(model.device.port),
+                    model.device.node.empty() ? tr("(none)") : QString::fromStdString(model.device.node));
+  lines << tr("%1: %2").arg(health_label(health), health_reason(health));
+  const double speed = history.last_sensor_speed_mps(mouse), limit = model.max_speed_mps;
+  lines << tr("sensor speed %1 m/s of its %2 m/s limit (%3 %)")
+               .arg(speed, 0, 'f', 2)
+               .arg(limit, 0, 'f', 2)
+               .arg(limit > 0 ? 100.0 * speed / limit : 0.0, 0, 'f', 0);
+  lines << tr("residual %1 mm (outlier threshold %2 mm)")
+               .arg(history.last_residual_m(mouse) * 1e3, 0, 'f', 3)
+               .arg(history.last_threshold_m() * 1e3, 0, 'f', 3);
+  return lines.join(QLatin1Char('\n'));
 }
 
 QVariant MiceTableModel::data(const QModelIndex& index, int role) const {
@@ -86,9 +88,7 @@ QVariant MiceTableModel::data(const QModelIndex& index, int role) const {
     case Qt::BackgroundRole:
       if (alone) return QBrush(QColor(255, 240, 150));
       break;
-    case Qt::ToolTipRole:
-      if (alone) return tr("Only this mouse is moving");
-      return QString::fromStdString(model.device.node);
+    case Qt::ToolTipRole: return tooltip(mouse);
     case Qt::TextAlignmentRole:
       if (index.column() == Rate || index.column() == Residual)
         return int(Qt::AlignRight | Qt::AlignVCenter);

@@ -1,7 +1,11 @@
 // MiceTableModel: one row per calibrated mouse — name, port, status light
-// (ok / outlier / silent / dropped / unplugged from the estimator's health),
-// report rate and current residual. The row of a mouse moving alone is
-// highlighted, so a user can rub one mouse and see which row it is.
+// (the estimator's health: ok / outlier / lifted / too fast / noisy /
+// dropped events / unplugged, colours of health_style.hpp), report rate and
+// current residual. Every cell's tooltip names the device (name, port,
+// node) and says why the mouse is in its state (explain()) with the
+// numbers: its sensor speed against its limit, its residual against the
+// threshold. The row of a mouse moving alone is highlighted, so a user can
+// rub one mouse and see which row it is.
 #pragma once
 
 #include <QAbstractTableModel>
@@ -32,8 +36,10 @@ class MiceTableModel : public QAbstractTableModel {
   void reload();
   void refresh();
 
+  // health_style.hpp's, kept here for the tests and views that used them.
   static QString health_label(MouseHealth health);
   static QColor health_color(MouseHealth health);
+  QString tooltip(std::size_t mouse) const;  // the row's tooltip
 
  private:
   const TrackingSession* session_;
