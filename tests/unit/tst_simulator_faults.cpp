@@ -99,6 +99,7 @@ class TestSimulatorFaults : public QObject {
     QCOMPARE(faults[0].kind, SimulatedFault::lifted);
     QCOMPARE(faults[0].begin_us, std::int64_t{3'000'000});
     QCOMPARE(faults[0].end_us, std::int64_t{3'500'000});
+    QVERIFY(faults[0].lost_begin_us == faults[0].begin_us && faults[0].lost_end_us == faults[0].end_us);
     const Run r = run(robot, o);
     QCOMPARE(sum_of(r, 2, 3'000'000, 3'500'000).frames, std::size_t{0});
     // Resumes at its first poll after landing: 1 ms at 1 kHz, + 0.45 ms jitter at most.
@@ -233,6 +234,14 @@ class TestSimulatorFaults : public QObject {
       if (expected_ratio < 0) {
         QCOMPARE(got.frames, std::size_t{0});
         QCOMPARE(over.size(), std::size_t{1});
+        // Lost from where the ramp passes the limit itself: 0.476 m/s at 2 m/s² from 1.2 s.
+        const double t_lost = 1.2 + robot.mice[i].max_speed_mps / 2.0;
+        QVERIFY2(std::abs(static_cast<double>(over[0].lost_begin_us) * 1e-6 - t_lost) <= 1e-6 &&
+                     over[0].lost_end_us > over[0].lost_begin_us && over[0].lost_end_us < over[0].end_us,
+                 qPrintable(interval_text(over[0])));
+        // Under-reading before it (24 ms at 1 kHz: reports), nothing past it.
+        QVERIFY(sum_of(r, i, over[0].begin_us, over[0].lost_begin_us).frames > 0);
+        QCOMPARE(sum_of(r, i, over[0].lost_begin_us, over[0].lost_end_us).frames, std::size_t{0});
         continue;
       }
       const double ratio = static_cast<double>(got.y) / static_cast<double>(want.y);
@@ -242,6 +251,8 @@ class TestSimulatorFaults : public QObject {
       // The over-speed interval is where the speed passes 0.9 × the limit.
       QCOMPARE(over.size(), std::size_t{speed_over_limit > 0.9 ? 1u : 0u});
       if (over.empty()) continue;
+      QCOMPARE(over[0].lost_begin_us, over[0].begin_us);  // never past the limit: nothing lost
+      QCOMPARE(over[0].lost_end_us, over[0].begin_us);
       // On the ramp up (2 m/s² from 1.2 s): 0.9·limit / 2 after it starts.
       const double t_up = 1.2 + 0.9 * robot.mice[i].max_speed_mps / 2.0;
       QVERIFY2(std::abs(static_cast<double>(over[0].begin_us) * 1e-6 - t_up) <= 1e-6, qPrintable(interval_text(over[0])));
@@ -264,6 +275,17 @@ class TestSimulatorFaults : public QObject {
           sum_inside(r, 1, over).frames);
     QVERIFY2(over.size() >= 8 && over_s > 5, "over its limit on most straights, arcs and turns");
     for (std::size_t i : {0u, 2u, 3u, 4u}) QVERIFY(of_kind(faults, i, SimulatedFault::over_speed).empty());
+    // Exactly: no frame where the truth says it is past its limit, and
+    // reports (under-read) in the rest of each interval while it moves.
+    std::size_t lost_intervals = 0, frames_below = 0;
+    for (const FaultInterval& f : over) {
+      if (f.lost_end_us == f.lost_begin_us) continue;
+      ++lost_intervals;
+      QVERIFY(f.begin_us < f.lost_begin_us && f.lost_end_us < f.end_us);
+      QCOMPARE(sum_of(r, 1, f.lost_begin_us, f.lost_end_us).frames, std::size_t{0});
+      frames_below += sum_of(r, 1, f.begin_us, f.lost_begin_us).frames;
+    }
+    QVERIFY(lost_intervals >= 8 && frames_below > 0);
     // Sensor speed from the truth (10 ms samples): no frame where it
     // exceeds the limit by more than the speed change over one sample and
     // one poll (2.5 m/s² · 12 ms + 5 rad/s … ≈ 0.06 m/s).

@@ -158,6 +158,11 @@ struct FaultInterval {
   std::size_t mouse = 0;  // index into SimulatedRobot::mice
   SimulatedFault kind = SimulatedFault::lifted;
   std::int64_t begin_us = 0, end_us = 0;  // [begin, end): a poll at end_us is outside
+  // The part in which the mouse sends nothing and its motion is lost:
+  // lifted, the whole interval; over_speed, where the sensor is past the
+  // limit itself; stalled and patch, none (a stall delays counts, a patch
+  // scales them). None: lost_begin_us == lost_end_us == begin_us.
+  std::int64_t lost_begin_us = 0, lost_end_us = 0;
 };
 // Every fault interval of the run make_simulator(robot, options) streams
 // (deterministic for the seed), in time order of begin_us (then mouse).

@@ -82,22 +82,27 @@ std::vector<TimeInterval> crossings(const Trajectory& tr, const Vec2& m, Inside 
   return out;
 }
 
-// Sensor speed above kUnderReadFrom × the limit: the speed is the sensor's
-// path rate times the trapezoid's speed, so the crossings are exact.
-std::vector<TimeInterval> over_speed(const Trajectory& tr, const Vec2& m, double max_speed_mps) {
-  std::vector<TimeInterval> out;
-  if (!(max_speed_mps > 0.0)) return out;
+// Sensor speed above kUnderReadFrom × the limit, and the part of it above
+// the limit itself: the speed is the sensor's path rate times the
+// trapezoid's speed, so the crossings are exact. Every segment starts and
+// ends at rest, so the intervals are disjoint and in order as they come.
+void over_speed(const Trajectory& tr, const Vec2& m, double max_speed_mps, MouseFaultPlan& plan) {
+  if (!(max_speed_mps > 0.0)) return;
   for (const Segment& seg : tr.segments()) {
     const Vec2 d = sensor_direction(seg, m);
     const double rate_m = std::hypot(d.x, d.y);
     if (!(rate_m > 0.0) || seg.profile.length <= 0.0) continue;
-    const double threshold = kUnderReadFrom * max_speed_mps / rate_m;  // in progress per second
-    if (!(seg.profile.peak > threshold)) continue;
-    const double t_up_s = threshold / seg.profile.accel;  // on the ramp up, and as long before the end
-    out.push_back(TimeInterval{to_us(seg.t_start_s + t_up_s),
-                               to_us(seg.t_start_s + seg.profile.duration_s() - t_up_s)});
+    auto above = [&](double fraction) {  // where the speed exceeds fraction × the limit
+      const double threshold = fraction * max_speed_mps / rate_m;  // in progress per second
+      if (!(seg.profile.peak > threshold)) return TimeInterval{};
+      const double t_up_s = threshold / seg.profile.accel;  // on the ramp up, and as long before the end
+      return TimeInterval{to_us(seg.t_start_s + t_up_s), to_us(seg.t_start_s + seg.profile.duration_s() - t_up_s)};
+    };
+    const TimeInterval under = above(kUnderReadFrom);
+    if (under.end_us <= under.begin_us) continue;
+    plan.over_speed.push_back(under);
+    plan.past_limit.push_back(above(1.0));
   }
-  return merged(std::move(out));
 }
 
 // The stretches in which the robot drives (segments with motion), for
@@ -186,7 +191,7 @@ MouseFaultPlan plan_mouse_faults(const SimulatedRobot& robot, std::size_t mouse,
   }
   plan.lifted = merged(std::move(lifted));
 
-  plan.over_speed = over_speed(tr, m, sm.max_speed_mps);
+  over_speed(tr, m, sm.max_speed_mps, plan);
 
   const double stall_s = sm.stall_s;
   const double t0_s = tr.t_start_s();

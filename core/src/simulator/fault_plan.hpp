@@ -35,6 +35,8 @@ struct PatchCrossings {
 struct MouseFaultPlan {
   std::vector<TimeInterval> lifted;      // fixed, random and seams, merged
   std::vector<TimeInterval> over_speed;  // sensor speed above kUnderReadFrom × its limit
+  std::vector<TimeInterval> past_limit;  // per over_speed interval, the part past the limit itself
+                                         // (empty when the peak stays below it)
   std::vector<TimeInterval> stalled;     // USB stalls, merged
   std::vector<PatchCrossings> patches;   // one per SurfacePatch of the robot
 
@@ -74,6 +76,8 @@ class IntervalCursor {
     while (next_ < intervals.size() && intervals[next_].end_us <= t_us) ++next_;
     return next_ < intervals.size() && intervals[next_].begin_us <= t_us;
   }
+  // The interval contains() last found the time in.
+  std::size_t index() const noexcept { return next_; }
 
  private:
   std::size_t next_ = 0;

@@ -75,14 +75,17 @@ double MouseStream::tracked_fraction(std::int64_t t_us, const Segment& seg, cons
   if (lost_track) return 0.0;
   double fraction = 1.0;
   if (over_speed_.contains(faults_.over_speed, t_us)) {
-    // Per-poll sensor speed: the trapezoid's speed at the stamp. Inside the
-    // interval it is above kUnderReadFrom × the limit by construction.
-    const double ratio = sc.path_rate_m * seg.profile.speed_at(t_s - seg.t_start_s) / max_speed_mps_;
-    if (ratio > 1.0) {
+    // Past the limit (the plan's exact crossing, so the truth agrees to the
+    // µs): no tracking at all. Below it, the per-poll sensor speed (the
+    // trapezoid's at the stamp) sets the under-read.
+    const TimeInterval& lost = faults_.past_limit[over_speed_.index()];
+    if (t_us >= lost.begin_us && t_us < lost.end_us) {
       lost_track = true;
       return 0.0;
     }
-    fraction = 1.0 - kUnderReadAtLimit * std::max(0.0, ratio - kUnderReadFrom) / (1.0 - kUnderReadFrom);
+    const double ratio = sc.path_rate_m * seg.profile.speed_at(t_s - seg.t_start_s) / max_speed_mps_;
+    fraction = 1.0 - kUnderReadAtLimit * std::clamp(ratio - kUnderReadFrom, 0.0, 1.0 - kUnderReadFrom) /
+                         (1.0 - kUnderReadFrom);
   }
   for (std::size_t p = 0; p < patches_.size(); ++p)
     if (patches_[p].contains(faults_.patches[p].inside, t_us)) fraction *= faults_.patches[p].scale;

@@ -122,13 +122,19 @@ std::vector<FaultInterval> simulated_faults(const SimulatedRobot& robot,
   for (std::size_t i = 0; i < robot.mice.size(); ++i) {
     // The very plan the mouse's stream is given (SimulatorSource above).
     const sim::MouseFaultPlan plan = sim::plan_mouse_faults(robot, i, *trajectory, options);
-    auto add = [&](SimulatedFault kind, const std::vector<sim::TimeInterval>& intervals) {
-      for (const sim::TimeInterval& t : intervals) out.push_back(FaultInterval{i, kind, t.begin_us, t.end_us});
+    auto add = [&](SimulatedFault kind, const sim::TimeInterval& t, const sim::TimeInterval& lost) {
+      out.push_back(FaultInterval{i, kind, t.begin_us, t.end_us, lost.begin_us, lost.end_us});
     };
-    add(SimulatedFault::lifted, plan.lifted);
-    add(SimulatedFault::over_speed, plan.over_speed);
-    add(SimulatedFault::stalled, plan.stalled);
-    for (const sim::PatchCrossings& p : plan.patches) add(SimulatedFault::patch, p.inside);
+    for (const sim::TimeInterval& t : plan.lifted) add(SimulatedFault::lifted, t, t);
+    for (std::size_t k = 0; k < plan.over_speed.size(); ++k) {
+      const sim::TimeInterval& lost = plan.past_limit[k];
+      const sim::TimeInterval& t = plan.over_speed[k];
+      add(SimulatedFault::over_speed, t, lost.end_us > lost.begin_us ? lost : sim::TimeInterval{t.begin_us, t.begin_us});
+    }
+    // A stall delays counts and a patch scales them: nothing is lost.
+    for (const sim::TimeInterval& t : plan.stalled) add(SimulatedFault::stalled, t, {t.begin_us, t.begin_us});
+    for (const sim::PatchCrossings& p : plan.patches)
+      for (const sim::TimeInterval& t : p.inside) add(SimulatedFault::patch, t, {t.begin_us, t.begin_us});
   }
   std::stable_sort(out.begin(), out.end(), [](const FaultInterval& a, const FaultInterval& b) {
     return a.begin_us != b.begin_us ? a.begin_us < b.begin_us : a.mouse < b.mouse;
