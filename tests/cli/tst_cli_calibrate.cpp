@@ -252,6 +252,14 @@ class TestCliCalibrate : public QObject {
     QVERIFY2(r.out.contains(QStringLiteral("residual lateral push ") + path("lat-lifted.yaml") + QStringLiteral(": not used")) &&
                  r.out.contains(QStringLiteral("(c_x = c_y)")),
              qPrintable(r.out));
+    // The file lists it as not used, with the warning that says why.
+    const QJsonObject saved = QJsonDocument::fromJson(read_all(path("without-lateral.json"))).object();
+    const QJsonArray maneuvers = saved.value(QStringLiteral("maneuvers")).toArray();
+    QCOMPARE(maneuvers.size(), 3);
+    QCOMPARE(maneuvers[2].toObject().value(QStringLiteral("kind")).toString(), QStringLiteral("lateral push"));
+    QCOMPARE(maneuvers[2].toObject().value(QStringLiteral("used")).toBool(true), false);
+    QVERIFY(!maneuvers[0].toObject().contains(QStringLiteral("used")));
+    QVERIFY(QJsonDocument(saved.value(QStringLiteral("warnings")).toArray()).toJson().contains("this lateral push is not used"));
 
     // Too fast: the previous calibration (at -o) gives mouse 2's limit.
     QVERIFY(QFile::copy(path("slow-sensor.json"), path("previous.json")));
