@@ -38,19 +38,21 @@ Vec2 sensor_in_world(const Trajectory& tr, const Vec2& m, std::int64_t t_us) {
   return Vec2{p.x_m + c * m.x - s * m.y, p.y_m + s * m.x + c * m.y};
 }
 
-// Where a predicate of the sensor's world position holds, to the µs: sampled
-// every kCrossingStepM of the sensor's path (once per idle segment: the
-// sensor does not move), each change refined by bisection. A region the
-// sensor crosses in less than one step can be missed; seams and patches are
-// centimetres wide.
-constexpr double kCrossingStepM = 1e-3;
+// Where the sensor's world position is inside a region, to the µs. The
+// region also gives a lower bound of the distance from a point to its edge:
+// the sensor, no faster than the segment's peak speed, cannot cross the edge
+// before it has gone that far, so the next sample is that far ahead (at
+// least kMinCrossingStepM; once per idle segment: the sensor does not move).
+// Each change is refined by bisection. Only a region grazed for less than
+// kMinCrossingStepM of path can be missed; seams and patches are cm wide.
+constexpr double kMinCrossingStepM = 1e-3;
 
-template <class Inside>
-std::vector<TimeInterval> crossings(const Trajectory& tr, const Vec2& m, Inside inside) {
+template <class Region>
+std::vector<TimeInterval> crossings(const Trajectory& tr, const Vec2& m, const Region& region) {
   std::vector<TimeInterval> out;
   const auto& segments = tr.segments();
   if (segments.empty()) return out;
-  auto at = [&](std::int64_t t_us) { return inside(sensor_in_world(tr, m, t_us)); };
+  auto at = [&](std::int64_t t_us) { return region.inside(sensor_in_world(tr, m, t_us)); };
   std::int64_t t_us = to_us(tr.t_start_s());
   bool in = at(t_us);
   if (in) out.push_back(TimeInterval{t_us, t_us});
@@ -58,11 +60,13 @@ std::vector<TimeInterval> crossings(const Trajectory& tr, const Vec2& m, Inside 
     const std::int64_t end_us = to_us(seg.t_end_s());
     const Vec2 d = sensor_direction(seg, m);
     const double peak_speed_m_s = std::hypot(d.x, d.y) * seg.profile.peak;
-    const std::int64_t step_us =
-        peak_speed_m_s > 0.0 ? std::max<std::int64_t>(1, to_us(kCrossingStepM / peak_speed_m_s))
-                             : std::max<std::int64_t>(1, end_us - t_us);
     while (t_us < end_us) {
-      const std::int64_t next_us = std::min(end_us, t_us + step_us);
+      std::int64_t step_us = end_us - t_us;
+      if (peak_speed_m_s > 0.0) {
+        const double ahead_m = std::max(kMinCrossingStepM, region.edge_distance_m(sensor_in_world(tr, m, t_us)));
+        step_us = std::clamp<std::int64_t>(to_us(ahead_m / peak_speed_m_s), 1, step_us);
+      }
+      const std::int64_t next_us = t_us + step_us;
       if (at(next_us) != in) {
         std::int64_t lo = t_us, hi = next_us;  // at(lo) == in, at(hi) != in
         while (hi - lo > 1) {
@@ -81,6 +85,29 @@ std::vector<TimeInterval> crossings(const Trajectory& tr, const Vec2& m, Inside 
   if (in) out.back().end_us = t_us + 1;  // still inside at the very end
   return out;
 }
+
+// Within half_width of a line x = offset + k·spacing or y = offset + k·spacing.
+struct SeamBands {
+  SeamGrid grid;
+  double off_line_m(double v) const { return std::abs(std::remainder(v - grid.offset_m, grid.spacing_m)); }
+  bool inside(Vec2 p) const { return off_line_m(p.x) <= grid.half_width_m || off_line_m(p.y) <= grid.half_width_m; }
+  double edge_distance_m(Vec2 p) const {
+    return std::min(std::abs(off_line_m(p.x) - grid.half_width_m), std::abs(off_line_m(p.y) - grid.half_width_m));
+  }
+};
+
+struct PatchRegion {
+  SurfacePatch patch;
+  bool inside(Vec2 p) const {
+    return p.x >= patch.x_min_m && p.x <= patch.x_max_m && p.y >= patch.y_min_m && p.y <= patch.y_max_m;
+  }
+  double edge_distance_m(Vec2 p) const {
+    const double dx_in = std::min(p.x - patch.x_min_m, patch.x_max_m - p.x);
+    const double dy_in = std::min(p.y - patch.y_min_m, patch.y_max_m - p.y);
+    if (dx_in >= 0.0 && dy_in >= 0.0) return std::min(dx_in, dy_in);
+    return std::max(-dx_in, -dy_in);  // outside: at least the larger gap along one axis
+  }
+};
 
 // Sensor speed above kUnderReadFrom × the limit, and the part of it above
 // the limit itself: the speed is the sensor's path rate times the
@@ -181,10 +208,9 @@ MouseFaultPlan plan_mouse_faults(const SimulatedRobot& robot, std::size_t mouse,
            [&](double tau) { return driving.stream_time(tau); }))
     lifted.push_back(i);
   if (scenario_has_seams(options)) {
-    const SeamGrid g = seam_grid(options);
-    auto near_seam = [&](double v) { return std::abs(std::remainder(v - g.offset_m, g.spacing_m)) <= g.half_width_m; };
-    const std::int64_t max_us = to_us(g.max_lift_s);
-    for (TimeInterval i : crossings(tr, m, [&](Vec2 p) { return near_seam(p.x) || near_seam(p.y); })) {
+    const SeamBands seams{seam_grid(options)};
+    const std::int64_t max_us = to_us(seams.grid.max_lift_s);
+    for (TimeInterval i : crossings(tr, m, seams)) {
       i.end_us = std::min(i.end_us, i.begin_us + max_us);
       lifted.push_back(i);
     }
@@ -202,9 +228,7 @@ MouseFaultPlan plan_mouse_faults(const SimulatedRobot& robot, std::size_t mouse,
   for (const SurfacePatch& p : robot.surface_patches) {
     PatchCrossings c;
     c.scale = p.scale;
-    c.inside = crossings(tr, m, [&](Vec2 s) {
-      return s.x >= p.x_min_m && s.x <= p.x_max_m && s.y >= p.y_min_m && s.y <= p.y_max_m;
-    });
+    c.inside = crossings(tr, m, PatchRegion{p});
     plan.patches.push_back(std::move(c));
   }
   return plan;
