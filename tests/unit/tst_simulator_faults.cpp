@@ -137,7 +137,10 @@ class TestSimulatorFaults : public QObject {
     QFETCH(int, seed);
     const SimulatedRobot robot = load_robot(qPrintable(file));
     SimulatedRobot healthy = robot;
-    for (auto& m : healthy.mice) m.lift_offs.clear(), m.lift_off_rate_hz = 0;
+    for (auto& m : healthy.mice) {
+      m.lift_offs.clear();
+      m.lift_off_rate_hz = 0;
+    }
     SimulationOptions o;
     o.scenario = static_cast<Scenario>(scenario);
     o.seed = static_cast<std::uint64_t>(seed);
