@@ -6,6 +6,7 @@
 #include <QTest>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -192,6 +193,45 @@ class TestCalibrationRejects : public QObject {
           detected, worst_error_s * 1e3);
     QVERIFY2(detected == 10, qPrintable(misses));
     QVERIFY2(worst_error_s <= 0.050, qPrintable(QString::number(worst_error_s)));
+  }
+
+  // Random lift-offs while driving (five-one-lifting.json: mouse 3, 125 Hz,
+  // 0.4 per second, 0.1–0.5 s each), 5 drives of 60 s: each lift-off is
+  // found as a gap of that mouse beginning within 50 ms of it.
+  void random_lift_offs_in_drives_are_found() {
+    const SimulatedRobot robot = robot_from("five-one-lifting.json");
+    CalibrationInput in = input_for(robot);
+    in.reference = calibration_of(robot);
+    int lifts = 0, found = 0;
+    double worst_error_s = 0.0;
+    QString misses;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      SimulationOptions o;
+      o.scenario = Scenario::arcs;
+      o.seed = seed;
+      o.duration_s = 60.0;
+      double first_s = 0.0;
+      const Maneuver m = record(robot, o, nullptr, &first_s);
+      QVERIFY(!maneuver_tracking_issues(in, m).empty());
+      for (const FaultInterval& f : simulated_faults(robot, o)) {
+        if (f.kind != SimulatedFault::lifted) continue;
+        ++lifts;
+        const double truth_s = double(f.begin_us) * 1e-6 - first_s;
+        const auto g = std::find_if(m.gaps.begin(), m.gaps.end(), [&](const TrackingGap& gap) {
+          return gap.mouse == f.mouse && std::abs(gap.begin_s - truth_s) <= 0.050;
+        });
+        if (g == m.gaps.end()) {
+          misses += QStringLiteral("seed %1: %2 s for %3 s\n").arg(seed).arg(truth_s).arg(double(f.end_us - f.begin_us) * 1e-6);
+          continue;
+        }
+        ++found;
+        worst_error_s = std::max(worst_error_s, std::abs(g->begin_s - truth_s));
+      }
+    }
+    qInfo("random lift-offs in 5 x 60 s drives: %d of %d found, moment off by at most %.1f ms", found, lifts,
+          worst_error_s * 1e3);
+    QVERIFY(lifts >= 50);
+    QVERIFY2(found == lifts, qPrintable(misses));
   }
 
   // A push faster than a mouse's true tracking limit (it under-reads from

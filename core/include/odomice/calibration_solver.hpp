@@ -64,8 +64,9 @@ struct CountSum {
 // seam, a bump) or past its tracking speed. Found by ManeuverRecorder
 // from the mice's own reports (their positions are not known yet): only
 // silences longer than max(50 ms, 10 of its report periods) in which at
-// least 8 counts, half of what it should have counted and 0.1 % of its
-// path in the maneuver are missing.
+// least 8 counts and half of what it should have counted are missing
+// (after its last report also 0.1 % of its path: USB may still hold counts
+// when the recording ends).
 struct TrackingGap {
   std::size_t mouse = 0;
   double begin_s = 0.0;          // its last report before, seconds after the maneuver's first frame

@@ -34,11 +34,14 @@ constexpr double kShapeTolerance = 0.25;
 // reporting late sends the whole motion in its next report: none missing).
 constexpr double kMinMissingCounts = 8.0;
 constexpr double kMinMissingFraction = 0.5;
-// ... and at least this fraction of the mouse's whole path in the maneuver:
-// less biases its resolution by less than the calibration's own accuracy
-// (0.1–0.3 %). A USB stall holding the last counts past the end of the
-// recording loses 15–30 counts of a 35 000-count push (0.04 %).
-constexpr double kMinMissingPathFraction = 1e-3;
+// After its last report, also at least this fraction of the mouse's whole
+// path in the maneuver: USB may still hold its last counts when the
+// recording ends (a stall at the end loses 15–30 counts of a 35 000-count
+// push, 0.04 %), and less than this biases its resolution by less than the
+// calibration's own accuracy (0.1–0.3 %). Within the maneuver held counts
+// come in the next report, so no such bar is needed there (in a minute of
+// driving it would hide lift-offs of 0.3 s).
+constexpr double kMinTailMissingPathFraction = 1e-3;
 
 struct Counts {
   double dx = 0.0, dy = 0.0;
@@ -120,14 +123,14 @@ std::vector<TrackingGap> find_tracking_gaps(const std::vector<MouseReports>& mic
     double path_counts = 0.0;
     for (const Interval& v : iv) path_counts += std::hypot(v.dx, v.dy);
     // Silences: before its first report, between reports, after its last.
-    auto look = [&](double a_us, double b_us) {
+    auto look = [&](double a_us, double b_us, bool tail = false) {
       if (b_us - a_us <= bar_us) return;
       const double expected = expected_counts(cum, i, a_us, b_us);
       if (expected < 0.0) return;
       const double reported = cum[i].over(a_us, b_us).norm();
       const double missing = expected - reported;
-      if (missing < std::max({kMinMissingCounts, kMinMissingFraction * expected, kMinMissingPathFraction * path_counts}))
-        return;
+      const double tail_bar = tail ? kMinTailMissingPathFraction * path_counts : 0.0;
+      if (missing < std::max({kMinMissingCounts, kMinMissingFraction * expected, tail_bar})) return;
       gaps.push_back(TrackingGap{i, (a_us - start_us) * 1e-6, (b_us - a_us) * 1e-6, expected, reported});
     };
     // A silence ends with the burst of reports USB may deliver after a
@@ -138,7 +141,7 @@ std::vector<TrackingGap> find_tracking_gaps(const std::vector<MouseReports>& mic
     };
     look(start_us, iv[burst_end(0)].end_us);
     for (std::size_t n = 1; n < iv.size(); ++n) look(iv[n - 1].end_us, iv[burst_end(n)].end_us);
-    look(iv.back().end_us, end_us);
+    look(iv.back().end_us, end_us, /*tail=*/true);
   }
   std::sort(gaps.begin(), gaps.end(), [](const TrackingGap& x, const TrackingGap& y) { return x.begin_s < y.begin_s; });
   return gaps;
