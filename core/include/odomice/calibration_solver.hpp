@@ -28,7 +28,8 @@
 // (CalibrationResult::warnings, typed as odomice/calibration_issue.hpp; each
 // message also goes to log_warning()) about 2 mice, a collinear layout,
 // silent mice, crooked pushes and a spin that disagrees with the reference
-// calibration.
+// calibration. A maneuver in which a mouse lifted off or went past its
+// tracking speed is left out (maneuver_tracking_issues() below).
 #pragma once
 
 #include <cstddef>
