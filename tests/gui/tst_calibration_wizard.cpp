@@ -375,6 +375,31 @@ class TestCalibrationWizard : public QObject {
     click(w.button(QWizard::CancelButton));
   }
 
+  // A push faster than mouse 1 tracks (0.05 m/s; pushed at 0.1 m/s), as
+  // the surface's previous calibration says: the push page needs a redo,
+  // naming the mouse, its limit and what to do.
+  void too_fast_mouse_needs_redo() {
+    CalibrationOptions probe = simulator_options(path("unused.json").toStdString());
+    Calibration previous = calibration_of(probe.robot);
+    previous.mice[0].max_speed_mps = 0.05;
+    QVERIFY(save_calibration(previous, path("slow-sensor.json").toStdString()).ok());
+    CalibrationOptions o = simulator_options(path("too-fast.json").toStdString(), path("slow-sensor.json").toStdString());
+    o.robot.mice[0].max_speed_mps = 0.05;
+    W w(std::move(o));
+    w.show();
+    next(w, W::kForward);
+    record(w, 0.55, StepState::needs_redo);
+    const QString state = page_text(w.currentPage(), "state");
+    QVERIFY2(state.contains(QStringLiteral("mouse 1 (sim-1) lost track at")) &&
+                 state.contains(QStringLiteral("above its tracking limit of 0.05 m/s")) &&
+                 state.contains(QStringLiteral("drive slower (below 0.05 m/s)")),
+             qPrintable(state));
+    const auto cause = w.context()->cause(CalibrationStep::forward);
+    QVERIFY(cause && cause->code == CalibrationIssueCode::over_speed_mouse && cause->mouse == std::size_t(0));
+    QVERIFY(button(w.currentPage(), "redo")->isEnabled());
+    click(w.button(QWizard::CancelButton));
+  }
+
   // A mouse lifting off in the free drive only (at 9 s: after the push, the
   // half-turn spin and the lateral push have ended): the drive page needs a
   // redo; going on anyway, the solve does not use the drive — its residual
