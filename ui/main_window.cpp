@@ -3,6 +3,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QHeaderView>
+#include <QScreen>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTableView>
@@ -65,6 +66,7 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   mice_view_->setModel(mice_model_);
   mice_view_->setSelectionMode(QAbstractItemView::NoSelection);
   mice_view_->verticalHeader()->setVisible(false);
+  mice_view_->verticalHeader()->setDefaultSectionSize(mice_view_->fontMetrics().height() + 8);
   mice_view_->horizontalHeader()->setStretchLastSection(true);
   mice_view_->setMinimumWidth(500);
   mice_view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -76,8 +78,9 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   TimePlot::link(residual_plot_, health_timeline_);
   TimePlot::link(health_timeline_, twist_plot_);
   health_timeline_->alignWith(residual_plot_);
-  residual_plot_->setMinimumHeight(150);
-  twist_plot_->setMinimumHeight(150);
+  // Small enough minimums that the window fits a 1366×768 screen.
+  residual_plot_->setMinimumHeight(110);
+  twist_plot_->setMinimumHeight(110);
 
   auto* mice_dock = dock(this, tr("Mice"), QStringLiteral("mice_dock"), stacked(this, {mice_view_, speed_gauge_}));
   auto* residual_dock = dock(this, tr("Residuals and health"), QStringLiteral("residual_dock"),
@@ -126,10 +129,13 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   connect(path_view_, &PathView::endErrorChanged, status_, [this](const QString& text) { status_->showReply(text, 10000); });
   connect(ab_, &AbCompareAction::finished, this, &MainWindow::abFinished);
 
-  if (!restoreGeometry(settings_->geometry())) resize(1380, 860);
+  // First run: 1380×860, or the screen's available area when smaller (a
+  // 1366×768 laptop).
+  if (!restoreGeometry(settings_->geometry()))
+    resize(QSize(1380, 860).boundedTo(screen() ? screen()->availableSize() : QSize(1380, 860)));
   // First run: the table needs a row per mouse, the plots the rest.
   if (!restoreState(settings_->windowState()))
-    resizeDocks({mice_dock, residual_dock, twist_dock}, {200, 400, 240}, Qt::Vertical);
+    resizeDocks({mice_dock, residual_dock, twist_dock}, {190, 460, 210}, Qt::Vertical);
   onSourceChanged();
 }
 

@@ -268,6 +268,23 @@ class TestHealthViews : public QObject {
     for (std::size_t s = 0; s < ref.size(); s += 97) QCOMPARE(series[s], ref[s].sensor_speed_mps[gauge->mouse()]);
   }
 
+  void csv_export_writes_health_and_coasted() {
+    // File → Export path CSV writes the CLI's columns, the new ones too.
+    TrackingSession session;
+    session.showSteps(two_mice(), hand_made({{0.1, 0.1, MouseHealth::ok, false}, {0.1, 0.1, MouseHealth::silent, true}}));
+    std::FILE* f = std::tmpfile();
+    QVERIFY(session.history().write_csv(f));
+    std::string text(std::size_t(std::ftell(f)), '\0');
+    std::rewind(f);
+    text.resize(std::fread(text.data(), 1, text.size(), f));
+    std::fclose(f);
+    const QStringList lines = QString::fromStdString(text).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 3);
+    QVERIFY2(lines[0].endsWith(QStringLiteral(",outlier_0,outlier_1,health_0,health_1,coasted")), qPrintable(lines[0]));
+    QVERIFY2(lines[1].endsWith(QStringLiteral(",ok,ok,0")), qPrintable(lines[1]));
+    QVERIFY2(lines[2].endsWith(QStringLiteral(",ok,silent,1")), qPrintable(lines[2]));
+  }
+
   void coasting_warns_in_the_status_line() {
     TrackingSession session;
     MainWindow window(&session);

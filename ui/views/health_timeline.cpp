@@ -105,7 +105,6 @@ HealthTimeline::HealthTimeline(const TrackingSession* session, QWidget* parent) 
     swatch->setBrush(health_color(h));
     swatch->setPen(QPen(health_color(h).darker(130)));
   }
-  legend->setWrap(int(std::size(kHealthLegendOrder)));  // one row
   setMouseTracking(true);
   connect(this, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
     const QString text = describeAt(e->position());
@@ -116,6 +115,16 @@ HealthTimeline::HealthTimeline(const TrackingSession* session, QWidget* parent) 
     }
   });
   sourceChanged();
+}
+
+void HealthTimeline::resizeEvent(QResizeEvent* event) {
+  // The seven states in one row where they fit, else in two (a narrow dock
+  // would clip the last ones).
+  const int per_row = width() >= 11 * fontMetrics().averageCharWidth() * int(std::size(kHealthLegendOrder))
+                          ? int(std::size(kHealthLegendOrder))
+                          : 4;
+  if (legend->wrap() != per_row) legend->setWrap(per_row);
+  TimePlot::resizeEvent(event);
 }
 
 void HealthTimeline::alignWith(QCustomPlot* above) {
@@ -136,10 +145,13 @@ void HealthTimeline::alignWith(QCustomPlot* above) {
   connect(this, &QCustomPlot::afterLayout, this, align);
 }
 
-int HealthTimeline::preferredHeight(std::size_t mice) const {
-  const int row_px = std::max(14, fontMetrics().height() + 4);
-  // Legend row, the time axis' ticks and label, and the rows.
-  return 2 * fontMetrics().height() + 48 + row_px * int(std::max<std::size_t>(mice, 1));
+int HealthTimeline::preferredHeight(std::size_t mice, int row_px) const {
+  // The legend (two rows in a narrow dock), the time axis' ticks and label, and the rows.
+  return 3 * fontMetrics().height() + 40 + row_px * int(std::max<std::size_t>(mice, 1));
+}
+
+QSize HealthTimeline::sizeHint() const {
+  return {400, preferredHeight(spans_.mouse_count(), std::max(14, fontMetrics().height()))};
 }
 
 void HealthTimeline::rebuildGraphs() {
@@ -148,7 +160,9 @@ void HealthTimeline::rebuildGraphs() {
   auto ticker = QSharedPointer<QCPAxisTickerText>::create();
   for (std::size_t i = 0; i < history.mouse_count(); ++i) ticker->addTick(double(i), tr("mouse %1").arg(i + 1));
   yAxis->setTicker(ticker);
-  setMinimumHeight(preferredHeight(history.mouse_count()));
+  // Rows of at least 10 px: five mice still fit a 1366×768 screen beside the other docks.
+  setMinimumHeight(preferredHeight(history.mouse_count(), 10));
+  updateGeometry();
 }
 
 void HealthTimeline::appendSteps(std::size_t from, std::size_t to) {

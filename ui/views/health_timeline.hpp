@@ -31,13 +31,15 @@ class HealthTimeline : public TimePlot {
   void alignWith(QCustomPlot* above);
   // What hovering shows at a point of the plot (empty: nothing there).
   QString describeAt(const QPointF& pixel) const;
-  // Enough height for `mice` rows, the time axis and the legend.
-  int preferredHeight(std::size_t mice) const;
+  // Enough height for `mice` rows of `row_px`, the time axis and the legend.
+  int preferredHeight(std::size_t mice, int row_px) const;
+  QSize sizeHint() const override;  // rows of a line of text each
 
  protected:
   void rebuildGraphs() override;
   void appendSteps(std::size_t from, std::size_t to) override;
   void rescaleValues() override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   HealthSpans spans_;
