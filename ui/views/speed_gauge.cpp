@@ -11,6 +11,11 @@ namespace odomice::ui {
 SpeedGauge::SpeedGauge(const TrackingSession* session, QWidget* parent) : QWidget(parent), session_(session) {
   setObjectName(QStringLiteral("speed_gauge"));
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  setToolTip(tr("The sensor nearest its tracking limit: the speed over the floor that the robot's motion\n"
+                "gives it (a turn moves the mice far from its centre fastest) against the speed its sensor\n"
+                "tracks (calibration max_speed_mps). Orange from %1 %: the estimator leaves a mouse out\n"
+                "there; red while a mouse is left out as too fast.")
+                 .arg(kNearFraction * 100, 0, 'f', 0));
   sourceChanged();
 }
 
@@ -37,11 +42,6 @@ void SpeedGauge::refresh() {
     speed_mps_ = limit_mps_ = 0.0;
     level_ = Level::normal;
   }
-  setToolTip(tr("The sensor nearest its tracking limit: the speed over the floor that the robot's motion\n"
-                "gives it (a turn moves the mice far from its centre fastest) against the speed its sensor\n"
-                "tracks (calibration max_speed_mps). Orange from %1 %: the estimator leaves a mouse out\n"
-                "there; red while a mouse is left out as too fast.")
-                 .arg(kNearFraction * 100, 0, 'f', 0));
   update();
 }
 

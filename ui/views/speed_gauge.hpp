@@ -14,6 +14,8 @@
 
 #include <cstddef>
 
+#include "odomice/estimator.hpp"
+
 namespace odomice::ui {
 
 class TrackingSession;
@@ -21,9 +23,9 @@ class TrackingSession;
 class SpeedGauge : public QWidget {
   Q_OBJECT
  public:
-  // The estimator's own margin: it marks a mouse saturated from 90 % of its
-  // limit (kSaturationFraction), so orange means "about to be left out".
-  static constexpr double kNearFraction = 0.9;
+  // The estimator's own margin: it marks a mouse saturated from this
+  // fraction of its limit, so orange means "about to be left out".
+  static constexpr double kNearFraction = kSaturationFraction;
   enum class Level { normal, near, saturated };
 
   explicit SpeedGauge(const TrackingSession* session, QWidget* parent = nullptr);
