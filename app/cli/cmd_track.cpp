@@ -36,6 +36,7 @@ int run_track(const TrackArgs& args) {
   if (!calibration) return report(calibration.error());
   auto options = estimator_options(args.period_ms, args.method, args.no_outliers);
   if (!options) return report(options.error());
+  options->max_sensor_speed_mps = args.max_sensor_speed_mps;
   if (args.recording.empty()) {
     if (wants_mcap(args.output))
       return report(Error{Errc::unsupported, args.output +
@@ -68,6 +69,8 @@ int run_track(const TrackArgs& args) {
   if (!out.ok()) return report(Error{Errc::io_error, args.output + ": cannot open for writing"});
   PoseCsvSink csv(out.get(), calibration->mice.size(), false);
   tracker->add_sink(csv);
+  CoastWarning coast_warning;
+  tracker->add_sink(coast_warning);
   if (Status st = track_to_end(**source, *tracker); !st) return report(st.error());
   if (!out.close())
     return report(Error{Errc::io_error, (args.output.empty() ? std::string("stdout") : args.output) +

@@ -58,6 +58,10 @@ CLI::App* add_track(CLI::App& app, TrackArgs& args) {
   sub->add_option("--method", args.method, "twist (default) or paper (Lu-Milios + Eq. 1)")
       ->capture_default_str()->check(CLI::IsMember({"twist", "paper"}));
   sub->add_flag("--no-outliers", args.no_outliers, "Disable leave-one-out outlier rejection");
+  sub->add_option("--max-sensor-speed", args.max_sensor_speed_mps,
+                  "Every mouse's tracking speed limit in m/s, instead of the calibration's max_speed_mps "
+                  "(default 0.7); a sensor moved faster is left out as saturated")
+      ->check(CLI::Range(0.05, 20.0));
   sub->add_option("recording", args.recording, "Recording to track (omit for live mice)");
   sub->add_option("-o,--output", args.output, "Pose CSV to write (default: stdout); a .mcap name writes the run as MCAP");
   return sub;

@@ -39,6 +39,7 @@ struct TrackArgs {
   double period_ms = kDefaultPeriodS * 1e3;
   std::string method = "twist";
   bool no_outliers = false;
+  double max_sensor_speed_mps = 0.0;  // > 0: every mouse's tracking limit (else the calibration's)
   std::string recording;
   std::string output;
 };

@@ -59,6 +59,8 @@ int run_track_live(const Calibration& calibration, const std::string& params_pat
   if (!out.ok()) return report(Error{Errc::io_error, output + ": cannot open for writing"});
   PoseCsvSink csv(out.get(), calibration.mice.size(), true);
   tracker->add_sink(csv);
+  CoastWarning coast_warning;
+  tracker->add_sink(coast_warning);
 
   // Steps close on the wall clock too (the live idle rule, tracker.hpp): a
   // robot's runtime must still see rows saying it stands still.

@@ -28,4 +28,17 @@ class PoseCsvSink final : public StepSink {
   bool flush_rows_;
 };
 
+// Warns (log_warning) once per span of steps in which no mouse could be
+// trusted and the pose continued the last motion (Step::coasted): the
+// pose there is a guess, and the user must know it — never silently wrong.
+class CoastWarning final : public StepSink {
+ public:
+  void on_step(const Step& step) override;
+  void on_finish() override;
+
+ private:
+  void report();
+  double begin_s_ = -1.0, end_s_ = 0.0;
+};
+
 }  // namespace odomice::cli

@@ -8,6 +8,7 @@
 #include "all_frames.hpp"
 #include "odomice/pose_csv.hpp"
 #include "process_run.hpp"
+#include "read_file.hpp"
 
 namespace {
 
@@ -219,6 +220,55 @@ class TestCli : public QObject {
     QVERIFY(outlier_word[2] > 0);
     for (int i : {0, 1, 3}) QVERIFY2(flagged[i] < moving / 50, qPrintable(QString::number(flagged[i])));
     QCOMPARE(coasted, 0);  // three good mice: always one to trust
+  }
+
+  void every_mouse_too_fast_warns_and_max_sensor_speed_overrides() {
+    // Every sensor of five-general.json tracks to 3 m/s and its calibration
+    // says so; on the fast drive (up to 1.6 m/s) nothing is saturated. Told
+    // that every sensor tracks only 0.3 m/s, track flags them all where the
+    // robot is faster; when that leaves no mouse it can trust, it warns.
+    const QString mice = resource("mice/five-general.json");
+    Run sim = run_cli({QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("fast"),
+                       QStringLiteral("--mice"), mice, QStringLiteral("--seed"), QStringLiteral("2"),
+                       QStringLiteral("--duration"), QStringLiteral("6"), QStringLiteral("-o"), path("fast.yaml")});
+    QVERIFY2(sim.exit_code == 0, qPrintable(sim.err));
+    auto saturated_rows = [](const QString& csv) {
+      int rows = 0;
+      for (const QString& line : csv.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+        rows += line.contains(QStringLiteral(",saturated")) ? 1 : 0;
+      return rows;
+    };
+    Run plain = run_cli({QStringLiteral("track"), QStringLiteral("--params"), mice, path("fast.yaml")});
+    QVERIFY2(plain.exit_code == 0, qPrintable(plain.err));
+    QCOMPARE(saturated_rows(plain.out), 0);
+    QVERIFY2(!plain.err.contains(QStringLiteral("no mouse could be trusted")), qPrintable(plain.err));
+    Run slow = run_cli({QStringLiteral("track"), QStringLiteral("--params"), mice, QStringLiteral("--max-sensor-speed"),
+                        QStringLiteral("0.3"), path("fast.yaml")});
+    QVERIFY2(slow.exit_code == 0, qPrintable(slow.err));
+    QVERIFY2(saturated_rows(slow.out) > 100, qPrintable(QString::number(saturated_rows(slow.out))));
+    // A limit outside 0.05-20 m/s is a usage error naming the option.
+    Run bad = run_cli({QStringLiteral("track"), QStringLiteral("--params"), mice, QStringLiteral("--max-sensor-speed"),
+                       QStringLiteral("0"), path("fast.yaml")});
+    QCOMPARE(bad.exit_code, 2);
+    QVERIFY2(bad.err.contains(QStringLiteral("--max-sensor-speed")), qPrintable(bad.err));
+  }
+
+  void a_run_without_any_trusted_mouse_says_so() {
+    // All five sensors truly lose track above 0.5 m/s (and the calibration
+    // says 0.5): on the fast drive they all go quiet at once; the pose then
+    // coasts, the CSV says coasted, and stderr says when.
+    QByteArray text = odomice::test::read_all(resource("mice/five-general.json"));
+    text.replace("\"max_speed_mps\": 3.0", "\"max_speed_mps\": 0.5");
+    QVERIFY(text.count("\"max_speed_mps\": 0.5") == 10);  // both, for every mouse
+    write_file(path("slow-mice.json"), text);
+    Run sim = run_cli({QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("fast"),
+                       QStringLiteral("--mice"), path("slow-mice.json"), QStringLiteral("--seed"), QStringLiteral("3"),
+                       QStringLiteral("--duration"), QStringLiteral("6"), QStringLiteral("-o"), path("lost.yaml")});
+    QVERIFY2(sim.exit_code == 0, qPrintable(sim.err));
+    Run track = run_cli({QStringLiteral("track"), QStringLiteral("--params"), path("slow-mice.json"), path("lost.yaml")});
+    QVERIFY2(track.exit_code == 0, qPrintable(track.err));
+    QVERIFY2(track.err.contains(QStringLiteral("warning: no mouse could be trusted from")), qPrintable(track.err));
+    QVERIFY2(track.out.contains(QStringLiteral(",1\n")), "no coasted row");
   }
 
   void info_sums_of_a_known_file() {

@@ -137,8 +137,9 @@ class TestRemoteServe : public QObject {
                                   QStringLiteral("-o"), path(file)} + extra);
     QVERIFY2(sim.exit_code == 0, qPrintable(sim.err));
   }
-  CsvEnd track(const char* file) {
-    Run t = run_cli({QStringLiteral("track"), QStringLiteral("--params"), params_, path(file)});
+  CsvEnd track(const char* file, const QStringList& extra = {}) {
+    Run t = run_cli(QStringList{QStringLiteral("track"), QStringLiteral("--params"), params_} + extra +
+                    QStringList{path(file)});
     if (t.exit_code != 0) qWarning("track failed: %s", qPrintable(t.err));
     return csv_end(t.out);
   }
@@ -161,13 +162,18 @@ class TestRemoteServe : public QObject {
   // 2·atan2(z, w) recovers φ to ~1e-16 rad, far below the CSV's 9 digits,
   // so |Δφ| <= 1e-9·max(1, |φ|) (the %.9g rounding) is the bound.
   void poses_match_track() {
-    const CsvEnd truth = track("forward.yaml");
+    // 20 ms steps: both channels' messages (one pose and one /tf per step)
+    // must fit one client queue (1024, drop oldest) at --speed 0, however
+    // slowly the client drains it on a loaded machine.
+    const QStringList period{QStringLiteral("--period-ms"), QStringLiteral("20")};
+    const CsvEnd truth = track("forward.yaml", period);
     QVERIFY(truth.rows > 100);
-    QVERIFY2(truth.rows < 1000, "the recording must fit one client queue (1024) at --speed 0");
+    QVERIFY2(2 * truth.rows < 1000, "the recording must fit one client queue (1024) at --speed 0");
 
     Server server;
     QString why;
-    QVERIFY2(server.start({QStringLiteral("--params"), params_, QStringLiteral("--speed"), QStringLiteral("0"),
+    QVERIFY2(server.start({QStringLiteral("--params"), params_, QStringLiteral("--period-ms"), QStringLiteral("20"),
+                           QStringLiteral("--speed"), QStringLiteral("0"),
                            QStringLiteral("--exit-at-end"), QStringLiteral("--wait-for-subscribers"), QStringLiteral("1"),
                            path("forward.yaml")},
                           &why),

@@ -222,9 +222,11 @@ class TestMouseFailures : public QObject {
     const Tracked r = track(mice, s.frames, EstimatorOptions{});
     std::size_t judged = 0, noisy = 0, outlier = 0;
     for (const Step& st : r.steps) {
-      for (std::size_t i = 0; i < 3; ++i) QVERIFY(st.health[i] == MouseHealth::ok || st.health[i] == MouseHealth::outlier);
-      // After ~0.6 s of motion (kNoiseMinWeight of a 1 s mean) until the stop.
-      if (st.t_s < kStartUs * 1e-6 + kIdleS + 0.6 || st.t_s > s.t_end_us * 1e-6 - kIdleS) continue;
+      for (std::size_t i = 0; i < 3; ++i)
+        QVERIFY2(st.health[i] == MouseHealth::ok || st.health[i] == MouseHealth::outlier,
+                 qPrintable(QStringLiteral("mouse %1 %2 at %3 s").arg(i + 1).arg(QString::fromUtf8(to_string(st.health[i]))).arg(st.t_s)));
+      // After 0.8 s of motion (the median needs half of its 1 s window) until the stop.
+      if (st.t_s < kStartUs * 1e-6 + kIdleS + 0.8 || st.t_s > s.t_end_us * 1e-6 - kIdleS) continue;
       ++judged;
       noisy += st.health[3] == MouseHealth::noisy;
       outlier += st.health[3] == MouseHealth::outlier;

@@ -36,9 +36,9 @@
 //  - saturated: the step's twist moves its sensor faster than
 //    kSaturationFraction of its max_speed_mps, or its latest report did and
 //    it fell quiet (lost track); the step is refitted without it;
-//  - noisy: its residual (clipped at the step threshold) stays kNoisyRatio
-//    times the other mice's over ~kNoiseWindowS without a bias (a biased
-//    mouse — a wrong scale — is the outlier tests' business).
+//  - noisy: its residual against the fit of the others stays well above
+//    theirs, without a bias (a biased mouse — a wrong scale — stays an
+//    outlier); trusted again when it is near theirs.
 // When fewer than two trusted mice remain, saturated mice that still report
 // are kept (flagged); with none, the step is `coasted`: the last twist goes
 // on for at most kCoastS (one remaining mouse gives the translation).
@@ -137,11 +137,12 @@ inline constexpr double kLiftCounts = 4.0;
 // Saturation: from this fraction of its max_speed_mps a sensor is left out
 // (real sensors start to under-read a little below their rated limit).
 inline constexpr double kSaturationFraction = 0.9;
-// Noise: RMS residual over ~kNoiseWindowS of motion, against the median of
-// the other mice's; entering at kNoisyRatio, leaving below kNoisyClearRatio,
-// never below kNoisyMinCounts of the mouse's own counts (quantisation).
+// Noise: the median, over the last ~kNoiseWindowS of its moving steps, of a
+// mouse's deleted residual (against the fit of the other trusted mice) is
+// kNoisyRatio times the others' median and above kNoisyMinCounts of its own
+// counts (quantisation), without a bias; it is trusted again below
+// kNoisyClearRatio. The median needs half a window of data.
 inline constexpr double kNoiseWindowS = 1.0;
-inline constexpr double kNoiseMinWeight = 0.3;  // ~0.35 s of motion before judging
 inline constexpr double kNoisyRatio = 3.0;
 inline constexpr double kNoisyClearRatio = 2.0;
 inline constexpr double kNoisyMinCounts = 3.0;
@@ -193,6 +194,10 @@ struct Step {
   // the twist continues the last fitted one (for at most kCoastS, then the
   // robot is taken as still). The pose is a guess here; say so.
   bool coasted = false;
+  // The steps before this one were refitted (a mouse was found lifted since
+  // its last report): `pose` includes a correction of the past, up to a few
+  // steps' motion of that mouse's share.
+  bool corrected = false;
 };
 
 using StepCallback = std::function<void(const Step&)>;

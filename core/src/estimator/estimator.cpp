@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <limits>
 
 #include "count_spreader.hpp"
@@ -47,12 +48,20 @@ struct MouseState {
   // Left out for sending nothing (silent, or lost track past its limit):
   // the step it comes back in holds only the part after its return.
   bool lost = false;
+  double return_until_us = kNever;  // stamp of its first report after being lost
+  bool return_seen = false;         // that report arrived
 
   // Persistent noise: exponentially weighted mean of the squared residual
   // over the steps in which the mouse was a moving measurement.
-  double residual2_ewma_m2 = 0.0;
-  Vec2 residual_ewma_m;           // the residual's mean vector: a bias, not noise
-  double ewma_weight = 0.0;       // how much data the means hold (0–1)
+  // Persistent noise: its deleted residuals (against the fit of the trusted
+  // others) over the last noise_steps moving steps, a ring of lengths for a
+  // median (robust to the one spike of a lift-off step), and exponentially
+  // weighted means of the vector and its square for the bias test.
+  std::vector<double> deleted_ring_m;
+  std::size_t deleted_count = 0, deleted_next = 0;
+  double deleted_median_m = 0.0;  // of the ring, when half full; else 0
+  Vec2 deleted_mean_m;
+  double deleted_mean2_m2 = 0.0;
   bool noisy = false;
 };
 
@@ -79,6 +88,22 @@ struct Estimator::Impl {
 
   Pose2 pose;
   Step step;
+  // The last kHistorySteps closed steps (twist method), to correct the past
+  // when a mouse is found lifted: the steps since its last report were
+  // fitted with its missing counts in them.
+  struct PastStep {
+    double s1_us = kNever;
+    Pose2 pose_before;
+    StepTwist twist;
+    std::vector<Vec2> d;
+    std::vector<double> timing_m;
+    std::vector<std::uint8_t> fit_set;  // eligible and not an outlier
+  };
+  static constexpr std::size_t kHistorySteps = 4;
+  std::array<PastStep, kHistorySteps> past;
+  std::size_t past_next = 0;
+  std::vector<std::uint8_t> newly_lifted, refit_set;
+  bool corrected = false;
   std::vector<Vec2> d;
   std::vector<std::uint8_t> eligible, in_drop;
   std::vector<double> timing_m;  // per mouse: displacement of uncertain timing in the step
@@ -88,6 +113,9 @@ struct Estimator::Impl {
   std::vector<std::uint8_t> measured;  // complete counts (the window's input), trusted or not
   std::vector<Vec2> residual_vec_m;
   std::vector<double> noise_scratch;
+  std::vector<Vec2> loo_pos, loo_d;   // leave-one-out fits of the noise test
+  std::vector<double> loo_w;
+  std::size_t noise_steps = 100;
   // The twists of the last two steps with >= 2 trusted mice: the last one
   // may hold only part of the motion (the mice lost track inside it), so
   // coasting continues the one before.
@@ -148,10 +176,22 @@ struct Estimator::Impl {
     others_eligible.assign(n, 0);
     lift_summed.assign(n, 0);
     measured.assign(n, 0);
+    newly_lifted.assign(n, 0);
+    refit_set.assign(n, 0);
+    for (PastStep& ps : past) {
+      ps.d.assign(n, Vec2{});
+      ps.timing_m.assign(n, 0.0);
+      ps.fit_set.assign(n, 0);
+    }
     returning_mask.assign(n, 0);
     residual_vec_m.assign(n, Vec2{});
     scratch_outlier.assign(n, 0);
-    noise_scratch.reserve(n);
+    noise_steps = static_cast<std::size_t>(std::clamp(std::round(kNoiseWindowS / options.period_s), 20.0, 200.0));
+    noise_scratch.reserve(std::max(n, noise_steps));
+    loo_pos.assign(n, Vec2{});
+    loo_d.assign(n, Vec2{});
+    loo_w.assign(n, 0.0);
+    for (MouseState& m : ms) m.deleted_ring_m.assign(noise_steps, 0.0);
     for (const MouseModel& m : mice) {
       const double cx = std::abs(m.counts_per_m.x), cy = std::abs(m.counts_per_m.y);
       quant_weight.push_back(1.0 / (1.0 / (cx * cx) + 1.0 / (cy * cy)));
@@ -285,6 +325,13 @@ struct Estimator::Impl {
       m.rate_y = len > 0.0 ? dy / len : 0.0;
     }
     m.t_prev_us = t;
+    // Back from being lost: every step this report's interval reaches holds
+    // only part of its motion (or, after a USB stall, the held counts of a
+    // longer time); they are left out (close_step).
+    if (m.lost && !m.return_seen && (dx != 0 || dy != 0)) {
+      m.return_until_us = end;
+      m.return_seen = true;
+    }
     if (dx != 0 || dy != 0) m.counts.add(begin, end, dx, dy, unsure);
   }
 
@@ -423,6 +470,7 @@ struct Estimator::Impl {
   // its report periods (a late report is not a lift-off), it is left out.
   void detect_lift_off(double s1) {
     const std::size_t n = ms.size();
+    std::fill(newly_lifted.begin(), newly_lifted.end(), 0);
     std::size_t moving = 0, zero = 0;
     double slack_m = 0.0;  // the moving others' counts of unsure timing (a start or a stop)
     for (std::size_t i = 0; i < n; ++i) {
@@ -455,7 +503,9 @@ struct Estimator::Impl {
       const double quiet_us = m.t_prev_us >= 0 ? s1 - static_cast<double>(m.t_prev_us) : s1 - origin_us;
       if (std::hypot(c.x, c.y) >= kLiftCounts + slack_counts && quiet_us > 2.0 * m.period.estimate_us()) {
         m.silent = m.lost = true;
+        m.return_seen = false;
         eligible[i] = measured[i] = 0;
+        newly_lifted[i] = 1;
       }
     }
   }
@@ -490,53 +540,82 @@ struct Estimator::Impl {
     return fit;
   }
 
-  // Persistent noise: a mouse whose RMS residual over the last ~kNoiseWindowS
-  // of driving is kNoisyRatio times the median of the others' (and above
-  // kNoisyMinCounts of its own counts, so a coarse mouse's quantisation is
-  // not noise) is left out until it falls below kNoisyClearRatio.
+  // Persistent noise (estimator.hpp, kNoisyRatio and below). Each measured,
+  // moving mouse is compared with the twist fit of the OTHER trusted mice:
+  // its own noise cannot hide in that fit, and a noisy mouse raises the
+  // others' deleted residuals by only ~1/(k−1) of its own.
   void update_noise() {
     const std::size_t n = ms.size();
     const double alpha = std::min(1.0, period_us * 1e-6 / kNoiseWindowS);
     for (std::size_t i = 0; i < n; ++i) {
       MouseState& m = ms[i];
-      const bool measured = m.mapped && !m.removed_in_step && !in_drop[i] && !m.silent &&
-                            !m.saturated && (d[i].x != 0.0 || d[i].y != 0.0);
-      if (!measured) continue;
-      // Clipped at the step's outlier threshold: one spike (the step a
-      // mouse lifts in) is an outlier, not noise; noise is many such steps.
-      Vec2 r = residual_vec_m[i];
-      const double len = std::hypot(r.x, r.y), clip = std::max(step.threshold_m, 1e-12);
-      if (len > clip) r = Vec2{r.x * clip / len, r.y * clip / len};
-      m.residual2_ewma_m2 += alpha * (r.x * r.x + r.y * r.y - m.residual2_ewma_m2);
-      m.residual_ewma_m.x += alpha * (r.x - m.residual_ewma_m.x);
-      m.residual_ewma_m.y += alpha * (r.y - m.residual_ewma_m.y);
-      m.ewma_weight += alpha * (1.0 - m.ewma_weight);
+      if (!measured[i] || m.saturated || (d[i].x == 0.0 && d[i].y == 0.0)) continue;
+      std::size_t k = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j == i || !eligible[j] || step.outlier[j]) continue;
+        loo_pos[k] = mice[j].position_m;
+        loo_d[k] = d[j];
+        loo_w[k] = quant_weight[j];
+        ++k;
+      }
+      // Two others fit any rotation through them: a third far from them
+      // then has a large deleted residual from geometry alone (its own
+      // count dominated the rotation): judge only against three or more.
+      if (k < 3) continue;
+      const StepTwist t = fit_twist(loo_pos.data(), loo_d.data(), loo_w.data(), k);
+      const Vec2& p = mice[i].position_m;
+      // In units of one mouse's error: the others' fit extrapolated far
+      // from them (a lever) adds theirs (as StepFitter's deleted residuals).
+      double mx = 0.0, my = 0.0, saa = 0.0;
+      for (std::size_t q = 0; q < k; ++q) {
+        mx += loo_pos[q].x / static_cast<double>(k);
+        my += loo_pos[q].y / static_cast<double>(k);
+      }
+      for (std::size_t q = 0; q < k; ++q)
+        saa += (loo_pos[q].x - mx) * (loo_pos[q].x - mx) + (loo_pos[q].y - my) * (loo_pos[q].y - my);
+      const double lever = saa > 1e-18 ? ((p.x - mx) * (p.x - mx) + (p.y - my) * (p.y - my)) / saa : 0.0;
+      const double gain = std::sqrt(1.0 + 1.0 / static_cast<double>(k) + lever);
+      const Vec2 r{(d[i].x - (t.vx_m - t.omega_rad * p.y)) / gain, (d[i].y - (t.vy_m + t.omega_rad * p.x)) / gain};
+      m.deleted_ring_m[m.deleted_next] = std::hypot(r.x, r.y);
+      m.deleted_next = (m.deleted_next + 1) % noise_steps;
+      m.deleted_count = std::min(m.deleted_count + 1, noise_steps);
+      m.deleted_mean_m.x += alpha * (r.x - m.deleted_mean_m.x);
+      m.deleted_mean_m.y += alpha * (r.y - m.deleted_mean_m.y);
+      m.deleted_mean2_m2 += alpha * (r.x * r.x + r.y * r.y - m.deleted_mean2_m2);
+      if (m.deleted_count * 2 >= noise_steps) {
+        noise_scratch.assign(m.deleted_ring_m.begin(),
+                             m.deleted_ring_m.begin() + static_cast<std::ptrdiff_t>(m.deleted_count));
+        const auto mid = noise_scratch.begin() + static_cast<std::ptrdiff_t>(noise_scratch.size() / 2);
+        std::nth_element(noise_scratch.begin(), mid, noise_scratch.end());
+        m.deleted_median_m = *mid;
+      }
     }
     for (std::size_t i = 0; i < n; ++i) {
       MouseState& m = ms[i];
-      if (!m.mapped || m.ewma_weight < kNoiseMinWeight) {
+      if (!m.mapped || m.deleted_median_m <= 0.0) {
         m.noisy = false;
         continue;
       }
+      // The others' level: the median of their medians (noisy ones aside).
       noise_scratch.clear();
       for (std::size_t j = 0; j < n; ++j)
-        if (j != i && ms[j].mapped && ms[j].ewma_weight >= kNoiseMinWeight && !ms[j].noisy)
-          noise_scratch.push_back(ms[j].residual2_ewma_m2);
+        if (j != i && ms[j].mapped && ms[j].deleted_median_m > 0.0 && !ms[j].noisy)
+          noise_scratch.push_back(ms[j].deleted_median_m);
       if (noise_scratch.size() < 2) {
         m.noisy = false;
         continue;
       }
-      std::nth_element(noise_scratch.begin(), noise_scratch.begin() + noise_scratch.size() / 2,
-                       noise_scratch.end());
-      const double others_rms = std::sqrt(noise_scratch[noise_scratch.size() / 2]);
-      const double rms = std::sqrt(m.residual2_ewma_m2);
-      const double floor_m = kNoisyMinCounts / m.c_min;
-      const double ratio = m.noisy ? kNoisyClearRatio : kNoisyRatio;
+      const auto mid = noise_scratch.begin() + static_cast<std::ptrdiff_t>(noise_scratch.size() / 2);
+      std::nth_element(noise_scratch.begin(), mid, noise_scratch.end());
+      const double others_m = *mid;
       // Noise averages out; a bias (a wrong scale: the residual follows the
       // motion) does not, and is the outlier tests' business. Random
       // residuals leave the mean vector at ~sqrt(α/2) of the RMS.
-      const double bias2 = m.residual_ewma_m.x * m.residual_ewma_m.x + m.residual_ewma_m.y * m.residual_ewma_m.y;
-      m.noisy = rms > floor_m && rms > ratio * others_rms && bias2 < kNoisyMaxBias2 * m.residual2_ewma_m2;
+      const double bias2 = m.deleted_mean_m.x * m.deleted_mean_m.x + m.deleted_mean_m.y * m.deleted_mean_m.y;
+      const bool unbiased = bias2 < kNoisyMaxBias2 * m.deleted_mean2_m2;
+      const double floor_m = kNoisyMinCounts / m.c_min;
+      const double ratio = m.noisy ? kNoisyClearRatio : kNoisyRatio;
+      m.noisy = unbiased && m.deleted_median_m > floor_m && m.deleted_median_m > ratio * others_m;
     }
   }
 
@@ -556,6 +635,43 @@ struct Estimator::Impl {
     return t;
   }
 
+  // A mouse just found lifted sent nothing since its last report: the
+  // closed steps after that report counted its silence as standing still.
+  // Refit them without it and carry the pose forward from before the first
+  // (offline exact; live, the pose moves once by the correction).
+  void correct_past() {
+    if (!spread) return;
+    const std::size_t n = ms.size();
+    std::size_t first = kHistorySteps;  // in age order: 0 = oldest
+    for (std::size_t age = 0; age < kHistorySteps && first == kHistorySteps; ++age) {
+      const PastStep& ps = past[(past_next + age) % kHistorySteps];
+      if (ps.s1_us == kNever) continue;
+      for (std::size_t i = 0; i < n; ++i)
+        if (newly_lifted[i] && ps.fit_set[i] && ps.s1_us > static_cast<double>(ms[i].t_prev_us)) first = age;
+    }
+    if (first == kHistorySteps) return;
+    Pose2 p = past[(past_next + first) % kHistorySteps].pose_before;
+    for (std::size_t age = first; age < kHistorySteps; ++age) {
+      PastStep& ps = past[(past_next + age) % kHistorySteps];
+      std::size_t k = 0;
+      bool affected = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        const bool out = newly_lifted[i] && ps.s1_us > static_cast<double>(ms[i].t_prev_us);
+        affected = affected || (out && ps.fit_set[i]);
+        refit_set[i] = ps.fit_set[i] && !out;
+        k += refit_set[i];
+      }
+      if (affected && k >= 2) {
+        ps.twist = fitter.run(ps.d, refit_set, ps.timing_m, est::WindowSums{}, scratch_outlier).model.twist;
+        for (std::size_t i = 0; i < n; ++i) ps.fit_set[i] = refit_set[i] && !scratch_outlier[i];
+      }
+      ps.pose_before = p;
+      p = integrate_se2(p, ps.twist);
+    }
+    pose = p;
+    corrected = true;
+  }
+
   void close_step(const StepCallback& cb) {
     const double s1 = step_end(next_step);
     const double s0 = s1 - period_us;
@@ -569,7 +685,7 @@ struct Estimator::Impl {
       d[i] = Vec2{m.per_count_x.x * cx + m.per_count_y.x * cy,
                   m.per_count_x.y * cx + m.per_count_y.y * cy};
       const bool moved = cx != 0.0 || cy != 0.0;
-      const bool returning = moved && m.lost;
+      const bool returning = (moved && m.lost) || (m.return_until_us != kNever && s0 < m.return_until_us);
       returning_mask[i] = returning;
       if (moved) {
         m.lost = false;
@@ -595,10 +711,13 @@ struct Estimator::Impl {
         m.saturated = true;
       if (m.saturated) {
         eligible[i] = measured[i] = 0;
+        if (!m.lost) m.return_seen = false;
         m.lost = true;
       }
     }
     detect_lift_off(s1);
+    corrected = false;
+    correct_past();
     update_window();
     est::WindowSums window;
     if (options.outlier_window_s > 0.0) window = est::WindowSums{&sum_d, &sum_path, &edge_timing, &window_ok};
@@ -630,7 +749,10 @@ struct Estimator::Impl {
           // the slow rule, against the fitted motion of everyone.
           if (!m.silent && s1 - m.last_moved_us > kSilentAfterS * 1e6 &&
               std::hypot(m.expected_m.x, m.expected_m.y) * m.c_mean >= kSilentCounts)
+          {
             m.silent = m.lost = true;
+            m.return_seen = false;
+          }
         }
       } else {
         step.residual_m[i] = 0.0;
@@ -657,6 +779,16 @@ struct Estimator::Impl {
         last_fitted_twist = step.twist;
         last_fitted_us = s1;
       }
+      PastStep& ps = past[past_next];
+      past_next = (past_next + 1) % kHistorySteps;
+      ps.s1_us = s1;
+      ps.pose_before = pose;
+      ps.twist = step.twist;
+      for (std::size_t i = 0; i < n; ++i) {
+        ps.d[i] = d[i];
+        ps.timing_m[i] = timing_m[i];
+        ps.fit_set[i] = eligible[i] && !step.outlier[i] && !step.coasted;
+      }
       pose = integrate_se2(pose, step.twist);
     } else {
       // Paper Eq. 1: φ += ω, X += R(φ_new)·T.
@@ -671,6 +803,7 @@ struct Estimator::Impl {
     step.pose = pose;
     step.threshold_m = fit.threshold_m;
     step.fitted_mice = fit.fitted;
+    step.corrected = corrected;
     closed_until_us = s1;
     ++next_step;
     if (cb) cb(step);
