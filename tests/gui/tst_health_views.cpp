@@ -157,6 +157,46 @@ class TestHealthViews : public QObject {
     QCOMPARE(timeline->spans().spans(1)[0].health, MouseHealth::silent);
   }
 
+  void timeline_shows_each_lift_off() {
+    // five-one-lifting.json: mouse 3 lifts off at random while the robot
+    // drives. Every lift-off the simulator made (its ground truth) shows as
+    // a "lifted" span of mouse 3's row overlapping it; the other rows show
+    // (almost) none.
+    SourceSpec spec;
+    spec.simulator_mice_path = ODOMICE_RESOURCES_DIR "/mice/five-one-lifting.json";
+    spec.simulation.duration_s = 0.0;
+    auto robot = load_simulated_robot(spec.simulator_mice_path);
+    QVERIFY2(robot, robot ? "" : robot.error().message.c_str());
+    const std::vector<FaultInterval> faults = simulated_faults(*robot, spec.simulation);
+    TrackingSession session;
+    MainWindow window(&session);
+    session.setSpeed(0.0);
+    QSignalSpy finished(&session, &TrackingSession::finished);
+    QVERIFY(window.openSource(spec));
+    QVERIFY(finished.wait(60000));
+    const HealthSpans& spans = window.healthTimeline()->spans();
+    QCOMPARE(spans.mouse_count(), std::size_t(5));
+    int lifts = 0, shown = 0;
+    for (const FaultInterval& f : faults) {
+      if (f.kind != SimulatedFault::lifted || f.mouse != 2) continue;
+      ++lifts;
+      const double begin_s = double(f.begin_us) * 1e-6, end_s = double(f.end_us) * 1e-6;
+      const auto& row = spans.spans(2);
+      shown += std::any_of(row.begin(), row.end(), [&](const HealthSpan& s) {
+        return s.health == MouseHealth::silent && s.start_s < end_s && s.end_s > begin_s;
+      });
+    }
+    double others_lifted_s = 0.0, run_s = session.history().t_s().back() - session.history().t_s().front();
+    for (std::size_t i : {0, 1, 3, 4})
+      for (const HealthSpan& s : spans.spans(i))
+        if (s.health == MouseHealth::silent) others_lifted_s += s.end_s - s.start_s;
+    qInfo("%d lift-offs of mouse 3, %d shown as lifted; other mice lifted %.2f s of %.1f s", lifts, shown,
+          others_lifted_s, run_s);
+    QVERIFY2(lifts >= 3, "the drive should lift mouse 3 a few times");
+    QCOMPARE(shown, lifts);
+    QVERIFY(others_lifted_s < 0.01 * run_s);
+  }
+
   void timeline_legend_and_axes_are_labelled() {
     TrackingSession session;
     MainWindow window(&session);
