@@ -56,4 +56,12 @@ inline AllFrames simulate_all(const SimulatedRobot& robot, const SimulationOptio
   return r;
 }
 
+// A robot of resources/mice/ (e.g. "five-general.json"); a file that does
+// not load is a broken test setup and stops the test program.
+inline SimulatedRobot load_mice_resource(const char* name) {
+  auto robot = load_simulated_robot(std::string(ODOMICE_RESOURCES_DIR "/mice/") + name);
+  if (!robot) qFatal("%s", robot.error().message.c_str());
+  return std::move(robot).value();
+}
+
 }  // namespace odomice::test

@@ -36,13 +36,7 @@ constexpr double kPeriodS = 0.010;
 // (or its aftermath: the step a mouse comes back in), not a false one.
 constexpr std::int64_t kFaultMarginUs = 60'000;
 
-SimulatedRobot load_robot(const char* name) {
-  auto robot = load_simulated_robot(QStringLiteral(ODOMICE_RESOURCES_DIR "/mice/%1")
-                                        .arg(QLatin1String(name))
-                                        .toStdString());
-  if (!robot) qFatal("%s", robot.error().message.c_str());
-  return *robot;
-}
+SimulatedRobot load_robot(const char* name) { return test::load_mice_resource(name); }
 
 struct FailureCase {
   const char* name;

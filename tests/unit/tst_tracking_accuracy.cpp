@@ -83,13 +83,7 @@ Run track(const Recording& rec, const SimulatedRobot& robot, const EstimatorOpti
   return run;
 }
 
-SimulatedRobot load_robot(const char* name) {
-  auto robot = load_simulated_robot(QStringLiteral(ODOMICE_RESOURCES_DIR "/mice/%1")
-                                        .arg(QLatin1String(name))
-                                        .toStdString());
-  if (!robot) qFatal("%s", robot.error().message.c_str());
-  return *robot;
-}
+SimulatedRobot load_robot(const char* name) { return test::load_mice_resource(name); }
 
 }  // namespace
 
