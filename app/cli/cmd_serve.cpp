@@ -96,10 +96,13 @@ class Publisher final : public StepSink {
       server_.publish(channel(Channel::pose), t_ns, remote::encode_pose(step));
     if (server_.has_subscribers(channel(Channel::tf)))
       server_.publish(channel(Channel::tf), t_ns, remote::encode_transform(step));
+    corrected_since_health_ = corrected_since_health_ || step.corrected;
     if (step.t_s - last_health_s_ >= kHealthPeriodS - 1e-9) {
       last_health_s_ = step.t_s;
       if (server_.has_subscribers(channel(Channel::health)))
-        server_.publish(channel(Channel::health), t_ns, remote::encode_health(step, mice_, dropped_));
+        server_.publish(channel(Channel::health), t_ns,
+                        remote::encode_health(step, mice_, dropped_, corrected_since_health_));
+      corrected_since_health_ = false;
     }
   }
 
@@ -148,6 +151,7 @@ class Publisher final : public StepSink {
   std::vector<DeviceInfo> devices_;
   std::vector<int> device_to_mouse_;
   std::vector<remote::MouseLabel> mice_;
+  bool corrected_since_health_ = false;  // a step since the last health message refitted the past
   std::vector<std::uint64_t> dropped_;
   std::vector<Frame> batch_;
   std::size_t steps_ = 0;

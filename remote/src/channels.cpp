@@ -39,10 +39,10 @@ std::string encode_transform(const Step& step) {
 }
 
 std::string encode_health(const Step& step, const std::vector<MouseLabel>& mice,
-                          const std::vector<std::uint64_t>& dropped_count) {
+                          const std::vector<std::uint64_t>& dropped_count, bool corrected) {
   std::string out;
-  out.reserve(64 + 160 * mice.size());
-  foxglove::append_mouse_health(out, log_time_ns_from_s(step.t_s), step, mice, dropped_count);
+  out.reserve(96 + 320 * mice.size());
+  foxglove::append_mouse_health(out, log_time_ns_from_s(step.t_s), step, mice, dropped_count, corrected);
   return out;
 }
 

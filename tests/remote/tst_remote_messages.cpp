@@ -194,6 +194,14 @@ class TestRemoteMessages : public QObject {
     QCOMPARE(c["mice"][1]["sensor_speed_mps"].get<double>(), 0.93);
     QCOMPARE(c["mice"][1]["max_speed_mps"].get<double>(), 0.8);
     QCOMPARE(c["mice"][2]["sensor_speed_mps"].get<double>(), 0.0);  // not finite: 0 (JSON has no inf)
+    QCOMPARE(c["corrected"].get<bool>(), false);  // step.corrected
+    step.corrected = true;
+    QCOMPARE(nlohmann::json::parse(odomice::remote::encode_health(step, {{"A", "usb-1", 0.7}}, {0}))["corrected"].get<bool>(),
+             true);
+    // A thinned stream says whether any step since its last message corrected.
+    step.corrected = false;
+    QCOMPARE(nlohmann::json::parse(odomice::remote::encode_health(step, {{"A", "usb-1", 0.7}}, {0}, true))["corrected"].get<bool>(),
+             true);
 
     std::vector<odomice::DeviceInfo> devices(2);
     devices[0].name = "m0";

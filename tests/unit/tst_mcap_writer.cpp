@@ -378,7 +378,7 @@ class TestMcapWriter : public QObject {
     s.sensor_speed_mps = {0.5, 0.25};
     for (int i = 1; i <= 3; ++i) {
       s.t_s = 0.01 * i;
-      if (i == 3) s.health[1] = MouseHealth::saturated, s.coasted = true;
+      if (i == 3) s.health[1] = MouseHealth::saturated, s.coasted = true, s.corrected = true;
       x.add_step(s);
     }
     QVERIFY(x.finish().ok());
@@ -402,7 +402,7 @@ class TestMcapWriter : public QObject {
         "\"index\":1,\"name\":\"B\",\"port\":\"\",\"status\":\"saturated\",\"residual_m\":0,"
         "\"outlier\":false,\"dropped_count\":1,\"reason\":\"" +
         std::string(explain(MouseHealth::saturated)) +
-        "\",\"sensor_speed_mps\":0.25,\"max_speed_mps\":1.25}],\"coasted\":true}";
+        "\",\"sensor_speed_mps\":0.25,\"max_speed_mps\":1.25}],\"coasted\":true,\"corrected\":true}";
     const std::string first_ok = "\"reason\":\"" + std::string(explain(MouseHealth::ok)) +
                                  "\",\"sensor_speed_mps\":0.5,\"max_speed_mps\":0.7},";
     QCOMPARE(std::count_if(f.messages.begin(), f.messages.end(),
@@ -412,7 +412,7 @@ class TestMcapWriter : public QObject {
                            [&](const auto& m) { return m.data.find(first_ok) != std::string::npos; }),
              3L);
     QCOMPARE(std::count_if(f.messages.begin(), f.messages.end(),
-                           [&](const auto& m) { return m.data.find(R"("coasted":false})") != std::string::npos; }),
+                           [&](const auto& m) { return m.data.find(R"("coasted":false,"corrected":false})") != std::string::npos; }),
              2L);
   }
 };

@@ -185,6 +185,40 @@ class TestOdometer : public QObject {
     QVERIFY(!(*capped)->latest().coasted);
   }
 
+  void corrections_of_the_past_are_reported() {
+    // five-one-lifting.json: mouse 3 lifts off now and then; when the
+    // estimator finds it lifted some steps after its last report it refits
+    // those steps (Step::corrected). Every update says so, and the count
+    // lets a poller that missed the step know.
+    auto robot = load_simulated_robot(resource("mice/five-one-lifting.json"));
+    QVERIFY2(robot, robot ? "" : robot.error().message.c_str());
+    const Calibration calibration = calibration_of(*robot);
+    SimulationOptions drive = arcs();
+    drive.noise = true;
+    auto reference_source = make_simulator(*robot, drive);
+    const std::vector<Step> reference = estimate(*reference_source, calibration);
+    auto odometer = Odometer::open_simulator(calibration, *robot, drive, flat_out());
+    QVERIFY2(odometer, odometer ? "" : odometer.error().message.c_str());
+    Recorded recorded;
+    QVERIFY((*odometer)->start([&recorded](const OdometryUpdate& u) {
+      std::lock_guard lock(recorded.mutex);
+      recorded.updates.push_back(u);
+    }));
+    QVERIFY((*odometer)->wait());
+    QCOMPARE(recorded.updates.size(), reference.size());
+    std::uint64_t corrected = 0, lifted = 0;
+    for (std::size_t s = 0; s < reference.size(); ++s) {
+      corrected += reference[s].corrected ? 1 : 0;
+      lifted += reference[s].health[2] == MouseHealth::silent ? 1 : 0;
+      QCOMPARE(recorded.updates[s].corrected, reference[s].corrected);
+      QCOMPARE(recorded.updates[s].corrections, corrected);
+    }
+    qInfo("%llu corrected steps, %llu steps with mouse 3 lifted", (unsigned long long)corrected,
+          (unsigned long long)lifted);
+    QVERIFY(lifted > 0);
+    QCOMPARE((*odometer)->latest().corrections, corrected);
+  }
+
   void recording_equals_estimator() {
     // The recording path: the simulator's frames written to a file, read back
     // by the odometer and by the estimator directly.

@@ -70,10 +70,15 @@ struct MouseLabel {
 // Per calibrated mouse i: step.health[i] as `status` with its explain() as
 // `reason`, step.residual_m[i], step.outlier[i], dropped_counts[i] (dropped
 // markers seen so far), step.sensor_speed_mps[i] and mice[i].max_speed_mps;
-// and the step's `coasted` flag.
+// and the step's `coasted` flag and `corrected` (step.corrected, or
+// `corrected` of the second form: a stream that thins the messages says
+// whether any step since its previous message corrected the past).
 void append_mouse_health(std::string& out, std::uint64_t t_ns, const Step& step,
                          std::span<const MouseLabel> mice,
                          std::span<const std::uint64_t> dropped_counts);
+void append_mouse_health(std::string& out, std::uint64_t t_ns, const Step& step,
+                         std::span<const MouseLabel> mice,
+                         std::span<const std::uint64_t> dropped_counts, bool corrected);
 
 // The device list (index = position) and the frames (Frame.device indexes it).
 void append_raw_frames(std::string& out, std::uint64_t t_ns,

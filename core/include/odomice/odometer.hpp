@@ -101,6 +101,11 @@ struct OdometryUpdate {
   // unplugged...): the pose continued the last motion for up to kCoastS and
   // is a GUESS — a controller should slow down or re-localise, not steer by it.
   bool coasted = false;
+  // The latest step refitted the past (a mouse was found lifted some steps
+  // after its last report): the pose moved once by that correction. A 50 Hz
+  // poller misses single steps: `corrections` counts them since open.
+  bool corrected = false;
+  std::uint64_t corrections = 0;
   std::vector<MouseStatus> mice;  // one per calibrated mouse, in calibration order
 };
 

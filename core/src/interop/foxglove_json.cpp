@@ -187,6 +187,12 @@ void append_frame_transform(std::string& out, std::uint64_t t_ns, const Pose2& p
 void append_mouse_health(std::string& out, std::uint64_t t_ns, const Step& step,
                          std::span<const MouseLabel> mice,
                          std::span<const std::uint64_t> dropped_counts) {
+  append_mouse_health(out, t_ns, step, mice, dropped_counts, step.corrected);
+}
+
+void append_mouse_health(std::string& out, std::uint64_t t_ns, const Step& step,
+                         std::span<const MouseLabel> mice,
+                         std::span<const std::uint64_t> dropped_counts, bool corrected) {
   out += '{';
   append_timestamp(out, t_ns);
   out += R"(,"mice":[)";
@@ -213,7 +219,9 @@ void append_mouse_health(std::string& out, std::uint64_t t_ns, const Step& step,
     out += '}';
   }
   out += R"(],"coasted":)";
-  out += step.coasted ? "true}" : "false}";
+  out += step.coasted ? "true" : "false";
+  out += R"(,"corrected":)";
+  out += corrected ? "true}" : "false}";
 }
 
 void append_raw_frames(std::string& out, std::uint64_t t_ns, std::span<const DeviceInfo> devices,

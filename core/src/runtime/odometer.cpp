@@ -50,6 +50,8 @@ void Odometer::Impl::on_step(const Step& step) {
   current.step_s = step.duration_s;
   current.fitted_mice = step.fitted_mice;
   current.coasted = step.coasted;
+  current.corrected = step.corrected;
+  current.corrections += step.corrected ? 1 : 0;
   ++current.steps;
   for (std::size_t i = 0; i < current.mice.size(); ++i) {
     MouseStatus& m = current.mice[i];

@@ -10,7 +10,7 @@
 //    "windowed": {"topic", "count"}, "frames": {"total", "perDevice": [...]},
 //    "health": {"perMouse": [{"statuses": {status: n}, "reasons": {status: reason},
 //                             "maxSensorSpeedMps", "limitsMps": [distinct max_speed_mps]}],
-//               "coasted": n, "messages": n}}   (from /odomice/health)
+//               "coasted": n, "corrected": n, "messages": n}}   (from /odomice/health)
 // Chunks may be zstd-compressed: both readers decompress them with fzstd (an
 // independent zstd decoder in plain JavaScript, no WebAssembly to fetch).
 // It reads the file twice — McapIndexedReader (summary, chunk and message
@@ -64,7 +64,7 @@ async function readIndexed(buf) {
   }
   const byId = new Map(Object.values(topics).map((t) => [t.id, t]));
   const frames = { total: 0, perDevice: [] };
-  const health = { perMouse: [], coasted: 0, messages: 0 };
+  const health = { perMouse: [], coasted: 0, corrected: 0, messages: 0 };
   for await (const msg of reader.readMessages({ validateCrcs: true })) {
     const t = byId.get(msg.channelId);
     if (!t) fail(`message on unknown channel ${msg.channelId}`);
@@ -90,6 +90,8 @@ async function readIndexed(buf) {
       health.messages += 1;
       if (parsed.coasted === true) health.coasted += 1;
       else if (parsed.coasted !== false) fail(`${t.topic} message ${msg.sequence}: coasted is not a boolean`);
+      if (typeof parsed.corrected !== "boolean") fail(`${t.topic} message ${msg.sequence}: corrected is not a boolean`);
+      if (parsed.corrected) health.corrected += 1;
       for (const m of parsed.mice) {
         while (health.perMouse.length <= m.index)
           health.perMouse.push({ statuses: {}, reasons: {}, maxSensorSpeedMps: 0, limitsMps: [] });

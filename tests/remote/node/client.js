@@ -17,7 +17,8 @@
 //    "frames":{port:{"motion","dropped","sum_dx","sum_dy"}},   (from /odomice/frames)
 //    "health":{"statuses":{index:{status:n}}, "reasons":{status:reason},
 //              "max_speed_mps":{index:[distinct]}, "max_sensor_speed_mps":{index:v},
-//              "coasted":n, "coasted_missing":n}}              (from /odomice/health)
+//              "coasted":n, "coasted_missing":n (coasted or corrected not a boolean)}}
+//                                                               (from /odomice/health)
 // --done-file F is created once N motion frames (all devices) have arrived
 // and then K (default 30) more /odomice/pose messages: the steps holding the
 // last frames have closed (a live server closes them 200 ms after the mice
@@ -162,6 +163,7 @@ client.on("message", ({ subscriptionId, timestamp, data }) => {
     const h = summary.health;
     if (message.coasted === true) h.coasted += 1;
     else if (message.coasted !== false) h.coasted_missing += 1;
+    if (typeof message.corrected !== "boolean") h.coasted_missing += 1;
     for (const m of message.mice) {
       const st = (h.statuses[m.index] ??= {});
       st[m.status] = (st[m.status] ?? 0) + 1;

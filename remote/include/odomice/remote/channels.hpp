@@ -43,9 +43,15 @@ std::string encode_transform(const Step& step);
 // One calibrated mouse as the health channel names it.
 using MouseLabel = foxglove::MouseLabel;
 // /odomice/health (odomice.MouseHealth). `dropped_count[i]`: dropped markers
-// (SYN_DROPPED / discarded reports) seen for mouse i so far.
+// (SYN_DROPPED / discarded reports) seen for mouse i so far; `corrected`:
+// a step since the previous health message corrected the past (the channel
+// is thinned to 10 Hz: step.corrected alone would be lost).
 std::string encode_health(const Step& step, const std::vector<MouseLabel>& mice,
-                          const std::vector<std::uint64_t>& dropped_count);
+                          const std::vector<std::uint64_t>& dropped_count, bool corrected);
+inline std::string encode_health(const Step& step, const std::vector<MouseLabel>& mice,
+                                 const std::vector<std::uint64_t>& dropped_count) {
+  return encode_health(step, mice, dropped_count, step.corrected);
+}
 
 // /odomice/frames (odomice.RawFrames): a batch of raw frames stamped `t_us`
 // (the last frame's time), with the source's device list repeated.
