@@ -1,4 +1,4 @@
-# Test tiers are CTest labels (DESIGN.md §7): unit, cli, gui, device, bench.
+# Test tiers are CTest labels (docs/design.md#testing): unit, cli, gui, device, bench.
 #
 # odomice_add_qtest(NAME SOURCES a.cpp... LABELS unit... [LIBS ...] [TIMEOUT s])
 # builds one Qt Test executable linked to odomice_core and registers it.

@@ -1,4 +1,4 @@
-// startup: which source the application opens first (DESIGN.md §6):
+// startup: which source the application opens first (docs/design.md#command-line):
 // --replay REC → that recording; --simulate → the simulator; otherwise the
 // live mice when any are plugged in and a calibration is known, else the
 // simulator, so every view is alive out of the box.

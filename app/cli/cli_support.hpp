@@ -1,5 +1,5 @@
 // Helpers shared by the odomice subcommands: exit codes and error reporting.
-// Errors go to stderr as one line "odomice: <message>" (DESIGN.md §6).
+// Errors go to stderr as one line "odomice: <message>" (docs/design.md#command-line).
 #pragma once
 
 #include <cstdio>

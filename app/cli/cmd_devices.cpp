@@ -1,4 +1,4 @@
-// odomice devices: the mice on this computer (DESIGN.md §6).
+// odomice devices: the mice on this computer (docs/design.md#command-line).
 #include <cstdio>
 #include <memory>
 #include <string>

@@ -1,4 +1,4 @@
-// odomice export: a calibration for the robot's own runtime (DESIGN.md §6):
+// odomice export: a calibration for the robot's own runtime (docs/design.md#command-line):
 // a self-contained C header, a plain JSON, or a ROS 2 style YAML file.
 #include <cstdio>
 #include <fstream>

@@ -1,4 +1,4 @@
-// odomice info: per-device statistics of a recording (DESIGN.md §6).
+// odomice info: per-device statistics of a recording (docs/design.md#command-line).
 #include <cstdio>
 #include <memory>
 #include <string>

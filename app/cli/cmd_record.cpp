@@ -1,4 +1,4 @@
-// odomice record: live mice into a libinput-record YAML file (DESIGN.md §5, §6).
+// odomice record: live mice into a libinput-record YAML file (docs/design.md#recordings).
 //
 // Times are written relative to the first event (as `libinput record`
 // does). The file is flushed at least every 500 ms, so after a crash it is

@@ -1,5 +1,5 @@
 // odomice udev-rule: print a udev rule that hides the calibrated mice from the
-// desktop (DESIGN.md §6; the text and its reasons: odomice/udev_rule.hpp).
+// desktop (docs/design.md#command-line; the text and its reasons: odomice/udev_rule.hpp).
 #include <cstdio>
 #include <memory>
 #include <string>

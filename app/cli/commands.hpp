@@ -1,4 +1,4 @@
-// The odomice subcommands (DESIGN.md §6): what each one's options parse
+// The odomice subcommands (docs/design.md#command-line): what each one's options parse
 // into, and the function that runs it. command_line.cpp fills these structs
 // from argv (the only file that uses CLI11: its inline code costs 9 s at -O2
 // and 16 s under ASan in every file that declares options, so one file does

@@ -1,4 +1,4 @@
-// odomice — command-line front end (DESIGN.md §6). Thin: parses arguments,
+// odomice — command-line front end (docs/design.md#command-line). Thin: parses arguments,
 // calls the core, maps errors to exit codes (0 ok, 1 runtime, 2 bad input).
 #include <cstdio>
 #include <string_view>

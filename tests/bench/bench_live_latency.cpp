@@ -127,7 +127,8 @@ RunResult run_once(bool with_estimator, double period_s = kDefaultPeriodS) {
   std::thread writer([&] {
     for (int k = 0; k < kReportsPerMouse * kMice; ++k) {
       sleep_until_us(start_us + k * kSlotUs);
-      // dy < 0: the sensor moves forward (DESIGN.md §2): the robot drives straight.
+      // dy < 0: the sensor moves forward (docs/design.md#frames-and-conventions):
+      // the robot drives straight.
       if (!bed.write_motion(mice[k % kMice], monotonic_now_us(), 0, -4)) writer_failed = true;
     }
   });

@@ -1,4 +1,4 @@
-// End to end: odomice simulate → calibrate → export (DESIGN.md §6), with the
+// End to end: odomice simulate → calibrate → export (docs/design.md#command-line), with the
 // real binary, real files and real compilers for the C header.
 #include <QFile>
 #include <QJsonArray>

@@ -1,4 +1,4 @@
-// `odomice udev-rule CAL.json` end to end (DESIGN.md §6): the rule that hides
+// `odomice udev-rule CAL.json` end to end (docs/design.md#command-line): the rule that hides
 // the calibrated mice from the desktop, its syntax, and the one-line errors.
 #include <QFile>
 #include <QRegularExpression>
@@ -64,7 +64,7 @@ class TestCliUdevRule : public QObject {
     const QString ports[] = {QStringLiteral("usb-0000:00:14.0-1"), QStringLiteral("usb-0000:00:14.0-2.1")};
     for (int i = 0; i < 2; ++i) {
       const QString& r = rules[i];
-      // phys is the port + "/inputN" (DESIGN.md §5): the "/input*" keeps
+      // phys is the port + "/inputN" (docs/design.md#sources): the "/input*" keeps
       // port -1 from matching -1.2 behind a hub.
       QVERIFY2(r.contains(QStringLiteral("ATTRS{phys}==\"%1/input*\"").arg(ports[i])), qPrintable(r));
       QVERIFY2(r.startsWith(QStringLiteral("KERNEL==\"event*|mouse*\"")), qPrintable(r));

@@ -335,10 +335,11 @@ class TestRemoteServeGui : public QObject {
 
     // The second drive continues from the pose at the gap. Its steps lie on
     // the first connection's step grid, not on the grid `odomice track` cuts
-    // it into, so the two differ by the twist fit's discretisation (DESIGN.md
-    // §3: 0.1 mm over a 2.6 m drive at any step length; 1.3 µm measured
-    // here). 0.1 mm / 0.1 mrad is that bound, and far below a pose composed
-    // wrongly, a lost batch or a re-timing that folded steps together.
+    // it into, so the two differ by the twist fit's discretisation
+    // (docs/design.md#the-papers-method: 0.1 mm over a 2.6 m drive at any
+    // step length; 1.3 µm measured here). 0.1 mm / 0.1 mrad is that bound,
+    // and far below a pose composed wrongly, a lost batch or a re-timing
+    // that folded steps together.
     const Pose2 got = h.pose(), want = compose(at_gap, truth_b_.last);
     const double dphi_rad = std::remainder(got.phi_rad - want.phi_rad, 2 * M_PI);  // φ is not wrapped
     QVERIFY2(std::hypot(got.x_m - want.x_m, got.y_m - want.y_m) < 1e-4 && std::abs(dphi_rad) < 1e-4,

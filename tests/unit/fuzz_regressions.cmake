@@ -1,4 +1,4 @@
-# Fuzzing (DESIGN.md §7): the harness each libFuzzer target runs, the unit
+# Fuzzing (docs/design.md#testing): the harness each libFuzzer target runs, the unit
 # test that replays every committed reproducer through it under the normal
 # build (label unit; under the asan preset it runs with the sanitizers), and
 # with ODOMICE_BUILD_FUZZERS=ON (clang) the fuzz targets themselves.

@@ -1,5 +1,5 @@
 // Unit tests of the two per-step fits: exact recovery of rigid motions,
-// weights, degenerate input (DESIGN.md §3).
+// weights, degenerate input (docs/design.md#the-twist-fit).
 #include <QTest>
 
 #include <Eigen/Geometry>

@@ -1,7 +1,7 @@
 // Stream tests of the Estimator on frames generated analytically from a
 // known constant twist: time alignment across polling phases, still mice as
 // measurements, removed / silent / dropped mice, outliers, step grid, and
-// allocation-free push() (DESIGN.md §3).
+// allocation-free push() (docs/design.md#time-alignment).
 #include <QTest>
 
 #include <algorithm>

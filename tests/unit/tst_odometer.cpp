@@ -118,7 +118,7 @@ class TestOdometer : public QObject {
     }
     // Against the truth: ideal mice leave quantisation (1/64,000 m per count,
     // not accumulating: counts are cumulative) and the time alignment, which
-    // DESIGN.md §3 measured at 0.1 mm over this 2.6 m drive; 1 mm and 1 mrad
+    // docs/design.md#the-papers-method: 0.1 mm over this 2.6 m drive; 1 mm and 1 mrad
     // (1 mm across the 0.3 m between the mice) are issue #2's target.
     const Pose2 true_end = truth.back().pose;
     QVERIFY2(distance_m(last.pose, true_end) < 1e-3,

@@ -56,7 +56,7 @@ std::vector<Sum> sums(const Run& r) {
 }
 
 // The counts a mouse must report for a robot-frame body motion (V, Ω): its
-// sensor moves by V + Ω·J·m (DESIGN.md §3), times the scale factors.
+// sensor moves by V + Ω·J·m (docs/design.md#estimation), times the scale factors.
 Vec2 expected_counts(const SimulatedMouse& m, double surface_scale, Vec2 v, double omega) {
   const Vec2 d{v.x - omega * m.truth.position_m.y, v.y + omega * m.truth.position_m.x};
   const Vec2 c = m.truth.counts_for(d);

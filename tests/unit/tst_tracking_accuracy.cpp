@@ -1,6 +1,7 @@
 // End-to-end accuracy of the estimator against the simulator's truth
-// (DESIGN.md §3, §7): noise-free arcs, a faulty mouse among four, and the
-// paper's square experiment over several seeds (its Table 2).
+// (docs/design.md#estimation, docs/design.md#testing): noise-free arcs, a
+// faulty mouse among four, and the paper's square experiment over several
+// seeds (its Table 2).
 #include <QTest>
 
 #include <array>

@@ -1,4 +1,4 @@
-// exporters: the run's path as a pose CSV (DESIGN.md §5, written atomically),
+// exporters: the run's path as a pose CSV (docs/design.md#pose-csv, written atomically),
 // the run as MCAP, and any plot as PNG or PDF (by the file's suffix).
 #pragma once
 

@@ -1,5 +1,5 @@
 // The lateral push (optional): the only maneuver that separates a mouse's
-// two axis resolutions (DESIGN.md §4).
+// two axis resolutions (docs/design.md#why-a-lateral-push).
 #pragma once
 
 #include "calibration_wizard/maneuver_page.hpp"

@@ -82,7 +82,7 @@ class TrackHistory {
   // Coasted steps in the history (a count that a truncation lowers too).
   std::size_t coasted_steps() const { return coasted_steps_; }
 
-  // Writes the whole run as a pose CSV (DESIGN.md §5, PoseCsvWriter columns).
+  // Writes the whole run as a pose CSV (docs/design.md#pose-csv, PoseCsvWriter columns).
   bool write_csv(std::FILE* out) const;
 
  private:

@@ -2,14 +2,14 @@
 // a calibration for a robot's own runtime.
 //
 //  - calibration_with_metadata(): the Calibration to save after a solve:
-//    DESIGN.md §5 plus "method", "created" (ISO 8601 UTC), "axes_tied",
-//    "maneuvers" (kind, origin, measured value, residual RMS overall and per
-//    mouse), "warnings" (their messages, as strings), and per mouse
+//    docs/design.md#calibration-json plus "method", "created" (ISO 8601
+//    UTC), "axes_tied", "maneuvers" (kind, origin, measured value,
+//    residual RMS overall and per mouse), "warnings" (their messages, as strings), and per mouse
 //    "uncertainty" (1σ of theta_rad, position_m, counts_per_m; null where
 //    unknown). They ride in Calibration::preserved_json, so
 //    save_calibration() writes them and a later rewrite keeps them.
 //  - export_calibration(): a self-contained C header (C99 and C++17), a
-//    minimal JSON (the §5 schema only) or a ROS 2 style YAML parameter file.
+//    minimal JSON (that schema only) or a ROS 2 style YAML parameter file.
 //    Each holds the format version and the FNV-1a 64 hash of the source
 //    file's bytes: it identifies which calibration a firmware was built
 //    from (not a security measure), and FNV-1a is a few lines that any

@@ -1,6 +1,6 @@
 // odomice/calibration_file.hpp — reading and writing calibration JSON.
 //
-// Format: DESIGN.md §5 ("format": "odomice-calibration", "version": 1).
+// Format: docs/design.md#calibration-json ("format": "odomice-calibration", "version": 1).
 // Loading validates every field: an error names the file, the JSON path of
 // the field (e.g. mice[1].counts_per_m[0]) and what was expected. Values must
 // be finite; resolutions strictly positive. Keys we do not know are kept in

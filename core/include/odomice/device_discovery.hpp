@@ -7,7 +7,7 @@
 // no udev properties at all (no udev database, e.g. a container) the
 // capability bits alone decide: REL_X + REL_Y + BTN_LEFT, no absolute axes.
 //
-// Identity (DESIGN.md §5): `port` is evdev phys without its "/inputN", or
+// Identity (docs/design.md#sources): `port` is evdev phys without its "/inputN", or
 // the part after ':' of LIBINPUT_DEVICE_GROUP when phys is empty. It is what
 // a calibration matches and what a replugged mouse rebinds by.
 //

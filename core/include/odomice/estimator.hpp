@@ -1,6 +1,6 @@
 // odomice/estimator.hpp — from a stream of mouse frames to the robot's path.
 //
-// DESIGN.md §3. Frames (in time order, from any Source) are pushed in; the
+// docs/design.md#estimation. Frames (in time order, from any Source) are pushed in; the
 // estimator spreads each mouse's counts over the polling interval that ends
 // at the frame's timestamp, cuts all mice at common step boundaries every
 // `period_s`, fits the body twist of each step and advances the pose.
@@ -125,7 +125,7 @@ inline constexpr double kLiveReorderWindowS = 0.005;
 // When no mouse can be trusted, the last twist goes on for at most this long.
 inline constexpr double kCoastS = 0.5;
 
-// Health timing (DESIGN.md §3).
+// Health timing (docs/design.md#mouse-health).
 inline constexpr double kSilentAfterS = 0.3;    // no counts for this long ...
 inline constexpr double kSilentCounts = 10.0;   // ... while it should have moved this many
 inline constexpr double kDroppedHealthS = 1.0;  // a dropped marker shows this long

@@ -1,6 +1,6 @@
 // odomice/maneuver_kind.hpp — the kinds of recorded calibration motion.
 //
-// Shared by the solver (what a maneuver imposes, DESIGN.md §4), the step
+// Shared by the solver (what a maneuver imposes, docs/design.md#calibration), the step
 // machine (one step per kind) and the issues the solver reports (which
 // maneuver an issue concerns), so none of them has to include the others.
 #pragma once

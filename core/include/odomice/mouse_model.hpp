@@ -1,6 +1,6 @@
 // odomice/mouse_model.hpp — one calibrated mouse and the whole calibration.
 //
-// Conventions (DESIGN.md §2): θ is the angle of the mouse's nose from the
+// Conventions (docs/design.md#frames-and-conventions): θ is the angle of the mouse's nose from the
 // robot x axis (CCW), position_m the sensor in the robot frame, and
 // counts_per_m the resolution along REL_X and REL_Y. evdev's axes are
 // mirrored w.r.t. the robot frame (REL_X right, REL_Y backwards), so counts

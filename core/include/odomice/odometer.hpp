@@ -25,9 +25,9 @@
 //   (*odometer)->stop();
 //   odomice::Status why = (*odometer)->wait();  // the source's error, if any
 //
-// Frames and units (DESIGN.md §2): world pose (x, y, φ) in metres / radians,
-// x forward, y left, φ counter-clockwise; it starts at (0, 0, 0) and
-// reset_pose() moves it. Times are on the source's clock: CLOCK_MONOTONIC
+// Frames and units (docs/design.md#frames-and-conventions): world pose
+// (x, y, φ) in metres / radians, x forward, y left, φ counter-clockwise; it
+// starts at (0, 0, 0) and reset_pose() moves it. Times are on the source's clock: CLOCK_MONOTONIC
 // seconds for live mice, the file's clock for a recording, 1 s + elapsed for
 // the simulator.
 //
@@ -138,7 +138,7 @@ class Odometer {
                                                      OdometerOptions options = {});
 
   // A recording (libinput-record YAML or evemu), its devices matched to the
-  // calibration by port, node, then order (DESIGN.md §5).
+  // calibration by port, node, then order (docs/design.md#recordings).
   static Result<std::unique_ptr<Odometer>> open_recording(Calibration calibration,
                                                           const std::string& path,
                                                           OdometerOptions options = {});

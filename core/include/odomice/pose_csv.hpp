@@ -1,4 +1,4 @@
-// odomice/pose_csv.hpp — poses as CSV (DESIGN.md §5).
+// odomice/pose_csv.hpp — poses as CSV (docs/design.md#pose-csv).
 //
 // Header `t_s,x_m,y_m,phi_rad` first; the estimator's rows add the fitted
 // twist (`vx_m,vy_m,omega_rad`), then per calibrated mouse i (0-based, in

@@ -1,6 +1,6 @@
 // odomice/simulator.hpp — the built-in simulated robot, a Source like any other.
 //
-// DESIGN.md §6 scenarios, driven on a robot carrying mice described in the
+// The scenarios (docs/design.md#simulator), driven on a robot carrying mice described in the
 // calibration schema (their true θ, position, resolution) plus optional
 // "simulation" keys for realism. The simulator knows the true trajectory
 // (Source::truth()) and is deterministic for a given seed.

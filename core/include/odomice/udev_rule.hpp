@@ -2,7 +2,7 @@
 //
 // The modern answer to the paper's HAL policy: the mice under the robot must
 // never move the cursor. The rule matches each calibrated mouse's USB port
-// (MouseModel::device.port, evdev phys without "/inputN", DESIGN.md §5) by
+// (MouseModel::device.port, evdev phys without "/inputN", docs/design.md#sources) by
 // ATTRS{phys}=="PORT/input*" on its event / mouse nodes, and
 //  - sets LIBINPUT_IGNORE_DEVICE=1 (libinput, hence every Wayland compositor
 //    and Xorg's libinput driver, skip the device),

@@ -7,7 +7,7 @@
 
 namespace odomice::calib {
 
-// Eq. 6–9 in our conventions (DESIGN.md §2), one resolution per mouse:
+// Eq. 6–9 in our conventions (docs/design.md#frames-and-conventions), one resolution per mouse:
 //  - Eq. 6: θ_i from the direction of the push's summed counts. The push
 //    moved every sensor by (d, 0) in the robot frame, i.e. by R(−θ)(d, 0) in
 //    the mouse's (forward, left) frame = (−Σdy, −Σdx)/c, so

@@ -33,7 +33,8 @@ KnownTwist known_twist(const Maneuver& m) noexcept {
 }
 
 Eigen::Vector2d displacement(double theta, double cx, double cy, const CountSum& s) noexcept {
-  // DESIGN.md §2: (forward, left) = (−Δy / c_y, −Δx / c_x), rotated by θ.
+  // docs/design.md#frames-and-conventions: (forward, left) =
+  // (−Δy / c_y, −Δx / c_x), rotated by θ.
   const double fwd = -s.dy / cy, left = -s.dx / cx;
   const double c = std::cos(theta), sn = std::sin(theta);
   return {c * fwd - sn * left, sn * fwd + c * left};

@@ -1,4 +1,5 @@
-// Estimator: frames → aligned per-step displacements → fit → pose (DESIGN.md §3).
+// Estimator: frames → aligned per-step displacements → fit → pose
+// (docs/design.md#estimation).
 #include "odomice/estimator.hpp"
 
 #include <algorithm>

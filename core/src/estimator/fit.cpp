@@ -1,4 +1,4 @@
-// The two per-step fits (DESIGN.md §3): the linear twist fit and the paper's
+// The two per-step fits (docs/design.md#the-twist-fit): the linear twist fit and the paper's
 // Lu–Milios point-pair fit. Both closed form, O(k), no allocation.
 #include <cmath>
 #include <string>

@@ -73,8 +73,9 @@ constexpr ArcPiece kArcsPattern[] = {
     {0.30 * kPi / 2, 1.0 / 0.30},        // left, r 0.30 m, 90°
 };
 
-// The fast drive: a match robot's moves (DESIGN.md's sensors are rated
-// 0.7 m/s; a match robot drives 1–2 m/s and turns at several rad/s).
+// The fast drive: a match robot's moves (a sensor's default limit,
+// kDefaultMaxSensorSpeedMps, is 0.7 m/s; a match robot drives 1–2 m/s and
+// turns at several rad/s).
 constexpr double kFastSpeed_m_s = 1.6;
 constexpr double kFastAccel_m_s2 = 2.5;
 constexpr double kFastTurnRate_rad_s = 5.0;

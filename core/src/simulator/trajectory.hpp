@@ -66,7 +66,7 @@ class Trajectory {
   Pose2 end_pose_;
 };
 
-// The scenario of DESIGN.md §6, starting at t_start_s (idle first and last).
+// The scenario (docs/design.md#simulator), starting at t_start_s (idle first and last).
 Result<Trajectory> build_trajectory(const SimulationOptions& options, double t_start_s);
 
 }  // namespace odomice::sim
