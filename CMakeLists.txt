@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
 project(odomice VERSION 1.0.0 LANGUAGES C CXX
         DESCRIPTION "Dead-reckoning odometry from several optical mice")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # odomice_core: the Qt-free library the CLI, the GUI and a robot's runtime link.
 add_library(odomice_core SHARED)
 add_library(odomice::core ALIAS odomice_core)

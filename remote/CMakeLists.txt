@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # odomice_remote: the Foxglove WebSocket server behind `odomice serve`
 # (docs/remote-protocol.md). Qt-free, and apart from odomice_core so a
 # robot's runtime never needs the websocket dependencies.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Configures and builds odomice into build/ (Ninja, -j2, ccache when present).
 # Extra arguments go to the CMake configure step; ODOMICE_BUILD_TARGETS
 # (space-separated) builds only those targets (command 1 builds just the

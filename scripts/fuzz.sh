@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds the libFuzzer targets (clang, ASan + UBSan; `cmake --preset fuzz`
 # into build-fuzz/) and runs each for N seconds (default 60), one after the
 # other, starting from the committed seed corpus (tests/fuzz/corpus/) and the

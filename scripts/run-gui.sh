@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Command 1 of the README: installs what is missing, builds, starts odomice-gui
 # (on the built-in simulated robot when no mice are plugged in). Builds only
 # the programs (odomice-gui and the odomice CLI), not the test suite, so a

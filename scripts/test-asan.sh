@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The unit and device tiers under AddressSanitizer + UndefinedBehaviorSanitizer
 # (CMakePresets.json `asan`: Debug at -O1, no GUI, no benchmarks) in
 # build-asan/. Any sanitizer report aborts its test. scripts/test.sh (CI)

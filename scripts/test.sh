@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Command 2 of the README: installs what is missing, builds, runs the whole
 # test suite except the benchmarks (label bench, docs/performance.md).
 #

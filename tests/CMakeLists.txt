@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Test tiers are CTest labels (docs/design.md#testing): unit, cli, gui, device, bench.
 #
 # odomice_add_qtest(NAME SOURCES a.cpp... LABELS unit... [LIBS ...] [TIMEOUT s])

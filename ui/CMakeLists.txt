@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # odomice_ui: Qt 6 Widgets + QCustomPlot views binding to odomice_core. One
 # library; its folders show the roles (as PulseView's pv/views, pv/dialogs,
 # pv/toolbars, pv/data). Headers are included from this directory, by folder:

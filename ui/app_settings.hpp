@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // AppSettings: what persists between runs (QSettings): the last calibration,
 // recent recordings, the window's geometry and dock layout.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // How a mouse's health looks, the same in every view (the mice table's
 // status light, the health timeline, the speed gauge): one colour and one
 // short label per MouseHealth state, and the tooltip sentence.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MainWindow: assembles the views and binds them to one TrackingSession.
 // No logic of its own: the session tracks, the views draw (views/), and one
 // small part per job does what the menus ask (actions/) — SourceActions

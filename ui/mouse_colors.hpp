@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One colour per calibrated mouse, the same in every view (table, path, plots).
 #pragma once
 

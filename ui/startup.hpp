@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // startup: which source the application opens first (docs/design.md#command-line):
 // --replay REC → that recording; --simulate → the simulator; otherwise the
 // live mice when any are plugged in and a calibration is known, else the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TrackingSession: the GUI thread's side of one tracking run. It opens the
 // chosen source (SourceSpec), starts an AcquisitionWorker (the thread that
 // owns Source + Estimator), and drains the worker's buffer on a QTimer —

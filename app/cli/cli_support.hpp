@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Helpers shared by the odomice subcommands: exit codes and error reporting.
 // Errors go to stderr as one line "odomice: <message>" (docs/design.md#command-line).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice calibrate: maneuver recordings → calibration JSON (docs/design.md#calibration).
 // -o is written (atomically) only after everything succeeded; an existing -o
 // is read first, to check the spin and to print the per-parameter change.

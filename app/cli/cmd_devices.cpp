@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice devices: the mice on this computer (docs/design.md#command-line).
 #include <cstdio>
 #include <memory>

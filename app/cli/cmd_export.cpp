@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice export: a calibration for the robot's own runtime (docs/design.md#command-line):
 // a self-contained C header, a plain JSON, or a ROS 2 style YAML file.
 #include <cstdio>

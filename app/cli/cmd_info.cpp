@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice info: per-device statistics of a recording (docs/design.md#command-line).
 #include <cstdio>
 #include <memory>

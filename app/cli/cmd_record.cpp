@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice record: live mice into a libinput-record YAML file (docs/design.md#recordings).
 //
 // Times are written relative to the first event (as `libinput record`

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice serve: the robot's pose, mouse health and raw frames over the
 // Foxglove WebSocket protocol (docs/remote-protocol.md), from the live mice
 // or a recording replayed in real time (--speed).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice simulate: drive the built-in simulated robot through a scenario and
 // write what its mice reported as a recording (plus the true path and the
 // faults it simulated, with a one-line summary of them on stderr).

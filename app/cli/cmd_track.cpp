@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice track: the robot's path from a recording, or from the live mice
 // (live_cli.cpp). A Tracker with one sink: the pose CSV or the MCAP run.
 #include <memory>

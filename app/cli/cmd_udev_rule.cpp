@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice udev-rule: print a udev rule that hides the calibrated mice from the
 // desktop (docs/design.md#command-line; the text and its reasons: odomice/udev_rule.hpp).
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The odomice subcommands (docs/design.md#command-line): what each one's options parse
 // into, and the function that runs it. command_line.cpp fills these structs
 // from argv (the only file that uses CLI11: its inline code costs 9 s at -O2

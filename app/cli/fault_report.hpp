@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fault_report.hpp — what `odomice simulate` says about the faults it made.
 //
 // The ground truth of simulated_faults() as a CSV for scoring detection

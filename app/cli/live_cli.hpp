@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Helpers of the live-mice subcommands (devices, record, live track).
 #pragma once
 

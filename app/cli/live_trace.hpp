@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // live_trace.hpp — the live estimator's input, written as it happens, when
 // the environment variable ODOMICE_LIVE_TRACE names a file (live `odomice
 // track`; not part of the command line).

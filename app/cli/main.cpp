@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice — command-line front end (docs/design.md#command-line). Thin: parses arguments,
 // calls the core, maps errors to exit codes (0 ok, 1 runtime, 2 bad input).
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Per-device statistics of a recording, as `odomice info` prints them.
 #pragma once
 

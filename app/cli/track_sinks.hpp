@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The CLI's StepSinks (odomice/tracker.hpp) and the estimator options its
 // tracking subcommands share.
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A robot's runtime using odomice: a standalone project built against the
 # installed package (the .deb, or `cmake --install` into any prefix):
 #   cmake -S . -B build [-DCMAKE_PREFIX_PATH=/where/odomice/is] && cmake --build build

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // robot-runtime: print the robot's pose 50 times a second with odomice.
 //
 //   robot-runtime CAL.json              the calibrated mice, live

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The served channels: the core's topics, schemas and encoders
 // (odomice/foxglove_json.hpp) under the server's channel ids.
 #include "odomice/remote/channels.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // parse_client_message: one client WebSocket message → what to do with it.
 // See odomice/remote/client_message.hpp for the contract.
 #include "odomice/remote/client_message.hpp"

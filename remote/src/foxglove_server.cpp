@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // FoxgloveServer over websocketpp + standalone asio (Debian's packages).
 //
 // Compiled as C++17 (remote/CMakeLists.txt): websocketpp 0.8 does not build

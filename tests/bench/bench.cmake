@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Benchmarks: label `bench`, excluded from CI (ctest -LE bench). Each compares
 # against a baseline in the same run and prints the ratio.
 #

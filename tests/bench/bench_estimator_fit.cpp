@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The per-step fits: fit_point_pairs (paper Eq. 3–5, closed form) against
 // Eigen::umeyama (SVD) on the same point sets, and fit_twist beside them.
 // Prints the speed ratio (target >= 10x) and checks both agree within 1e-9.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Live-like throughput of the desktop application: 4 mice × 1 kHz through
 // the acquisition thread and the step buffer into the GUI thread, with the
 // whole window (path view, mice table, residual and twist plots) on screen.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Replot time of a one-hour path: every point vs the PathDecimator level the
 // path view draws (QCPCurve has no adaptive sampling). Target: <= 16 ms
 // (one 60 Hz frame) with an hour of data at 1 kHz, printed with the ratio.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Is the GUI thread ever blocked during a replay at 16×? The whole window
 // (path view, mice table, residual and twist plots, replay bar) replays
 // (1) the simulator (4 mice, arcs) and (2) the 30-min 4 × 1 kHz recording

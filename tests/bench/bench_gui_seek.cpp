@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Seek latency in odomice-gui's replay of a 30-min recording (4 mice at
 // 1 kHz, 7.0 M frames, 1.68 GB; the file bench_track writes, reused):
 // from TrackingSession::seek() to the history holding the steps up to the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Live-path latency with 4 fake umockdev mice at 1 kHz (run under
 // umockdev-wrapper). A writer thread plays the kernel: every 250 µs one of
 // the mice (round robin, so each reports at 1 kHz, out of phase) queues a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Loading a large recording: odomice's line-oriented streaming reader vs
 // yaml-cpp's YAML::LoadFile on the same file (the "just use a YAML library"
 // baseline). The file (≥ 200 MB, 4 mice at 1 kHz, written by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Throughput of the simulator: one hour of 4 mice at 1 kHz (14.4 M polls),
 // against a baseline that only draws the random numbers such a run needs
 // (one jitter + two noise Gaussians per poll) — the floor of any simulator

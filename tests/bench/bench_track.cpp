@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // End-to-end tracking throughput and memory: 30 minutes (ODOMICE_BENCH_MINUTES)
 // of 4 mice at 1 kHz from the simulator (arcs).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scale of the one tracking run (odomice/tracker.hpp): can a live Tracker
 // keep up with 8 gaming mice polling at 8 kHz (64,000 reports/s)?
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Benchmarks of the desktop application (need Qt Widgets + QCustomPlot).
 if(ODOMICE_BUILD_GUI)
   odomice_add_benchmark(bench_gui_replot SOURCES bench/bench_gui_replot.cpp LIBS odomice_ui)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Live-mice latency benchmark (label bench): fake umockdev mice, so the
 # binary runs under umockdev-wrapper (odomice_fake_testbed: tests/device/device.cmake).
 add_executable(bench_live_latency bench/bench_live_latency.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A recording larger than 2 GiB (issue 8): streamed, in constant memory.
 //
 // Label `bench` (not in CI): the first run writes a 40-minute recording of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // End to end: odomice simulate → calibrate → export (docs/design.md#command-line), with the
 // real binary, real files and real compilers for the C header.
 #include <QFile>

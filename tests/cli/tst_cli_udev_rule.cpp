@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `odomice udev-rule CAL.json` end to end (docs/design.md#command-line): the rule that hides
 // the calibrated mice from the desktop, its syntax, and the one-line errors.
 #include <QFile>

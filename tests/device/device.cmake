@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Device tests (label device): the real libudev / libevdev code against fake
 # mice made with umockdev (../shared/TESTING-DEVICES.md). In-process test beds
 # need the umockdev preload, so those binaries run under umockdev-wrapper;

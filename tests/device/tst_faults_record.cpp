@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `odomice record` killed with SIGKILL mid-run (a laptop running flat is
 // worse, but SIGKILL is the harshest a test can do): nothing that the
 // recorder flushed may be lost, and the file must read back up to its last

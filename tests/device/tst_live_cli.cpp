@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // End-to-end tests of `odomice devices` and `odomice record` against fake
 // mice: the test writes umockdev files (device description, ioctl dumps,
 // evemu events) and runs `umockdev-run ... -- odomice ...`.

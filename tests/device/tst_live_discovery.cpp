@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Device tests of mouse discovery: which umockdev devices are mice, and what
 // we learn about each (node, name, phys, port, ids, MOUSE_DPI).
 #include <QTest>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The robot runtime (odomice/odometer.hpp) on live mice: umockdev fake mice
 // (runs under umockdev-wrapper), reports written in real time. Checks what
 // only the live path does: opening just the calibrated ports, the pose of a

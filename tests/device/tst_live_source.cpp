@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Device tests of LiveSource: the real libevdev reader thread against umockdev
 // fake mice (runs under umockdev-wrapper). Motion is injected as raw
 // input_events into each fake node; the truth is what we wrote.

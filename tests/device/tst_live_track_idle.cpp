@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Live `odomice track` while the mice are still (issue 4): a mouse that does
 // not move sends nothing, yet a robot's runtime reading the rows must see
 // that the robot stands still, so steps close on wall-clock time too. Three

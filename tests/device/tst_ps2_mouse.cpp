@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests of the PS/2-emulation fallback (/dev/input/mouseN): the packet
 // parser on byte tables, and Ps2Source reading through a pipe the test feeds.
 #include <QTest>

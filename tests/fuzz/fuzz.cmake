@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # libFuzzer targets (ODOMICE_BUILD_FUZZERS=ON, clang only; `cmake --preset
 # fuzz`). One binary per parser; the work is in fuzz_harness.cpp, which the
 # unit test tst_fuzz_regressions also links to replay the reproducers in

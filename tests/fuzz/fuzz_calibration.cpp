@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_calibration.cpp — libFuzzer entry point; the work is in fuzz_harness.cpp.
 #include <cstddef>
 #include <cstdint>

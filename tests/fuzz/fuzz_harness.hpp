@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_harness.hpp — what each fuzz target does with one input, shared by
 // the libFuzzer binaries (tests/fuzz/fuzz_*.cpp) and the unit test that
 // replays their crash reproducers (tests/unit/tst_fuzz_regressions.cpp).

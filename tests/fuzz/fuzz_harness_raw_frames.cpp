@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The RawFrames decoder's harness (contract in fuzz_harness.hpp): the bytes
 // are one /odomice/frames message as odomice-gui receives it. The same bytes
 // also go through the message-data and advertise readers (no contract beyond

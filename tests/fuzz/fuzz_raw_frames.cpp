@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_raw_frames.cpp — libFuzzer entry point for the /odomice/frames
 // decoder (odomice/foxglove_decode.hpp); the work is in fuzz_harness_raw_frames.cpp.
 #include <cstddef>

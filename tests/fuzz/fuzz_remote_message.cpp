@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_remote_message.cpp — libFuzzer target for the remote stream's client
 // message parser (odomice/remote/client_message.hpp): every input is tried
 // as a text and as a binary WebSocket message, and the contract every

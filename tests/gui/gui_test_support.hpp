@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the GUI tests share: simulated recordings, the CLI's own tracking loop
 // as the reference, and answering the modal dialogs a menu action opens
 // (file choosers, the A/B method, the end mark) the way a user would.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where the mice's health shows in the window (issue "Mice that fail the way
 // real mice fail", item 5): the health timeline under the residual plot, the
 // mice table's tooltip, the speed gauge and the coasting warning of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The window's functions a team uses after (or during) a run, driven through
 // its menu actions and dialogs as a user would (offscreen): the A/B re-run,
 // the measured end mark, exports, persistent settings, errors in the window

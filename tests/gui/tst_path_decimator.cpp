@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PathDecimator (what the path view draws), TrackHistory's truncation and
 // outlier marks, FrameLog (what a seek back re-reads) and MouseActivity
 // (which row lights up): numbers against constructed paths and activity.

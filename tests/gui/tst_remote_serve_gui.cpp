@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // "Connect to robot…" end to end against the real `odomice serve` (not a
 // scripted server): the CLI replays a simulated recording over the Foxglove
 // WebSocket protocol on loopback, odomice-gui connects through its dialog,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // "Connect to robot…": odomice-gui tracking a robot's Foxglove WebSocket
 // stream (ui/remote/remote_source.*). A QWebSocketServer on its own thread plays a
 // tiny scripted Foxglove server (serverInfo, advertise, then /odomice/frames

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Seeks back and forth, pose resets and source switches: the history the
 // views draw stays consistent with what the acquisition thread did.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Simulator menu end to end (offscreen): choosing a drive or switching a
 // simulated fault on reopens the simulator with it, and it reaches the
 // frames — the estimator sees the lifted mouse go quiet in exactly the

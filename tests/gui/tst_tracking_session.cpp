@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The desktop application end to end (offscreen): the session's acquisition
 // thread, the views it feeds, and the window's source switching.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Interop area: MCAP export. tst_mcap_writer checks the writer's bytes
 # (unit); tst_mcap_interop reads `odomice track -o RUN.mcap` back with the
 # npm package @mcap/core under Node.js (tests/interop/node, `npm ci` in

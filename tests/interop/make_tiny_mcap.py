@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 # Writes tests/interop/data/tiny.mcap, the golden file of tst_mcap_writer:
 # the MCAP spec's layout (mcap.dev/spec) laid out by hand, independently of
 # the C++ writer, with zlib's CRC-32. One schema "S" (encoding "E", data "{}"),

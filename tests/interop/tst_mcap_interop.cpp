@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `odomice track -o RUN.mcap` read back with an independent MCAP reader: the
 // npm package @mcap/core (McapIndexedReader with every CRC checked, and
 // McapStreamReader) under Node.js, through tests/interop/node/read_mcap.js,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Every link of the documentation resolves, and so does every reference from
 # the code to a documentation section (docs/design.md#testing):
 #  - in README.md, CHANGELOG.md, SECURITY.md and docs/**/*.md, every relative

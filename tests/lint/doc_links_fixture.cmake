@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The link check finds what it must: run doc_links.cmake on a fixture
 # (fixtures/doc_links/) with four broken references among good links,
 # fenced code, inline code and URLs, and expect exactly those four, each

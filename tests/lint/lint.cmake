@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Source checks (no build): documentation links and code references to
 # docs/ sections resolve (docs/design.md#testing); a fixture with broken
 # links proves the check reports them.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Exactly one place outside the estimator's own files builds an Estimator:
 # odomice::Tracker (core/include/odomice/tracker.hpp). Every program drives
 # the estimator through it, so a timing or health rule lands in one place

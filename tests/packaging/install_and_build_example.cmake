@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The installed CMake package, end to end (cmake -P; tests/packaging/packaging.cmake):
 #  1. `cmake --install` the build into a DESTDIR staging prefix, as the .deb would;
 #  2. the installed odomice*.cmake files: a version file, no build or source paths;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The GUI's "Hide calibrated mice from the desktop…" (File menu): it shows the
 // same rule as `odomice udev-rule` for the calibration in use, Copy puts it on
 // the clipboard, Save writes it; a calibration without USB ports is an error

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // raw_ws_client.hpp — a minimal hand-made WebSocket client for the tests
 // that need what no well-behaved client does: stop reading its socket
 // (a stalled viewer, with a tiny receive buffer so the stall shows at once)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Remote stream (odomice serve, docs/remote-protocol.md).
 #  - tst_remote_messages (unit): the client-message parser, the encoders, the
 #    documented schemas, the fuzz corpus + reproducers; no sockets.

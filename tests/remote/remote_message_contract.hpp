@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // remote_message_contract.hpp — what every caller of parse_client_message
 // relies on, checked for one input. Shared by the fuzz target
 // (tests/fuzz/fuzz_remote_message.cpp, which aborts on a violation) and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The client side of the remote protocol (odomice/foxglove_decode.hpp): the
 // /odomice/frames decoder against the encoder both the server and the MCAP
 // export use (round trips for every frame kind and device list), its error

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `odomice serve` on live (fake, umockdev) mice, watched by the independent
 // Node.js Foxglove client: the raw frames arrive complete (what lets a
 // remote odomice-gui run its own estimator), the served poses are the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Unit tests of the remote stream's pure parts (no sockets): the client
 // message parser, the channel encoders, the documented schemas, and the
 // replay of the fuzz corpus / crash reproducers through the parser contract.

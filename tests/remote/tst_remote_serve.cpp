@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // End-to-end tests of `odomice serve` (docs/remote-protocol.md) with a real,
 // independent client: @foxglove/ws-protocol's FoxgloveClient under Node.js
 // (tests/remote/node/client.js), plus a hand-made raw socket client for what

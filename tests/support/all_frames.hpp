@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // all_frames.hpp — a finite source read to its end into memory: a recording
 // file, or a simulated drive with its true path, for the tests that check
 // every frame or sum them (tests/support is on every Qt test's include path).

@@ -1,1 +1,2 @@
+// SPDX-License-Identifier: MIT
 // Anchor translation unit of the shared test precompiled headers (tests/CMakeLists.txt).

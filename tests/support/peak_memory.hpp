@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // peak_memory.hpp — the process's resident memory from /proc/self, for the
 // tests that bound how much a long read or run grows it (tests/support is
 // on every Qt test's include path). Linux only, like the tests using it.

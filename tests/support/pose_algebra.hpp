@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pose_algebra.hpp — SE(2) composition for tests that check a path against a
 // reference moved by a pose reset or a start pose (tests/support is on every
 // Qt test's include path).

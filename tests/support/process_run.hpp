@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // process_run.hpp — run a program to completion from a test: exit code and
 // both output streams, killed after a timeout (exit_code -1). The one runner
 // the CLI-driving tests share (tests/support is on every Qt test's include

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // read_file.hpp — a whole file's bytes for a test that compares or parses
 // what a program wrote (tests/support is on every Qt test's include path).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // synthetic_mice.hpp — frames generated analytically from a known constant
 // twist, for the estimator's stream tests: mice at known positions and
 // polling phases, exact integer counts with the remainder carried, and a

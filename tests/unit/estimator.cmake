@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tests of the estimator area (label unit).
 odomice_add_qtest(tst_estimator_fit SOURCES unit/tst_estimator_fit.cpp LABELS unit LIBS Eigen3::Eigen)
 odomice_add_qtest(tst_estimator_stream SOURCES unit/tst_estimator_stream.cpp LABELS unit)

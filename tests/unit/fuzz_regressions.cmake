@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fuzzing (docs/design.md#testing): the harness each libFuzzer target runs, the unit
 # test that replays every committed reproducer through it under the normal
 # build (label unit; under the asan preset it runs with the sanitizers), and

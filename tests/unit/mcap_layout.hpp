@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An MCAP file taken apart record by record for tst_mcap_writer, from the
 // spec (mcap.dev/spec) and independently of the writer: the test then checks
 // each field against what it wrote. Chunks are decompressed with libzstd's

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tests of the robot runtime (odomice/odometer.hpp).
 odomice_add_qtest(tst_odometer SOURCES unit/tst_odometer.cpp LABELS unit TIMEOUT 60)
 # The one tracking run (odomice/tracker.hpp, tracking_run.hpp).

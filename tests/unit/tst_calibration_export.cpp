@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Calibration files with solve metadata, and the export formats' details.
 #include <QJsonArray>
 #include <QJsonDocument>

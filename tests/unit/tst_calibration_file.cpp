@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Calibration JSON: round trip, unknown keys kept, every bad field named,
 // atomic save never touching the previous file on failure.
 #include <QDir>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Calibration's lift-off and over-speed rejection against the simulator:
 // healthy maneuvers of every kind over many seeds are never rejected (false
 // rejections counted, 0 allowed), at the default speeds and slow ones.

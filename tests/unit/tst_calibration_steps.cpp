@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The guided calibration step machine, one transition at a time, fed by the
 // simulator through the Source interface (frames pushed as a GUI would).
 #include <QTemporaryDir>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Calibration rejects a maneuver in which a mouse lifted off or went past
 // its tracking speed (issue "Mice that fail the way real mice fail", item 3),
 // naming the mouse and the moment — and rejects no healthy one: a slow push

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Unit tests of the two per-step fits: exact recovery of rigid motions,
 // weights, degenerate input (docs/design.md#the-twist-fit).
 #include <QTest>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Stream tests of the Estimator on frames generated analytically from a
 // known constant twist: time alignment across polling phases, still mice as
 // measurements, removed / silent / dropped mice, outliers, step grid, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The figures of docs/performance.md#mice-that-fail: for each way a real
 // mouse fails, ten seeds of a simulated drive with five mice at general
 // angles, tracked at 10 ms steps with a perfect calibration, against the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Faults a competition day brings (issue "Reliability"), each with its
 // outcome asserted: recordings with timestamps going backwards, duplicated
 // frames, a declared but silent device, 8 mice; one mouse sending ±32767 per

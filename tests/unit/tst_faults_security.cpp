@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Security properties (issue 8) that a test can check:
 //  - paths inside files are never opened: a calibration's mice[].device.node
 //    (and name/port) only match devices; `odomice info`, `track`, `export`,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Replays the fuzz targets' inputs through the same harness the libFuzzer
 // binaries run (tests/fuzz/fuzz_harness.cpp), in the ordinary build:
 //  - every seed in tests/fuzz/corpus/<target>/ is a real-format example and

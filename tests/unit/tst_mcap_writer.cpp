@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The MCAP writer's bytes (core/src/interop/mcap_writer.cpp) against a file
 // laid out by hand from the spec (tests/interop/make_tiny_mcap.py, zlib's
 // CRC-32), a zstd-compressed file taken apart record by record

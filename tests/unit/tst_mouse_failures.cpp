@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The estimator against mice that fail the way real mice fail, on frames
 // generated analytically (synthetic_mice.hpp): lift-off left out within two
 // report periods, slow motion not mistaken for it, a sensor past its speed

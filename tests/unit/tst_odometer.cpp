@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Unit tests of the robot runtime (odomice/odometer.hpp): an Odometer is an
 // Estimator behind a worker thread, so on the same frames it must give the
 // same poses bit for bit; what it adds (callback, polling, pacing, reset,

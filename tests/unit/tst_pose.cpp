@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Unit tests of the SE(2) step integration and angle wrapping.
 #include <QTest>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Unit tests of the pose CSV columns (odomice/pose_csv.hpp): the per-mouse
 // health words and the coasted flag come after every older column, and
 // read_pose_csv reads files with and without them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bad input: every broken recording gives a typed error whose message names
 // the file and line, never a crash; a cut-off final frame is a warning and
 // the frames before it are kept.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading real and realistic recordings: the shared evemu files (expected
 // numbers computed here from the raw text, independently of the reader) and
 // a hand-written 2-device `libinput record` fixture.

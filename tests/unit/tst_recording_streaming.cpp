@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The reader streams: reading a ~50 MB recording must not grow the process's
 // peak resident memory by more than a small, file-length-independent bound.
 #include <QFile>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // RecordingWriter: round trip through our reader, libinput's own tools
 // accept the file, spooling/flush semantics.
 #include <QFile>

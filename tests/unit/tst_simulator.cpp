@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The simulator against the truth it claims: trajectories end where the
 // geometry says, every mouse's summed counts equal counts_for() of its
 // sensor's integrated robot-frame displacement (only quantisation when noise

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The simulator's real failures (issue 17) against the truth they claim:
 // lift-offs (fixed, random, the bumpy drive's seams), the tracking speed
 // limit, wrong height, USB stalls and surface patches — each checked in the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // StreamClock (odomice/stream_clock.hpp): "now" on the frames' clock is the
 // newest stamp + the wall time since it was read − the margin. Wall times
 // are passed in, so the expected values are exact integers (µs); one test

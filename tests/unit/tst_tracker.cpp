@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Unit tests of the one tracking run (odomice/tracker.hpp, tracking_run.hpp):
 // a Tracker is an Estimator with sinks, so on the same frames it must give
 // the same steps bit for bit as the Estimator itself (the reference here);

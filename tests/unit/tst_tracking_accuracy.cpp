@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // End-to-end accuracy of the estimator against the simulator's truth
 // (docs/design.md#estimation, docs/design.md#testing): noise-free arcs, a
 // faulty mouse among four, and the paper's square experiment over several

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // UMBmark (Borenstein): per-run end errors, centres of gravity and
 // E_max,syst against hand-computed numbers, against the simulator's truth
 // (a known systematic scale error predicts the end of each square exactly),

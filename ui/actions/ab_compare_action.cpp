@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "actions/ab_compare_action.hpp"
 
 #include <QFileDialog>

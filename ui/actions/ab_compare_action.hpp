@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // AbCompareAction: the A/B comparison. Asks for B (another calibration file
 // and/or the other method), re-runs the current source as B on a worker
 // thread (model/rerun.hpp: as `odomice track` does, up to the time shown)

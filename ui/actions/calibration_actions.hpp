@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CalibrationActions: the Calibration menu — the wizard (issue 6) on the
 // current source kind, compared with (and by default replacing) the
 // calibration tracked with now; the Surface switcher (the checked surface

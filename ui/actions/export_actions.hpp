@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ExportActions: the File menu's exports — the path as CSV, the run as MCAP,
 // a plot as PNG or PDF. Each asks for a file name, then writes it through
 // exporters.hpp; the *To() functions are what happens once the name is

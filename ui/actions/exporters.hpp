@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // exporters: the run's path as a pose CSV (docs/design.md#pose-csv, written atomically),
 // the run as MCAP, and any plot as PNG or PDF (by the file's suffix).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // RecordAction: the checkable "Record" action (toolbar and File menu).
 // Checking it asks for a file and starts recording the current session to
 // it (libinput-record YAML); unchecking stops. It follows the session: a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SimulatorActions: the Simulator menu — which drive the GUI's simulator
 // runs (free arcs, a fast match drive, a bumpy playfield with mat seams) and
 // which simulated faults its robot has (one mouse lifting off, one too slow,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SourceActions: from "the user wants that source" (the toolbar's
 // SourceCombo, the File menu) to an open session. Asks what the choice still
 // needs (a recording or calibration file dialog, ConnectDialog for a robot's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // build_window_actions: the main window's toolbars (Source, View) and menus
 // (File, View, Analysis, Simulator, Calibration, Window) — which action sits
 // where and which part it triggers. The parts do the work (SourceActions,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CalibrationWizard: the guided calibration (issue 6) as a QWizard whose
 // pages only bind to the core's CalibrationSteps through one
 // CalibrationContext: Mice → Forward push → Spin → Lateral push (optional)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The free drive (optional): arcs or a figure eight; every step is one
 // rigid-body constraint, and its residual checks the whole calibration.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ExportPage: the saved calibration exported for a robot's own runtime —
 // a C header, the minimal JSON or a ROS 2 style YAML (calibration_export).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The forward push: θ of every mouse and its resolution along the push.
 #pragma once
 

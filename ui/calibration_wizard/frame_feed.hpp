@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FrameFeed: frames of one Source handed to the GUI thread on a timer, for
 // the calibration wizard. Finite sources (the simulator, a recording) are
 // read paced by a PacedReader at `speed` stream seconds per wall second

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a calibration issue (a solver warning or solve error) asks of the
 // wizard's user: which step it belongs to and whether that step needs a
 // redo — decided from the issue's code and maneuver only. The text is for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // LaserIllustration: the paper's spin procedure (Section 5.3) as four
 // pictures drawn with QPainter — 1 a laser pointer fixed on the robot,
 // 2 its spot marked on a far wall, 3 the robot turned just under N turns,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The lateral push (optional): the only maneuver that separates a mouse's
 // two axis resolutions (docs/design.md#why-a-lateral-push).
 #pragma once

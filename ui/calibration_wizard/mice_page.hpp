@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MicePage: which mice take part. Lists the devices of the wizard's origin
 // (the simulator's, a recording's, or the live mice; a mouse that moves
 // lights up — wiggle one to find it), mounting hints, and the robot drawn

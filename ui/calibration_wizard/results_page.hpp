@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ResultsPage: solves (CalibrationSteps::solve, joint method) when entered
 // and shows the result: per mouse θ (°), position (cm) and resolution
 // (counts/cm per axis) each ± 1σ, the residual of every maneuver, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // RobotPicture: the robot seen from above (x forward = up on screen, y left
 // = left), its origin (centre of rotation) and each mouse drawn at its
 // pose: a mouse-shaped outline whose nose points along θ, its sensor as a

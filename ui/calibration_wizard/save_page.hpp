@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SavePage: the surface name and the file; "Save" (a commit page: no way
 // back once saved) writes through CalibrationSteps::save (atomic). Until
 // then — and on Cancel — the previous calibration file is untouched.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The spin: N turns about the robot's centre of rotation, timed with the
 // paper's laser-pointer procedure (Section 5.3), four illustrated steps.
 // Gives every mouse's position.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // StepPanel: the wizard's side list of steps with their state (to do / in
 // progress / done / needs redo / skipped), the current one in bold, and the
 // reason a step needs a redo as its tooltip — the way calibration tools

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SurfaceMenu: the main window's "Surface" switcher — the recent
 // calibrations by surface name (SurfaceStore), rebuilt each time it opens;
 // choosing one emits the calibration's path, the current one is checked.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SurfaceStore: the recent calibrations by surface name ("EUROBOT
 // playfield", "workshop floor", …), newest first, kept in the application's
 // QSettings beside AppSettings' keys. The wizard adds to it when it saves;

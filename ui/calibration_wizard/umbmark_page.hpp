@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // UmbmarkPage: Borenstein's UMBmark check of the calibration just saved.
 // Guides clockwise and counter-clockwise squares (the simulator's buttons
 // drive umbmark-cw / umbmark-ccw; recordings: one file per run; live: Start

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ConnectDialog: "Connect to robot…" asks for the HOST:PORT of a robot's
 // `odomice serve` (default 127.0.0.1:8765); only a well-formed address can
 // be accepted.

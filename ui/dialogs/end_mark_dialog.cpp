@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "dialogs/end_mark_dialog.hpp"
 
 #include <QDialog>

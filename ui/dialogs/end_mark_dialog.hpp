@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ask_end_mark: the measured true end position of a run (tape measure on the
 // playfield, as the paper's Table 2), in metres in the world frame.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // UdevRuleDialog: shows the udev rule that hides the calibrated mice from the
 // desktop (odomice/udev_rule.hpp, as `odomice udev-rule CAL.json` prints it),
 // with Copy and Save…. Installing it needs root, so the dialog only hands the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // AcquisitionWorker: the acquisition thread. It owns the Source, a Tracker
 // and the TrackingRun that reads one into the other (odomice/tracker.hpp,
 // tracking_run.hpp: the same run as every other program's), and while

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HealthSpans: each mouse's health over stream time as spans of one state —
 // what the health timeline draws. Consecutive steps in the same state merge
 // into one span, so memory grows with the changes of state, not with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MouseActivity: per calibrated mouse, the report rate and whether it is the
 // only one moving — what lets a user lift one mouse, rub it on the table and
 // see its row light up ("which one is which?"). Fed with the per-batch frame

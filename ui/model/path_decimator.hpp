@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PathDecimator: a polyline kept at several levels of detail, built as points
 // arrive, so a view can draw an hour-long path with about one point per
 // pixel (QCPCurve has no adaptive sampling: it would draw every point).

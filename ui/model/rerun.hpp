@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // rerun: track a source to its end (or to `until_s`) as fast as
 // possible, the way `odomice track` does, and return the path — what the
 // A/B comparison overlays. Qt-free; runs on any thread.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // simulator_faults: the failures the GUI's Simulator menu can switch on, each
 // applied to one mouse of the simulated robot when the simulator opens.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SleeveSimplifier: streaming polyline simplification with a bounded error
 // (Zhao & Saalfeld's sleeve fitting), what CachedCurve runs on the
 // PathDecimator level it draws. The level keeps a point every ~2 px

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // source_opening: from "what the user picked" (SourceSpec) to an open Source,
 // the calibrated mice and the device → mouse map, ready for an Estimator.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // StepBatch: what the acquisition thread hands to the GUI thread in one go —
 // the estimator's steps (flattened: per-mouse values in mouse-major rows of
 // `mouse_count`), per-mouse frame activity, and the stream's progress.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // StepBuffer: the one lock-protected hand-over between the acquisition thread
 // (producer) and the GUI thread (consumer, drains on a timer). StepBatch
 // (step_batch.hpp) is the plain data that crosses; this is the mutex it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TrackHistory: everything the views draw, accumulated on the GUI thread
 // from drained StepBatches. Time series cover the whole run; the path (and
 // each mouse's sensor track in world coordinates) restarts at a pose reset.

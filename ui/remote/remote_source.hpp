@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // RemoteSource: a robot's mice over the network — a Source fed by a Foxglove
 // WebSocket client (docs/remote-protocol.md) subscribed to /odomice/frames,
 // so the GUI's own estimator, mice table and plots run unchanged on a remote

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CachedCurve: a QCPCurve showing a growing PathDecimator level, drawn from
 // a cached image of its finished part. A replot whose view did not change
 // (the usual tick: the path grew by a few points) blits the image, strokes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HealthTimeline: one row per calibrated mouse, coloured spans of its health
 // over stream time (ok / outlier / lifted / too fast / noisy / dropped /
 // unplugged, the colours of health_style.hpp), under the residual plot and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // LiveStatus: the status bar field of real-time sources. Live mice: what the
 // reader lost (queue full, red: the path is wrong from there on) or
 // delivered late (a note: the estimator places those frames). A robot's

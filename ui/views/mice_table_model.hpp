@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MiceTableModel: one row per calibrated mouse — name, port, status light
 // (the estimator's health: ok / outlier / lifted / too fast / noisy /
 // dropped events / unplugged, colours of health_style.hpp), report rate and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PathView: the robot's path in the world frame, metres, equal axis scaling.
 // Draws the estimated path (decimated: PathDecimator level ≈ 1 px, from a
 // cached image of its finished part: CachedCurve), each mouse's sensor track

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ReplayBar: play / pause, speed (0.25×–16× and as fast as possible), a seek
 // slider and the stream time. Disabled for live mice (they cannot be paced).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ResidualPlot: each mouse's residual against the fitted twist (mm) over
 // time, in the mouse's colour, with the step's outlier threshold.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SourceCombo: the toolbar's choice of data origin — simulator, a recording,
 // the live mice or a robot's stream ("Connect to robot…"). It only reports
 // the choice; SourceActions (actions/source_actions.hpp) decides what to ask

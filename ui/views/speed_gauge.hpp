@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SpeedGauge: how close the mice's sensors are to losing track. A bar of the
 // sensor nearest its own tracking limit — "sensor speed 0.52 m/s of
 // 0.70 m/s (mouse 3)", the speed its step's motion implies against the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // StatusLine: the window's status bar. Errors and warnings stay up for
 // kKeepProblemMs against news the user did not ask for (end of a run, a
 // background job); replies to the user's own actions show at once. Shows

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TimePlot: base of the plots over stream time (residuals, twist). Appends
 // only the history's new steps to its QCPGraphs (which sample adaptively),
 // shows the replay position as a vertical line, scrolls with the run (last

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TwistPlot: the fitted body twist over time — speed (m/s, left axis) and
 // turn rate (rad/s, right axis).
 #pragma once

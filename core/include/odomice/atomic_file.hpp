@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/atomic_file.hpp — replace a file without ever leaving half of it.
 //
 // A calibration, an export or a udev rule is written to a temporary file in

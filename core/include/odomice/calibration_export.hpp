@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/calibration_export.hpp — saving a calibration result and exporting
 // a calibration for a robot's own runtime.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/calibration_file.hpp — reading and writing calibration JSON.
 //
 // Format: docs/design.md#calibration-json ("format": "odomice-calibration", "version": 1).

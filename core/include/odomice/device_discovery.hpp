@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/device_discovery.hpp — which input devices are mice, and who they are.
 //
 // Enumerates /dev/input/event* through libudev (no device is opened, so

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/error.hpp — the one error type of the core library.
 //
 // The core never prints and never throws across its public API: every

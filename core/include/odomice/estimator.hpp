@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/estimator.hpp — from a stream of mouse frames to the robot's path.
 //
 // docs/design.md#estimation. Frames (in time order, from any Source) are pushed in; the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/foxglove_decode.hpp — reading odomice's remote protocol as a client
 // (docs/remote-protocol.md): the server's binary message data, its
 // `advertise`, and the /odomice/frames (odomice.RawFrames) messages that

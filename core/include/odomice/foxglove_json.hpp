@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/foxglove_json.hpp — the JSON messages and JSON Schemas of
 // odomice's channels (docs/remote-protocol.md), the one encoder of the MCAP
 // export (run_mcap.hpp), `odomice serve` (odomice_remote) and odomice-gui's

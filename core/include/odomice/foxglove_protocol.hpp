@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/foxglove_protocol.hpp — the names of odomice's remote protocol.
 //
 // docs/remote-protocol.md is the contract (Foxglove, Lichtblick, odomice-gui

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/frame.hpp — the stream every source produces and every consumer reads.
 //
 // One motion Frame is the sum of REL_X / REL_Y values a device reported

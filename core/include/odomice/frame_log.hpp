@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/frame_log.hpp — FrameLog: every frame a replay has read, kept in memory (12 bytes each),
 // so a backward seek resumes from an estimator checkpoint and re-reads the
 // frames from here instead of re-opening and re-parsing the source from its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/live_source.hpp — live USB mice through evdev (libevdev), as a Source.
 //
 // One reader thread poll()s every mouse, a udev monitor (hotplug) and a stop

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/log.hpp — the core's only way to say something.
 //
 // The core never writes to stdout/stderr. Warnings that do not stop an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/maneuver_kind.hpp — the kinds of recorded calibration motion.
 //
 // Shared by the solver (what a maneuver imposes, docs/design.md#calibration), the step

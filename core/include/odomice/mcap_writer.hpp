@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/mcap_writer.hpp — a small writer of MCAP files (mcap.dev, format major version 0).
 //
 // MCAP is the robotics ecosystem's log container: Foxglove, Lichtblick and

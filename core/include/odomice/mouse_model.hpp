@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/mouse_model.hpp — one calibrated mouse and the whole calibration.
 //
 // Conventions (docs/design.md#frames-and-conventions): θ is the angle of the mouse's nose from the

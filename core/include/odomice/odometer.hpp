@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/odometer.hpp — the robot runtime: calibrated mice in, robot pose out.
 //
 // The one header a robot's code needs. An Odometer owns a Source (the live

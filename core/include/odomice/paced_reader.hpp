@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/paced_reader.hpp — read a Source up to a point in stream time.
 //
 // For replay at a chosen speed (and for the simulator shown live): the

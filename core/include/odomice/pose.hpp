@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/pose.hpp — planar poses and body twists, SI units (REP 103 frames).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/pose_csv.hpp — poses as CSV (docs/design.md#pose-csv).
 //
 // Header `t_s,x_m,y_m,phi_rad` first; the estimator's rows add the fitted

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/ps2_mouse.hpp — the kernel's PS/2 emulation (/dev/input/mouseN), a fallback.
 //
 // The paper read its mice this way: mousedev sends 3-byte PS/2 packets

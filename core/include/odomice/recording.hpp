@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/recording.hpp — reading and writing recordings of mouse events.
 //
 // Reads (streaming, constant memory in the recording's length):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/run_mcap.hpp — a tracked run as an MCAP file (Foxglove, Lichtblick,
 // AdvantageScope open it). CSV (pose_csv.hpp) stays the simple export.
 //

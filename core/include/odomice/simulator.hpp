@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/simulator.hpp — the built-in simulated robot, a Source like any other.
 //
 // The scenarios (docs/design.md#simulator), driven on a robot carrying mice described in the

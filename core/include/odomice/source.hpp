@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/source.hpp — one interface for every origin of mouse data.
 //
 // Live evdev mice, a replayed recording and the built-in simulator all

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/speed_limit.hpp — the tracking speed limit a mouse is held to,
 // for the programs that show it beside Step::sensor_speed_mps (the health
 // channel, the MCAP export, the Odometer, the GUI's gauge).

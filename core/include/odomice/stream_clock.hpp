@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/stream_clock.hpp — "now" on a live stream's clock, from the wall clock.
 //
 // A live estimator must close steps while the mice are still (a mouse that

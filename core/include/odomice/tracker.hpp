@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/tracker.hpp — one tracking run: frames in, steps out to sinks.
 //
 // Every program that turns mouse frames into poses does it through a

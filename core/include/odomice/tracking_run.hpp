@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/tracking_run.hpp — the loop that reads a Source into a Tracker.
 //
 // One round at a time, so every program keeps its own thread and its own

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/udev_rule.hpp — a udev rule that hides the calibrated mice from the desktop.
 //
 // The modern answer to the paper's HAL policy: the mice under the robot must

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/umbmark.hpp — Borenstein's UMBmark check of a calibration.
 //
 // UMBmark (Borenstein & Feng, 1994/1996): drive a square (side typically

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "odomice/calibration_file.hpp"
 
 #include <algorithm>

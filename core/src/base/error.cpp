@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "odomice/error.hpp"
 
 namespace odomice {

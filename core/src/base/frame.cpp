@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "odomice/frame.hpp"
 
 namespace odomice {

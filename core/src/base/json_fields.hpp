@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // json_fields.hpp — field validation for the core's JSON files (internal).
 //
 // The calibration loader and the simulator's mice files check every field

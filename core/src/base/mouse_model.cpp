@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "odomice/mouse_model.hpp"
 
 #include <algorithm>

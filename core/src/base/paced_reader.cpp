@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "odomice/paced_reader.hpp"
 
 namespace odomice {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "odomice/pose.hpp"
 
 #include <cmath>

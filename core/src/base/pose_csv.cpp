@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "odomice/pose_csv.hpp"
 
 #include <charconv>

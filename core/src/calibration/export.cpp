@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Saving solve results with their metadata; C header / JSON / YAML export.
 #include <cinttypes>
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // issue_text.hpp — how calibration issues name things, shared by the checks
 // that raise them (solver.cpp, tracking_check.cpp).
 #pragma once

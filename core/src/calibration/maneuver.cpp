@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Collecting one maneuver's counts: sums per mouse and time-aligned steps.
 #include <algorithm>
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // paper_method.hpp — the paper's parameter identification (Section 4).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // problem.hpp — the calibration's weighted residuals, shared by both methods.
 //
 // Parameters per mouse: θ, mx, my, u_x, u_y with c = c_ref / u (u ≈ 1, so

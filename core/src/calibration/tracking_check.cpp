@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A maneuver's tracking evidence judged with speeds: a silence becomes a
 // lift-off, or a loss of track when the mouse was being moved faster than
 // it can track; a sustained own speed above the limit is over-speed too.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tracking_check.hpp — judging a maneuver's tracking evidence (Maneuver::
 // gaps, peak_counts_per_s) with each mouse's best known resolution and
 // speed limit: which mice lifted off or went too fast, and when.

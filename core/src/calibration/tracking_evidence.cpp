@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Evidence that a mouse did not track, from the mice's own reports: the
 // mice's positions are not known before calibration, so the estimator's
 // rigid fit cannot say what a mouse should have counted. What can: over a

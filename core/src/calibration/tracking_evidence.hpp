@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tracking_evidence.hpp — from one maneuver's frames to the evidence that a
 // mouse did not track (Maneuver::gaps, Maneuver::peak_counts_per_s), for
 // ManeuverRecorder::finish(). Resolution-free: the solver judges it

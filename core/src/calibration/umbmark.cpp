@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // UMBmark: per-run end errors, centres of gravity, E_max,syst; kept in the
 // calibration JSON under "umbmark".
 #include "odomice/umbmark.hpp"

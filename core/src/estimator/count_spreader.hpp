@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // count_spreader.hpp — one mouse's counts as a cumulative function of time.
 //
 // Each frame's counts are spread linearly over the interval (begin, end] in

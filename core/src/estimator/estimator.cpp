@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Estimator: frames → aligned per-step displacements → fit → pose
 // (docs/design.md#estimation).
 #include "odomice/estimator.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The two per-step fits (docs/design.md#the-twist-fit): the linear twist fit and the paper's
 // Lu–Milios point-pair fit. Both closed form, O(k), no allocation.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // report_period.hpp — a mouse's USB report period, from its inter-frame gaps.
 //
 // A mouse sends a frame at most once per poll (125–1000 Hz), and only when it

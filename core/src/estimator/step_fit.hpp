@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // step_fit.hpp — one step's fit over the eligible mice, with leave-one-out.
 //
 // Given each mouse's displacement d_i over the step and which mice are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The client side's framing of the Foxglove WebSocket protocol: binary
 // message data and the `advertise` lookup (odomice/foxglove_decode.hpp).
 #include <nlohmann/json.hpp>

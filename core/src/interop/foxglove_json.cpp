@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The channel messages' builders (odomice/foxglove_json.hpp); the schema
 // texts are in foxglove_schemas.cpp.
 #include "odomice/foxglove_json.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The JSON Schema texts of odomice's channels (odomice/foxglove_json.hpp).
 #include "odomice/foxglove_json.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // MCAP writer, hand-written from the specification (mcap.dev/spec): Debian 12
 // packages no MCAP library. Record layouts are commented where they are built.
 #include "odomice/mcap_writer.hpp"

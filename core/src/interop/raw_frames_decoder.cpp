@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // decode_raw_frames: an odomice.RawFrames message → devices and frames
 // (contract: odomice/foxglove_decode.hpp). A SAX handler over nlohmann's
 // iterative parser, so no document tree is built and nothing is allocated

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "odomice/run_mcap.hpp"
 
 #include <cmath>

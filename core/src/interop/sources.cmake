@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Interop area: MCAP export of a run (hand-written writer: Debian packages no MCAP library).
 target_sources(odomice_core PRIVATE
   src/interop/mcap_writer.cpp

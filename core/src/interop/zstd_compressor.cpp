@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "zstd_compressor.hpp"
 
 #include <zstd.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One zstd compression context, reused for every chunk of an MCAP file so
 // its tables are allocated once, not per chunk. Internal to the core:
 // libzstd stays out of the installed headers (odomice::core links it

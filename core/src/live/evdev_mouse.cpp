@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "evdev_mouse.hpp"
 
 #include <fcntl.h>

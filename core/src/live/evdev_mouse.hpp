@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // evdev_mouse.hpp — internal: one open evdev mouse and its read loop.
 //
 // open(): O_RDONLY|O_NONBLOCK, libevdev_new_from_fd, REL_X+REL_Y check,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // frame_queue.hpp — internal: the bounded, lock-protected hand-over of frames
 // from the reader thread to the consumer (a ring buffer, no allocation after
 // construction). Full: new frames are counted and lost, old ones kept (they

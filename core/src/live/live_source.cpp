@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // live_source.cpp — the reader thread behind LiveSource (live_source.hpp).
 #include "odomice/live_source.hpp"
 

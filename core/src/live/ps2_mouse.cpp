@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ps2_mouse.cpp — 3-byte PS/2 packets from mousedev (ps2_mouse.hpp).
 #include "odomice/ps2_mouse.hpp"
 

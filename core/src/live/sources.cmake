@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Sources of the live-mice area (target_sources on odomice_core).
 target_sources(odomice_core PRIVATE
   src/live/udev_discovery.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "odomice/stream_clock.hpp"
 
 #include <time.h>

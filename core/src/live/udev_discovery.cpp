@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // udev_discovery.cpp — enumerating mice through libudev (device_discovery.hpp).
 #include <linux/input-event-codes.h>
 

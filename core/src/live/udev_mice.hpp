@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // udev_mice.hpp — internal: libudev handles and the "is this a mouse" rule,
 // shared by discovery (enumeration) and the live reader (hotplug monitor).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // udev_hide_rule (odomice/udev_rule.hpp): the text of 71-odomice-hide.rules.
 #include "odomice/udev_rule.hpp"
 

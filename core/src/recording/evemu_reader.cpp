@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // evemu_reader.cpp — evemu recordings (`evemu-record` output), one device.
 //
 // Format 1.3 (one .evemu file) and the old 1.2 pair (.desc + .events):

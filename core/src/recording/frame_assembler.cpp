@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "frame_assembler.hpp"
 
 namespace odomice::recording {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // frame_assembler.hpp — evdev events of one device → odomice Frames.
 //
 // REL_X / REL_Y are summed between SYN_REPORTs; a SYN_REPORT that closes a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libinput_reader.cpp — streaming reader of `libinput record` YAML, version 1.
 //
 // Deliberately NOT a general YAML parser (nor a YAML library): a recording

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // line_reader.hpp — buffered, bounded line reader over a byte range of a file.
 //
 // The recording parsers are line-oriented on purpose (no YAML library: a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // merged_source.hpp — a finite Source over one cursor per device, merged by time.
 //
 // Each device of a recording is read by its own FrameCursor (its own file

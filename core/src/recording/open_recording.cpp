@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // open_recording.cpp — picks the reader from the file's name and contents.
 //
 //  X.events → evemu 1.2 pair, X.desc must be beside it (a clear error if not)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // readers.hpp — the format-specific openers behind odomice::open_recording().
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // recording_writer.cpp — writes libinput-record YAML v1, as `libinput record` lays it out.
 //
 // Layout and why: libinput gives every device its own `events:` section,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // text_scan.hpp — tiny allocation-free helpers for the line parsers.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Odometer: the worker thread around a TrackingRun of the Odometer's
 // Tracker, publishing each step (odometer.hpp). The factories are in open_odometer.cpp.
 #include "odometer_impl.hpp"

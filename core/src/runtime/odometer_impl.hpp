@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The state behind odomice::Odometer (odometer.hpp), shared by the worker
 // (odometer.cpp) and the factories (open_odometer.cpp).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Odometer factories: which devices to open, and the checks that make a
 // bad calibration or a mismatched source fail at open, not while running.
 #include <cmath>

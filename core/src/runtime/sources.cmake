@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Sources of the robot runtime (odomice/odometer.hpp) and the one tracking
 # run every program uses (tracker.hpp, tracking_run.hpp with its seekable
 # replay's frame_log.hpp):

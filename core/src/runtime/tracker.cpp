@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tracker: the one place that owns an Estimator and feeds it (tracker.hpp).
 #include "odomice/tracker.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // TrackingRun: a Source read into a Tracker, one round at a time
 // (tracking_run.hpp).
 #include "odomice/tracking_run.hpp"

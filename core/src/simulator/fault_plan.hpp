@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fault_plan.hpp — when each simulated mouse misbehaves, decided before it is polled.
 //
 // One function, plan_mouse_faults(), decides every fault interval of one

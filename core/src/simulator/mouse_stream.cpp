@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "mouse_stream.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // mouse_stream.hpp — one simulated mouse polled over a trajectory.
 //
 // Turns the robot's motion into the reports one mouse sends: its sensor's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "robot_checks.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // robot_checks.hpp — the limits of a simulated robot built in code.
 //
 // The mice file loader checks each key with its own message; robots built

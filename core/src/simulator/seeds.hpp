@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // seeds.hpp — one independent, reproducible random engine seed per purpose.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "simulated_device.hpp"
 
 #include <cmath>

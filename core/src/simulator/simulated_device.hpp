@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // simulated_device.hpp — how a simulated mouse appears as a device.
 //
 // Empty fields of the mouse's DeviceRef are filled with "sim-N",

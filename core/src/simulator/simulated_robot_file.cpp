@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Mice files: the calibration schema plus optional "simulation" objects.
 #include <cmath>
 #include <initializer_list>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The simulator as a Source: merges the mice's report streams in time order.
 #include <algorithm>
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // trajectory.hpp — the simulated robot's motion, apart from the mice.
 //
 // A trajectory is a chain of segments. Within a segment the body twist keeps

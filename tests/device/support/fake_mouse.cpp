@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fake_mouse.hpp"
 
 #include <linux/input.h>

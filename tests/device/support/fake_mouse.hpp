@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fake_mouse.hpp — fake input devices for umockdev, described as data.
 //
 // Like libinput's test/litest-device-mouse.c, a test device is a small

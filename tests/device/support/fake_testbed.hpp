@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fake_testbed.hpp — a umockdev test bed holding fake mice (RAII).
 //
 // The process must run under `umockdev-wrapper` (the CTest command does

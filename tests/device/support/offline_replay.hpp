@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // offline_replay.hpp — the estimator rerun offline on exactly the frames a
 // live command had, in the order it had them, to check what it served or
 // printed against.

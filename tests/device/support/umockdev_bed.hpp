@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // umockdev_bed.hpp — fake mice for tests that run `umockdev-run ... -- odomice ...`.
 //
 // A Bed writes the umockdev files for its devices (udev description, evdev

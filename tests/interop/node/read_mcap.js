@@ -1,4 +1,5 @@
 #!/usr/bin/env node
+// SPDX-License-Identifier: MIT
 // Reads an odomice MCAP export with an independent reader (@mcap/core) and
 // prints what it found as one JSON object on stdout, for tst_mcap_interop to
 // compare with `odomice track`'s CSV and the recording:

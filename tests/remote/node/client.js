@@ -1,4 +1,5 @@
 #!/usr/bin/env node
+// SPDX-License-Identifier: MIT
 // An independent Foxglove WebSocket client for odomice's remote-stream
 // tests: @foxglove/ws-protocol's FoxgloveClient over the `ws` package.
 //

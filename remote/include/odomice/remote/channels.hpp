@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/remote/channels.hpp — the channels odomice serves and their JSON.
 //
 // docs/remote-protocol.md is the contract (H4's GUI client and any Foxglove /

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/remote/client_message.hpp — what a Foxglove client may say to us.
 //
 // A pure function (no server state, no I/O) from one WebSocket message to

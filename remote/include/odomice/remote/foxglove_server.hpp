@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/remote/foxglove_server.hpp — a subscribe-only Foxglove WebSocket server.
 //
 // Speaks `foxglove.websocket.v1` (docs/remote-protocol.md) over websocketpp
