@@ -20,6 +20,8 @@ target_link_libraries(odomice PRIVATE odomice::core odomice::remote odomice_warn
 # No precompiled header: CLI11 is only in command_line.cpp (commands.hpp says
 # why), nlohmann only in two commands; a shared header would put CLI11's
 # namespace-scope validator objects, built in every file, back into all.
-set_source_files_properties(cmd_serve.cpp PROPERTIES
+# The project version (CMakeLists.txt, also the .deb's): `odomice --version`
+# and the server's metadata.
+set_source_files_properties(cmd_serve.cpp command_line.cpp PROPERTIES
   COMPILE_DEFINITIONS ODOMICE_VERSION="${PROJECT_VERSION}")
 install(TARGETS odomice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,6 +6,7 @@
 // validators, lexical_cast) cost 9 s at -O2 and 16 s under ASan per file;
 // with the options spread over ten files that was half the sanitizer
 // build. Declared here once, it is compiled once.
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -144,7 +145,11 @@ CLI::App* add_serve(CLI::App& app, ServeArgs& args) {
 
 int run_command_line(int argc, char** argv) {
   CLI::App app{"odomice: dead-reckoning odometry from several optical mice"};
-  app.require_subcommand(1);
+  // At most one subcommand; none prints the help (below) instead of an error,
+  // so `odomice` alone shows what it can do.
+  app.require_subcommand(0, 1);
+  // "odomice X.Y.Z", the project version of CMakeLists.txt (the .deb's too).
+  app.set_version_flag("--version", std::string("odomice ") + ODOMICE_VERSION, "Print the version and exit");
 
   SimulateArgs simulate;
   InfoArgs info;
@@ -175,12 +180,13 @@ int run_command_line(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     return usage_error(e.what() + std::string(" (see odomice --help)"));
   }
   for (const auto& s : subcommands)
     if (s.options->parsed()) return s.run();
-  return usage_error("no subcommand given");
+  std::fputs(app.help().c_str(), stdout);
+  return 0;
 }
 
 }  // namespace odomice::cli

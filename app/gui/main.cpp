@@ -2,6 +2,7 @@
 // (DESIGN.md §6), picks the first source (startup_spec: the simulator when no
 // mice are plugged in), builds the session and the main window.
 #include <QApplication>
+#include <QCoreApplication>
 #include <QCommandLineParser>
 #include <QStatusBar>
 
@@ -14,42 +15,62 @@
 
 namespace {
 
-// --help needs no display: without one, it is answered on Qt's offscreen
-// platform, so it works on a headless robot computer (ssh, the .deb's smoke
-// test) instead of aborting for want of a platform plugin.
-bool wants_help_only(int argc, char** argv) {
+struct Options {
+  QCommandLineOption simulate{QStringLiteral("simulate"), QStringLiteral("Run the built-in simulated robot")};
+  QCommandLineOption params{QStringLiteral("params"), QStringLiteral("Calibration JSON"), QStringLiteral("CAL.json")};
+  QCommandLineOption replay{QStringLiteral("replay"), QStringLiteral("Replay a recording"), QStringLiteral("REC.yaml")};
+};
+
+void declare(QCommandLineParser& cli, const Options& options) {
+  cli.setApplicationDescription(QStringLiteral("odomice: watch the robot's path from its mice"));
+  cli.addHelpOption();
+  cli.addVersionOption();
+  cli.addOptions({options.simulate, options.params, options.replay});
+}
+
+bool asks_help_or_version(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
-    if (a == "-h" || a == "--help" || a == "-?" || a == "--help-all") return true;
+    if (a == "-h" || a == "--help" || a == "-?" || a == "--help-all" || a == "-v" || a == "--version")
+      return true;
   }
   return false;
+}
+
+// --help and --version need no display: they are answered by a
+// QCoreApplication, before QApplication looks for a platform plugin, so they
+// work on a headless robot computer (ssh, the .deb's smoke test). process()
+// prints and exits; it returns only when the flag was an option's value
+// (`--params --help`), and the window starts as usual.
+void answer_help_or_version(int argc, char** argv) {
+  if (!asks_help_or_version(argc, argv)) return;
+  QCoreApplication core(argc, argv);
+  QCoreApplication::setApplicationName(QStringLiteral("odomice-gui"));  // "odomice-gui X.Y.Z"
+  QCoreApplication::setApplicationVersion(QStringLiteral(ODOMICE_VERSION));
+  QCommandLineParser cli;
+  const Options options;
+  declare(cli, options);
+  cli.process(core);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (wants_help_only(argc, argv) && qEnvironmentVariableIsEmpty("DISPLAY") &&
-      qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-    qputenv("QT_QPA_PLATFORM", "offscreen");
+  answer_help_or_version(argc, argv);
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("odomice"));
   QApplication::setOrganizationName(QStringLiteral("odomice"));
   QApplication::setApplicationDisplayName(QStringLiteral("odomice"));
+  QApplication::setApplicationVersion(QStringLiteral(ODOMICE_VERSION));
   QCommandLineParser cli;
-  cli.setApplicationDescription(QStringLiteral("odomice: watch the robot's path from its mice"));
-  cli.addHelpOption();
-  const QCommandLineOption simulate(QStringLiteral("simulate"), QStringLiteral("Run the built-in simulated robot"));
-  const QCommandLineOption params(QStringLiteral("params"), QStringLiteral("Calibration JSON"),
-                                  QStringLiteral("CAL.json"));
-  const QCommandLineOption replay(QStringLiteral("replay"), QStringLiteral("Replay a recording"),
-                                  QStringLiteral("REC.yaml"));
-  cli.addOptions({simulate, params, replay});
+  const Options options;
+  declare(cli, options);
   cli.process(app);
 
   odomice::ui::StartupArgs args;
-  args.simulate = cli.isSet(simulate);
-  args.replay = cli.value(replay);
-  args.params = cli.value(params);
+  args.simulate = cli.isSet(options.simulate);
+  args.replay = cli.value(options.replay);
+  args.params = cli.value(options.params);
   args.last_calibration = odomice::ui::AppSettings().lastCalibration();
   const bool mice = !args.simulate && args.replay.isEmpty() && odomice::ui::live_mice_present();
 

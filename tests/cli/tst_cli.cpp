@@ -340,7 +340,7 @@ class TestCli : public QObject {
 
   void usage_errors_data() {
     QTest::addColumn<QStringList>("args");
-    QTest::newRow("no subcommand") << QStringList{};
+    // `odomice` alone prints the help and exits 0: tst_cli_conventions.
     QTest::newRow("unknown subcommand") << QStringList{QStringLiteral("fly")};
     QTest::newRow("track without params") << QStringList{QStringLiteral("track"), QStringLiteral("x.yaml")};
     QTest::newRow("period too short")

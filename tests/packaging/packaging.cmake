@@ -29,10 +29,11 @@ if(ODOMICE_BUILD_GUI)
   # The GUI's udev-rule action (label gui, offscreen).
   odomice_add_qtest(tst_udev_rule_dialog SOURCES packaging/tst_udev_rule_dialog.cpp LABELS gui LIBS odomice_ui
                     TIMEOUT 60)
-  # `odomice-gui --help` with no display at all (a headless robot, ssh) prints
-  # the options instead of aborting for want of a platform plugin.
-  add_test(NAME tst_packaging_gui_help
-    COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:odomice-gui> --help)
-  set_tests_properties(tst_packaging_gui_help PROPERTIES LABELS packaging TIMEOUT 30
-                       PASS_REGULAR_EXPRESSION "--simulate")
+  # `odomice-gui --help` and `--version` with no display at all (a headless
+  # robot, ssh) print instead of aborting for want of a platform plugin.
+  odomice_add_qtest(tst_gui_without_display SOURCES packaging/tst_gui_without_display.cpp LABELS packaging
+                    TIMEOUT 60)
+  target_compile_definitions(tst_gui_without_display PRIVATE ODOMICE_GUI="$<TARGET_FILE:odomice-gui>"
+                             ODOMICE_EXPECTED_VERSION="${PROJECT_VERSION}")
+  add_dependencies(tst_gui_without_display odomice-gui)
 endif()
