@@ -21,6 +21,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/odomiceConfig.cmake ${CMAKE_CURRENT_BI
 # (merged /usr, kUdevRuleInstalledPath).
 install(FILES 70-odomice.rules DESTINATION lib/udev/rules.d)
 
+# --- licences: the Debian copyright file (DEP-5: MIT, GPL-3.0-or-later for
+# ui/ and odomice-gui), where Debian policy wants it. -------------------------
+install(FILES debian/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/odomice)
+
 # --- desktop integration -------------------------------------------------------
 if(ODOMICE_BUILD_GUI)
   install(FILES io.github.odomice.odomice.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

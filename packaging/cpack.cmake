@@ -3,6 +3,7 @@
 # Included from the top-level CMakeLists.txt, after every install() rule.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME odomice)
+# The one version: project() in CMakeLists.txt, also `odomice --version`.
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "odomice")
 set(CPACK_PACKAGE_CONTACT "odomice maintainers <odomice@localhost>")
@@ -13,6 +14,9 @@ string(CONCAT CPACK_PACKAGE_DESCRIPTION
     "libinput recordings, a simulator, and a C++ runtime library for the robot.\n"
     "Contains odomice (CLI), odomice-gui, libodomice_core with its headers and\n"
     "CMake package, and a udev rule giving the input group access to mice.")
+# MIT and GPL-3.0-or-later: LICENSE explains the split; the package carries
+# packaging/debian/copyright (packaging/CMakeLists.txt).
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # odomice_1.0.0_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)

@@ -3,7 +3,7 @@
 <component type="desktop-application">
   <id>io.github.odomice.odomice</id>
   <metadata_license>CC0-1.0</metadata_license>
-  <project_license>LicenseRef-proprietary</project_license>
+  <project_license>MIT AND GPL-3.0-or-later</project_license>
   <name>odomice</name>
   <summary>Track a robot's path with the optical mice under it</summary>
   <description>

@@ -37,3 +37,11 @@ if(ODOMICE_BUILD_GUI)
                              ODOMICE_EXPECTED_VERSION="${PROJECT_VERSION}")
   add_dependencies(tst_gui_without_display odomice-gui)
 endif()
+
+# The .deb: its version, copyright (MIT + GPL-3.0-or-later) and metainfo
+# licence (deb_contents.cmake). Like tst_packaging_example, it installs what
+# the build holds: odomice and (with the GUI) odomice-gui must be built.
+add_test(NAME tst_packaging_deb
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging-deb
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_contents.cmake)
+set_tests_properties(tst_packaging_deb PROPERTIES LABELS packaging TIMEOUT 120)
