@@ -25,6 +25,9 @@ install(FILES 70-odomice.rules DESTINATION lib/udev/rules.d)
 # ui/ and odomice-gui), where Debian policy wants it. -------------------------
 install(FILES debian/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/odomice)
 
+# --- bash completion of odomice's subcommands and options --------------------
+install(FILES bash-completion/odomice DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+
 # --- desktop integration -------------------------------------------------------
 if(ODOMICE_BUILD_GUI)
   install(FILES io.github.odomice.odomice.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

@@ -4,7 +4,8 @@
 #  2. cpack -G DEB with that tree as its input and the build's CPackConfig
 #     otherwise unchanged (control fields, shlibdeps, maintainer scripts);
 #  3. check the package: its version is the project version, the DEP-5
-#     copyright file names both licences, the metainfo's project_license.
+#     copyright file names both licences, the metainfo's project_license,
+#     the bash completion.
 # Inputs: -DBUILD_DIR -DWORK_DIR -DVERSION
 cmake_minimum_required(VERSION 3.20)
 foreach(v BUILD_DIR WORK_DIR VERSION)
@@ -79,4 +80,14 @@ if(EXISTS ${metainfo})  # with the GUI
   endif()
 endif()
 
-message(STATUS "${debs}: version ${deb_version}, copyright, metainfo")
+set(files usr/share/bash-completion/completions/odomice)
+foreach(f IN LISTS files)
+  if(NOT EXISTS ${root}/${f})
+    message(FATAL_ERROR "the .deb lacks /${f}")
+  endif()
+  if(f MATCHES "[.]gz$")
+    run(gzip -t ${root}/${f})
+  endif()
+endforeach()
+set(checked "${files}")
+message(STATUS "${debs}: version ${deb_version}, copyright, metainfo, ${checked}")

@@ -38,9 +38,17 @@ if(ODOMICE_BUILD_GUI)
   add_dependencies(tst_gui_without_display odomice-gui)
 endif()
 
-# The .deb: its version, copyright (MIT + GPL-3.0-or-later) and metainfo
-# licence (deb_contents.cmake). Like tst_packaging_example, it installs what
-# the build holds: odomice and (with the GUI) odomice-gui must be built.
+# The bash completion offers exactly the subcommands, options and option
+# values that `odomice [SUB] --help` lists.
+add_test(NAME tst_packaging_completion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/completion_matches_help.sh $<TARGET_FILE:odomice>
+          ${PROJECT_SOURCE_DIR}/packaging/bash-completion/odomice)
+set_tests_properties(tst_packaging_completion PROPERTIES LABELS packaging TIMEOUT 30)
+
+# The .deb: its version, copyright (MIT + GPL-3.0-or-later), metainfo licence,
+# bash completion (deb_contents.cmake). Like tst_packaging_example, it
+# installs what the build holds: odomice and (with the GUI) odomice-gui must
+# be built.
 add_test(NAME tst_packaging_deb
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging-deb
           -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_contents.cmake)
