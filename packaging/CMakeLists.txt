@@ -25,6 +25,25 @@ install(FILES 70-odomice.rules DESTINATION lib/udev/rules.d)
 # ui/ and odomice-gui), where Debian policy wants it. -------------------------
 install(FILES debian/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/odomice)
 
+# --- man pages: docs/man/*.1.in with the project version, gzipped -9n as
+# Debian wants (no name or time stamp in the header: reproducible) ---------
+# Built with the program they describe, so a build of odomice alone can be
+# installed and packaged.
+function(odomice_man_page program)
+  set(page ${CMAKE_CURRENT_BINARY_DIR}/man/${program}.1)
+  configure_file(${PROJECT_SOURCE_DIR}/docs/man/${program}.1.in ${page} @ONLY)
+  add_custom_command(OUTPUT ${page}.gz
+    COMMAND gzip -9nc ${page} > ${page}.gz
+    DEPENDS ${page} VERBATIM)
+  add_custom_target(${program}_man DEPENDS ${page}.gz)
+  add_dependencies(${program} ${program}_man)
+  install(FILES ${page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endfunction()
+odomice_man_page(odomice)
+if(ODOMICE_BUILD_GUI)
+  odomice_man_page(odomice-gui)
+endif()
+
 # --- bash completion of odomice's subcommands and options --------------------
 install(FILES bash-completion/odomice DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
 

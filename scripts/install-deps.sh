@@ -15,6 +15,7 @@ packages=(
   libinput-tools python3-libevdev python3-yaml
   xvfb xauth imagemagick
   desktop-file-utils appstream
+  man-db  # tests/packaging: `man -l` renders the man pages
 )
 
 if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi

@@ -5,7 +5,7 @@
 #     otherwise unchanged (control fields, shlibdeps, maintainer scripts);
 #  3. check the package: its version is the project version, the DEP-5
 #     copyright file names both licences, the metainfo's project_license,
-#     the bash completion.
+#     the bash completion and the gzipped man pages.
 # Inputs: -DBUILD_DIR -DWORK_DIR -DVERSION
 cmake_minimum_required(VERSION 3.20)
 foreach(v BUILD_DIR WORK_DIR VERSION)
@@ -80,7 +80,10 @@ if(EXISTS ${metainfo})  # with the GUI
   endif()
 endif()
 
-set(files usr/share/bash-completion/completions/odomice)
+set(files usr/share/bash-completion/completions/odomice usr/share/man/man1/odomice.1.gz)
+if(EXISTS ${root}/usr/bin/odomice-gui)
+  list(APPEND files usr/share/man/man1/odomice-gui.1.gz)
+endif()
 foreach(f IN LISTS files)
   if(NOT EXISTS ${root}/${f})
     message(FATAL_ERROR "the .deb lacks /${f}")

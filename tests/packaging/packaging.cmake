@@ -46,10 +46,22 @@ add_test(NAME tst_packaging_completion
 set_tests_properties(tst_packaging_completion PROPERTIES LABELS packaging TIMEOUT 30)
 
 # The .deb: its version, copyright (MIT + GPL-3.0-or-later), metainfo licence,
-# bash completion (deb_contents.cmake). Like tst_packaging_example, it
+# bash completion and man pages (deb_contents.cmake). Like tst_packaging_example, it
 # installs what the build holds: odomice and (with the GUI) odomice-gui must
 # be built.
 add_test(NAME tst_packaging_deb
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging-deb
           -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_contents.cmake)
 set_tests_properties(tst_packaging_deb PROPERTIES LABELS packaging TIMEOUT 120)
+
+# The man pages (as installed: version filled in, gzipped) render with
+# `man -l` and, like docs/cli.md, describe every subcommand and option of
+# `odomice [SUB] --help` and `odomice-gui --help`.
+set(man_gui "")
+if(ODOMICE_BUILD_GUI)
+  set(man_gui $<TARGET_FILE:odomice-gui>)
+endif()
+add_test(NAME tst_packaging_man
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/man_pages_match_help.sh ${PROJECT_VERSION}
+          $<TARGET_FILE:odomice> ${PROJECT_BINARY_DIR}/packaging/man ${PROJECT_SOURCE_DIR}/docs/cli.md ${man_gui})
+set_tests_properties(tst_packaging_man PROPERTIES LABELS packaging TIMEOUT 30)
