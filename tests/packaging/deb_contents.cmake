@@ -4,8 +4,8 @@
 #  2. cpack -G DEB with that tree as its input and the build's CPackConfig
 #     otherwise unchanged (control fields, shlibdeps, maintainer scripts);
 #  3. check the package: its version is the project version, the DEP-5
-#     copyright file names both licences, the metainfo's project_license,
-#     the bash completion and the gzipped man pages.
+#     copyright file names both licences, the metainfo's project_license
+#     and newest release, the bash completion and the gzipped man pages.
 # Inputs: -DBUILD_DIR -DWORK_DIR -DVERSION
 cmake_minimum_required(VERSION 3.20)
 foreach(v BUILD_DIR WORK_DIR VERSION)
@@ -77,6 +77,11 @@ if(EXISTS ${metainfo})  # with the GUI
   string(REGEX MATCH "<project_license>[^<]*</project_license>" license "${text}")
   if(NOT license STREQUAL "<project_license>MIT AND GPL-3.0-or-later</project_license>")
     message(FATAL_ERROR "the metainfo's licence is '${license}'")
+  endif()
+  # Its newest release (listed first) is the project version.
+  string(REGEX MATCH "<release version=\"([^\"]*)\"" release "${text}")
+  if(NOT CMAKE_MATCH_1 STREQUAL VERSION)
+    message(FATAL_ERROR "the metainfo's newest release is '${CMAKE_MATCH_1}', the project's ${VERSION}")
   endif()
 endif()
 

@@ -52,7 +52,9 @@ set_tests_properties(tst_packaging_completion PROPERTIES LABELS packaging TIMEOU
 add_test(NAME tst_packaging_deb
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging-deb
           -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_contents.cmake)
+# Both install into the build's install_manifest.txt: one at a time.
 set_tests_properties(tst_packaging_deb PROPERTIES LABELS packaging TIMEOUT 120)
+set_tests_properties(tst_packaging_example tst_packaging_deb PROPERTIES RESOURCE_LOCK odomice_install)
 
 # The man pages (as installed: version filled in, gzipped) render with
 # `man -l` and, like docs/cli.md, describe every subcommand and option of
