@@ -249,10 +249,64 @@ class TestCalibrationWizard : public QObject {
     shot(w, "6b-results-vs-previous");
     next(w, W::kSave);
     QCOMPARE(w.currentPage()->findChild<QLineEdit*>(QStringLiteral("save_path"))->text(), file);
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
     QVERIFY(!w.isVisible());
     QCOMPARE(w.context()->steps().step(), CalibrationStep::cancelled);
     QCOMPARE(bytes(file), before);
+  }
+
+  // Cancel, Esc and the window's close button with recorded maneuvers ask
+  // first; Keep (the default, Enter) leaves everything as it was, Discard
+  // cancels. With nothing recorded Cancel closes at once.
+  void cancel_asks_before_discarding_maneuvers() {
+    const QString file = path("discard.json");
+    {
+      W w(simulator_options(file.toStdString()));
+      w.show();
+      next(w, W::kForward);
+      auto none = answer_next_question(QStringLiteral("Keep"));
+      click(w.button(QWizard::CancelButton));
+      QApplication::processEvents();
+      QVERIFY2(none->asked.isEmpty(), qPrintable(none->asked));
+      QVERIFY(!w.isVisible());
+      delete none->poll;
+    }
+    W w(simulator_options(file.toStdString()));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    next(w, W::kForward);
+    record(w, 0.55);
+    auto* box = w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value"));
+
+    auto enter = answer_next_question();  // Enter: the default button
+    click(w.button(QWizard::CancelButton));
+    QCOMPARE(enter->asked, QStringLiteral("Discard 1 recorded maneuver?"));
+    QCOMPARE(enter->clicked, QStringLiteral("Keep"));
+    QVERIFY(w.isVisible());
+
+    auto esc = answer_next_question(QStringLiteral("Keep"));
+    box->setFocus();
+    QTest::keyClick(box, Qt::Key_Escape);  // the user just typed the distance
+    QCOMPARE(esc->asked, QStringLiteral("Discard 1 recorded maneuver?"));
+    QVERIFY(w.isVisible());
+
+    auto closing = answer_next_question(QStringLiteral("Keep"));
+    QVERIFY(!w.close());  // the window's close button
+    QCOMPARE(closing->asked, QStringLiteral("Discard 1 recorded maneuver?"));
+    QVERIFY(w.isVisible());
+    // Kept means kept: the push is still there and the wizard goes on.
+    QCOMPARE(w.context()->steps().step(), CalibrationStep::forward);
+    QVERIFY(w.context()->steps().has_recording());
+    next(w, W::kSpin);
+    record(w, 1.0);
+
+    auto discard = answer_next_question(QStringLiteral("Discard"));
+    QTest::keyClick(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), Qt::Key_Escape);
+    QCOMPARE(discard->asked, QStringLiteral("Discard 2 recorded maneuvers?"));
+    QCOMPARE(discard->clicked, QStringLiteral("Discard"));
+    QVERIFY(!w.isVisible());
+    QCOMPARE(w.context()->steps().step(), CalibrationStep::cancelled);
+    QVERIFY(!QFileInfo::exists(file));
   }
 
   // Back to the push, Redo, record again: the push changes, the spin
@@ -285,7 +339,7 @@ class TestCalibrationWizard : public QObject {
     for (std::size_t i = 0; i < spin1.size(); ++i) QVERIFY(spin1[i].dx == spin2[i].dx && spin1[i].dy == spin2[i].dy);
     skip_to_results(w);  // the kept spin is accepted as it is
     QVERIFY(w.context()->steps().result().has_value());
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // Two of the four mice: the Mice page and the solver both warn.
@@ -306,7 +360,7 @@ class TestCalibrationWizard : public QObject {
     const QStringList list = warnings(w);
     QVERIFY2(list.filter(QStringLiteral("2 mice")).size() == 1, qPrintable(list.join(QStringLiteral("\n"))));
     QCOMPARE(w.currentPage()->findChild<QTableWidget*>(QStringLiteral("results_table"))->rowCount(), 2);
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // Back while a (paced, real-time) simulated push is being recorded: the
@@ -328,7 +382,7 @@ class TestCalibrationWizard : public QObject {
     QVERIFY(!w.context()->steps().maneuver(CalibrationStep::forward).has_value());
     next(w, W::kForward);
     QVERIFY(!w.button(QWizard::NextButton)->isEnabled());
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // A mouse that sends nothing (every report lost, as a lifted mouse): the
@@ -344,7 +398,7 @@ class TestCalibrationWizard : public QObject {
     const QString warning = page_text(w.currentPage(), "silent_warning");
     QVERIFY2(warning.contains(QStringLiteral("Mouse 3 sends nothing")), qPrintable(warning + QStringLiteral(" / ") + w.context()->note(CalibrationStep::forward)));
     QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::forward), StepState::needs_redo);
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // A mouse that lifted off during the push (issue 17, item 3): the push
@@ -372,7 +426,7 @@ class TestCalibrationWizard : public QObject {
     click(button(w.currentPage(), "redo"));
     QCOMPARE(w.context()->state(CalibrationStep::forward), StepState::todo);
     QVERIFY(!w.context()->steps().has_recording());
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // A push faster than mouse 1 tracks (0.05 m/s; pushed at 0.1 m/s), as
@@ -397,7 +451,7 @@ class TestCalibrationWizard : public QObject {
     const auto cause = w.context()->cause(CalibrationStep::forward);
     QVERIFY(cause && cause->code == CalibrationIssueCode::over_speed_mouse && cause->mouse == std::size_t(0));
     QVERIFY(button(w.currentPage(), "redo")->isEnabled());
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // A mouse lifting off in the free drive only (at 9 s: after the push, the
@@ -434,7 +488,7 @@ class TestCalibrationWizard : public QObject {
                  list.filter(QStringLiteral("this free drive is not used")).size() == 1,
              qPrintable(list.join(QLatin1Char('\n'))));
     QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::drive), StepState::needs_redo);
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // Live origin: frames come from the live source on the wizard's timer; a
@@ -470,7 +524,7 @@ class TestCalibrationWizard : public QObject {
     QVERIFY2(l->distance_m > 0.05 && l->distance_m < 0.55 * 1.03, qPrintable(QString::number(l->distance_m)));
     QVERIFY2(l->straightness > 0.99, qPrintable(QString::number(l->straightness)));
     QVERIFY(w.button(QWizard::NextButton)->isEnabled());
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // Recordings origin: the mice listed from one file, each step replayed
@@ -532,7 +586,7 @@ class TestCalibrationWizard : public QObject {
       QVERIFY(std::abs(mine[i].position_m.x - batch->calibration.mice[i].position_m.x) < 1e-12);
       QVERIFY(std::abs(mine[i].counts_per_m.y / batch->calibration.mice[i].counts_per_m.y - 1) < 1e-12);
     }
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // The main window's Calibration menu opens the wizard on its source (the

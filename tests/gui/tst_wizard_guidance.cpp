@@ -95,7 +95,7 @@ class TestWizardGuidance : public QObject {
     QVERIFY2(page_text(w.currentPage(), "state").contains(QStringLiteral("needs redo")),
              qPrintable(page_text(w.currentPage(), "state")));
     if (silent_mouse) {
-      click(w.button(QWizard::CancelButton));
+      cancel(w);
       return;  // a simulated mouse stays lifted; the recovery is shown with the distance
     }
     // Type the measured 0.55 m over the 0: the same recording takes it
@@ -111,7 +111,7 @@ class TestWizardGuidance : public QObject {
     QCOMPARE(panel->stateOf(CalibrationStep::review), StepState::done);
     QVERIFY2(page_text(w.currentPage(), "solve_error").isEmpty(), qPrintable(page_text(w.currentPage(), "solve_error")));
     QVERIFY(!button(w.currentPage(), "go_redo")->isVisible());
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // No calibration of these mice: no angle, and the page says why and what
@@ -150,7 +150,7 @@ class TestWizardGuidance : public QObject {
     QVERIFY2(page_text(w.currentPage(), "mouse_paths").contains(QStringLiteral("4: ")),
              qPrintable(page_text(w.currentPage(), "mouse_paths")));
     shot(w, "3b-spin-no-previous");
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // The step (and so the page) each issue belongs to and what it asks,
@@ -212,7 +212,7 @@ class TestWizardGuidance : public QObject {
     c->setState(CalibrationStep::spin, StepState::done);
     QVERIFY(!c->markSolveError(QStringLiteral("spin: the number of turns must be finite and non-zero"), std::nullopt));
     QCOMPARE(w.stepPanel()->stateOf(CalibrationStep::spin), StepState::done);
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // A warning on a good solve marks the page it belongs to by its code: a
@@ -253,7 +253,7 @@ class TestWizardGuidance : public QObject {
     QCOMPARE(panel->stateOf(CalibrationStep::forward), StepState::done);
     for (const CalibrationIssue& issue : w.context()->steps().result()->warnings)
       QVERIFY2(issue.code != CalibrationIssueCode::dpi_mismatch, issue.message.c_str());
-    click(w.button(QWizard::CancelButton));
+    cancel(w);
   }
 
   // UMBmark on the simulator: the measured end is pre-filled with the

@@ -8,9 +8,13 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
+#include <QPointer>
 #include <QPushButton>
 #include <QTest>
+#include <QTimer>
 
+#include <memory>
 #include <string>
 
 #include "calibration_wizard/calibration_wizard.hpp"
@@ -61,6 +65,50 @@ inline void type_into(QLineEdit* edit, const QString& text) {
   edit->setFocus();
   edit->selectAll();
   QTest::keyClicks(edit, text);
+}
+
+// Answers the next QMessageBox (modal: its exec() runs before the test
+// could click) with the button labelled `button`, or with Enter — its
+// default button — when `button` is empty. The result holds what it asked
+// and what was clicked (both empty while nothing was asked).
+struct Answered {
+  QString asked, clicked;
+  QPointer<QTimer> poll;  // still polling while nothing was asked: delete it to stop
+};
+inline std::shared_ptr<Answered> answer_next_question(const QString& button = {}) {
+  auto result = std::make_shared<Answered>();
+  auto* poll = new QTimer(qApp);
+  result->poll = poll;
+  poll->setInterval(10);
+  QObject::connect(poll, &QTimer::timeout, poll, [poll, result, button] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box || !box->isVisible()) return;
+    poll->stop();
+    poll->deleteLater();
+    result->asked = box->text();
+    if (button.isEmpty()) {
+      result->clicked = box->defaultButton() ? box->defaultButton()->text() : QStringLiteral("<no default>");
+      QTest::keyClick(box, Qt::Key_Return);
+      return;
+    }
+    for (QAbstractButton* b : box->buttons())
+      if (b->text() == button) {
+        result->clicked = b->text();
+        QTest::mouseClick(b, Qt::LeftButton);
+        return;
+      }
+    box->done(QMessageBox::Cancel);  // no such button: the test's comparison of `clicked` fails
+  });
+  poll->start();
+  return result;
+}
+
+// Cancel, answering "Discard" when the wizard asks (it holds recordings).
+inline void cancel(W& w) {
+  const bool asks = w.context()->unsavedManeuvers() > 0;
+  auto answer = asks ? answer_next_question(QStringLiteral("Discard")) : nullptr;
+  click(w.button(QWizard::CancelButton));
+  if (answer) QCOMPARE(answer->clicked, QStringLiteral("Discard"));
 }
 
 inline void next(W& w, int expected_id) {

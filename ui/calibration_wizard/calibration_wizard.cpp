@@ -1,5 +1,6 @@
 #include "calibration_wizard/calibration_wizard.hpp"
 
+#include "calibration_wizard/discard_question.hpp"
 #include "calibration_wizard/drive_page.hpp"
 #include "calibration_wizard/export_page.hpp"
 #include "calibration_wizard/forward_page.hpp"
@@ -90,7 +91,10 @@ void CalibrationWizard::onPageChanged(int id) {
   if (auto* p = page(id)) emit p->completeChanged();
 }
 
+// Cancel, Esc and the window's close button all land here (QDialog's
+// closeEvent keeps the window open when it is still visible afterwards).
 void CalibrationWizard::reject() {
+  if (const int n = context_->unsavedManeuvers(); n > 0 && !confirmDiscard(this, n)) return;
   if (context_->hasSteps()) context_->steps().cancel();  // writes nothing: the previous file stays as it was
   QWizard::reject();
 }

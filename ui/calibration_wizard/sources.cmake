@@ -18,5 +18,6 @@ target_sources(odomice_ui PRIVATE
   calibration_wizard/save_page.cpp calibration_wizard/save_page.hpp
   calibration_wizard/export_page.cpp calibration_wizard/export_page.hpp
   calibration_wizard/umbmark_page.cpp calibration_wizard/umbmark_page.hpp
+  calibration_wizard/discard_question.cpp calibration_wizard/discard_question.hpp
   calibration_wizard/calibration_wizard.cpp calibration_wizard/calibration_wizard.hpp
   calibration_wizard/surface_menu.cpp calibration_wizard/surface_menu.hpp)

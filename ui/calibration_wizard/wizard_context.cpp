@@ -292,6 +292,14 @@ std::optional<CalibrationStep> CalibrationContext::markSolveError(const QString&
   return named;
 }
 
+int CalibrationContext::unsavedManeuvers() const {
+  if (!steps_ || steps_->step() == CalibrationStep::saved || steps_->step() == CalibrationStep::cancelled) return 0;
+  int n = busy_ ? 1 : 0;  // before saving, busy is a maneuver being recorded
+  for (CalibrationStep s : {CalibrationStep::forward, CalibrationStep::spin, CalibrationStep::lateral, CalibrationStep::drive})
+    n += steps_->maneuver(s).has_value() ? 1 : 0;
+  return n;
+}
+
 bool CalibrationContext::movedRecently(std::size_t device) const {
   return device < last_motion_ms_.size() && clock_.elapsed() - last_motion_ms_[device] < kMovedRecentlyMs;
 }

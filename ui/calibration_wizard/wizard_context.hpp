@@ -76,6 +76,9 @@ class CalibrationContext : public QObject {
   Status stopLive(double value);
   Status redo();
   bool busy() const { return busy_; }
+  // What Cancel would throw away: the maneuvers recorded (a recording in
+  // progress counts as one), 0 once saved.
+  int unsavedManeuvers() const;
   // Abandons a recording or UMBmark run in progress (the user went Back):
   // its frames are discarded, the step is "to do" again.
   void abortRun();
