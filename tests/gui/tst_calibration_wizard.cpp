@@ -16,12 +16,14 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <tuple>
@@ -253,6 +255,75 @@ class TestCalibrationWizard : public QObject {
     QVERIFY(!w.isVisible());
     QCOMPARE(w.context()->steps().step(), CalibrationStep::cancelled);
     QCOMPARE(bytes(file), before);
+  }
+
+  // Issue 16: 0.65 m typed after a simulated 0.55 m push. The page warns
+  // with the counts' ≈ 0.55 m (udev DPI); Next asks, Enter keeps the page
+  // ("Check again"); "Use 0.650 m" goes on, and the solver's warning names
+  // the forward push and the ~18 % mismatch.
+  void typed_distance_is_cross_checked() {
+    W w(simulator_options(path("typed.json").toStdString()));
+    w.show();
+    next(w, W::kForward);
+    record(w, 0.55);
+    QCOMPARE(page_text(w.currentPage(), "typed_check"), QString());
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), 0.65);
+    const QString warning = page_text(w.currentPage(), "typed_check");
+    const QRegularExpression said(QStringLiteral("You typed 0.650 m, but the mice counted ≈ 0.5(\\d\\d) m: (\\d+) % more"));
+    const auto hit = said.match(warning);
+    QVERIFY2(hit.hasMatch(), qPrintable(warning));
+    QVERIFY2(hit.captured(2).toInt() >= 15 && hit.captured(2).toInt() <= 21, qPrintable(warning));  // 0.65/0.55: 18 %, DPI ± 3 %
+
+    auto enter = answer_next_question();
+    QTest::mouseClick(w.button(QWizard::NextButton), Qt::LeftButton);
+    QCOMPARE(enter->asked, warning);
+    QCOMPARE(enter->clicked, QStringLiteral("Check again"));
+    QCOMPARE(w.currentId(), int(W::kForward));
+    QCOMPARE(w.context()->steps().step(), CalibrationStep::forward);
+
+    auto use = answer_next_question(QStringLiteral("Use 0.650 m"));
+    QTest::mouseClick(w.button(QWizard::NextButton), Qt::LeftButton);
+    QCOMPARE(use->clicked, QStringLiteral("Use 0.650 m"));
+    QCOMPARE(w.currentId(), int(W::kSpin));
+    QCOMPARE(w.context()->steps().maneuver(CalibrationStep::forward)->distance_m, 0.65);
+    record(w, 1.0);
+    skip_to_results(w);
+    const auto& issues = w.context()->steps().result()->warnings;
+    const auto it = std::find_if(issues.begin(), issues.end(),
+                                 [](const CalibrationIssue& i) { return i.code == CalibrationIssueCode::distance_mismatch; });
+    QVERIFY(it != issues.end());
+    QCOMPARE(it->maneuver, std::optional<ManeuverKind>(ManeuverKind::forward));
+    const QString message = QString::fromStdString(it->message);
+    const auto pct = QRegularExpression(QStringLiteral("forward push distance typed, 0.650 m, is (\\d+) % more")).match(message);
+    QVERIFY2(pct.hasMatch() && pct.captured(1).toInt() >= 15 && pct.captured(1).toInt() <= 21, qPrintable(message));
+    QVERIFY2(warnings(w).contains(message), qPrintable(warnings(w).join(QLatin1Char('\n'))));
+    cancel(w);
+  }
+
+  // The spin's turns against a previous calibration of the same mice: 2
+  // typed for 1 turn warns at once and asks at Next.
+  void typed_turns_are_cross_checked() {
+    const QString previous = path("turns-previous.json");
+    QVERIFY(save_calibration(calibration_of(default_simulated_robot()), previous.toStdString()).ok());
+    W w(simulator_options(path("turns.json").toStdString(), previous.toStdString()));
+    w.show();
+    next(w, W::kForward);
+    record_push_and_spin(w);
+    QCOMPARE(page_text(w.currentPage(), "typed_check"), QString());
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), 2.0);
+    const QString warning = page_text(w.currentPage(), "typed_check");
+    QVERIFY2(warning.contains(QStringLiteral("You typed 2 turns, but the previous calibration of these mice measures 1.0")) ||
+                 warning.contains(QStringLiteral("measures 0.99")),
+             qPrintable(warning));
+    auto enter = answer_next_question();
+    QTest::mouseClick(w.button(QWizard::NextButton), Qt::LeftButton);
+    QCOMPARE(enter->clicked, QStringLiteral("Check again"));
+    QCOMPARE(w.currentId(), int(W::kSpin));
+    // Retyped right: no warning, no question.
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), 1.0);
+    QCOMPARE(page_text(w.currentPage(), "typed_check"), QString());
+    next(w, W::kLateral);
+    cancel(w);
   }
 
   // Cancel, Esc and the window's close button with recorded maneuvers ask

@@ -170,6 +170,7 @@ class TestWizardGuidance : public QObject {
     QTest::newRow("still in spin") << C::mouse_at_spin_centre << spin << int(W::kSpin) << R::record_again;
     QTest::newRow("wrong number of turns") << C::spin_turns_mismatch << spin << int(W::kSpin) << R::correct_value;
     QTest::newRow("wrong push distance") << C::dpi_mismatch << forward << int(W::kForward) << R::correct_value;
+    QTest::newRow("typed lateral distance") << C::distance_mismatch << lateral << int(W::kLateral) << R::correct_value;
     QTest::newRow("no lateral push") << C::axes_tied << lateral << int(W::kLateral) << R::none;
     QTest::newRow("2 mice") << C::two_mice << none << int(W::kMice) << R::none;
     QTest::newRow("undetermined") << C::undetermined << none << -1 << R::none;
@@ -216,16 +217,19 @@ class TestWizardGuidance : public QObject {
   }
 
   // A warning on a good solve marks the page it belongs to by its code: a
-  // 0.55 m push typed as 0.055 m gives resolutions 10x udev's DPI, warned as
-  // dpi_mismatch on the forward push (the message starts with the mouse, not
-  // the step). Retyping the distance there is enough: no new recording.
+  // 0.55 m push typed as 0.055 m (used anyway when Next asks) gives
+  // resolutions 10x udev's DPI: distance_mismatch on the forward push marks
+  // it, dpi_mismatch (the message starts with the mouse, not the step) is
+  // listed too. Retyping the distance there is enough: no new recording.
   void warning_marks_its_page_by_code() {
     W w(simulator_options(path("typo.json")));
     w.show();
     next(w, W::kForward);
     record(w, 0.55);
     type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), 0.055);
+    auto use = answer_next_question(QStringLiteral("Use 0.055 m"));
     next(w, W::kSpin);
+    QCOMPARE(use->clicked, QStringLiteral("Use 0.055 m"));
     record(w, 1.0);
     skip_to_results(w);
     QVERIFY(w.context()->steps().result().has_value());
@@ -235,7 +239,7 @@ class TestWizardGuidance : public QObject {
     QCOMPARE(panel->stateOf(CalibrationStep::spin), StepState::done);
     QVERIFY2(panel->noteOf(CalibrationStep::forward).contains(QStringLiteral("MOUSE_DPI")),
              qPrintable(panel->noteOf(CalibrationStep::forward)));
-    QCOMPARE(w.context()->cause(CalibrationStep::forward)->code, CalibrationIssueCode::dpi_mismatch);
+    QCOMPARE(w.context()->cause(CalibrationStep::forward)->code, CalibrationIssueCode::distance_mismatch);
     auto* list = w.currentPage()->findChild<QListWidget*>(QStringLiteral("warnings"));
     QVERIFY(list);
     bool listed = false;
@@ -252,7 +256,8 @@ class TestWizardGuidance : public QObject {
     QVERIFY(w.context()->steps().result().has_value());
     QCOMPARE(panel->stateOf(CalibrationStep::forward), StepState::done);
     for (const CalibrationIssue& issue : w.context()->steps().result()->warnings)
-      QVERIFY2(issue.code != CalibrationIssueCode::dpi_mismatch, issue.message.c_str());
+      QVERIFY2(issue.code != CalibrationIssueCode::dpi_mismatch && issue.code != CalibrationIssueCode::distance_mismatch,
+               issue.message.c_str());
     cancel(w);
   }
 

@@ -516,6 +516,61 @@ class TestCalibration : public QObject {
     QVERIFY2(QString::fromStdString(hit->message).contains(expected), qPrintable(all));
   }
 
+  // A typed push distance is compared with what the counts give at the
+  // resolutions known before (udev's DPI, else the previous calibration):
+  // 0.65 m typed for a 0.55 m push is ~18 % off and named with its
+  // maneuver; 0.57 m (3.6 %) is within the 5 % a nominal DPI allows; with
+  // no known resolution there is nothing to compare.
+  void typed_distance_against_counts_data() {
+    QTest::addColumn<QString>("known");  // "dpi", "previous", "none"
+    QTest::addColumn<int>("maneuver");   // ManeuverKind typed wrong
+    QTest::addColumn<double>("typed_m");
+    QTest::addColumn<QString>("expected");  // empty: no distance_mismatch
+    const int forward = int(ManeuverKind::forward), lateral = int(ManeuverKind::lateral);
+    QTest::newRow("0.65 m for 0.55 m, DPI") << QStringLiteral("dpi") << forward << 0.65
+                                             << QStringLiteral("forward push distance typed, 0.650 m, is 18 % more than");
+    QTest::newRow("0.45 m for 0.55 m, previous") << QStringLiteral("previous") << forward << 0.45
+                                                  << QStringLiteral("is 18 % less than the 0.550 m");
+    QTest::newRow("lateral 0.65 m") << QStringLiteral("dpi") << lateral << 0.65
+                                    << QStringLiteral("lateral push distance typed, 0.650 m, is 18 % more");
+    QTest::newRow("0.57 m: within 5 %") << QStringLiteral("dpi") << forward << 0.57 << QString();
+    QTest::newRow("no known resolution") << QStringLiteral("none") << forward << 0.65 << QString();
+  }
+  void typed_distance_against_counts() {
+    QFETCH(QString, known);
+    QFETCH(int, maneuver);
+    QFETCH(double, typed_m);
+    QFETCH(QString, expected);
+    const SimulatedRobot robot = general_robot();
+    const auto mice = truth_of(robot);
+    CalibrationInput in = input_for(robot);
+    const auto kind = static_cast<ManeuverKind>(maneuver);
+    in.maneuvers.push_back(exact(mice, ManeuverKind::forward, {0.55, 0, 0}, kind == ManeuverKind::forward ? typed_m : 0.55));
+    in.maneuvers.push_back(exact(mice, ManeuverKind::lateral, {0, 0.55, 0}, kind == ManeuverKind::lateral ? typed_m : 0.55));
+    in.maneuvers.push_back(exact(mice, ManeuverKind::spin, {0, 0, 2 * std::numbers::pi}, 1.0));
+    if (known == QStringLiteral("previous")) in.reference = Calibration{"", mice, ""};
+    if (known == QStringLiteral("dpi"))  // nominal: the mean of the two axes (0.3–1 % off each)
+      for (const MouseModel& m : mice)
+        in.mouse_dpi.push_back(int(std::lround(0.5 * (m.counts_per_m.x + m.counts_per_m.y) * 0.0254)));
+    const auto counted = counted_value(in, in.maneuvers[kind == ManeuverKind::forward ? 0 : 1]);
+    QCOMPARE(counted.has_value(), known != QStringLiteral("none"));
+    if (counted) QVERIFY2(std::abs(counted->value - 0.55) < 0.01, qPrintable(QString::number(counted->value)));
+    auto r = solve_calibration(in, CalibrationMethod::joint);
+    QVERIFY(r.ok());
+    QStringList found;
+    for (const CalibrationIssue& w : r->warnings)
+      if (w.code == CalibrationIssueCode::distance_mismatch) {
+        QCOMPARE(w.maneuver, std::optional<ManeuverKind>(kind));
+        found << QString::fromStdString(w.message);
+      }
+    if (expected.isEmpty()) {
+      QVERIFY2(found.isEmpty(), qPrintable(found.join(QLatin1Char('\n'))));
+      return;
+    }
+    QCOMPARE(found.size(), 1);
+    QVERIFY2(found[0].contains(expected), qPrintable(found[0]));
+  }
+
   // Every input the solver refuses: check_calibration_input() names the
   // code and the maneuver to redo, and solve_calibration() fails with that
   // issue's message; a clean input has no issue.
@@ -588,7 +643,7 @@ class TestCalibration : public QObject {
   // log or a tool matches, so two codes must never share one.
   void issue_code_names() {
     std::vector<std::string> names;
-    for (int c = 0; c <= int(CalibrationIssueCode::dpi_mismatch); ++c) {
+    for (int c = 0; c <= int(CalibrationIssueCode::distance_mismatch); ++c) {
       const std::string name = to_string(static_cast<CalibrationIssueCode>(c));
       QVERIFY2(name != "unknown" && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string::npos,
                name.c_str());

@@ -12,6 +12,7 @@ IssueRemedy remedy_of(CalibrationIssueCode code) {
     case C::bad_distance:
     case C::bad_turns:
     case C::dpi_mismatch:
+    case C::distance_mismatch:
     case C::spin_turns_mismatch:
       return IssueRemedy::correct_value;
     // What the mice sent is unusable or was missing.

@@ -6,6 +6,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
@@ -78,6 +79,7 @@ ManeuverPage::ManeuverPage(CalibrationContext* context, ManeuverSpec spec, QWidg
   layout->addLayout(buttons);
   connect(record_, &QPushButton::clicked, this, &ManeuverPage::record);
   connect(redo_, &QPushButton::clicked, this, [this] {
+    confirmed_value_.reset();
     if (Status st = context_->redo(); !st) showMessage(QString::fromStdString(st.error().message), true);
     else showMessage(tr("Discarded: record it again."), false);
     refresh();
@@ -130,6 +132,11 @@ ManeuverPage::ManeuverPage(CalibrationContext* context, ManeuverSpec spec, QWidg
   turns_check_->setWordWrap(true);
   turns_check_->setTextFormat(Qt::RichText);
   layout->addWidget(turns_check_);
+  typed_check_ = new QLabel(this);
+  typed_check_->setObjectName(QStringLiteral("typed_check"));
+  typed_check_->setWordWrap(true);
+  typed_check_->setStyleSheet(QStringLiteral("color: #b35900; font-weight: bold"));
+  layout->addWidget(typed_check_);
   message_ = new QLabel(this);
   message_->setObjectName(QStringLiteral("message"));
   message_->setWordWrap(true);
@@ -204,6 +211,7 @@ void ManeuverPage::cleanupPage() {
 
 void ManeuverPage::record() {
   if (!context_->hasSteps() || context_->steps().step() != spec_.step) return;
+  confirmed_value_.reset();  // a new recording: its own counts to compare with
   Status st;
   if (context_->origin() == WizardOrigin::live && context_->busy()) {
     st = context_->stopLive(value());
@@ -247,6 +255,7 @@ void ManeuverPage::refresh() {
   record_->setEnabled(here && (!busy || context_->origin() == WizardOrigin::live));
   if (context_->origin() == WizardOrigin::live) record_->setText(busy ? tr("Stop recording") : tr("Start recording"));
   redo_->setEnabled(here && !busy && steps.has_recording());
+  typed_check_->setText(here && !busy ? typedValueWarning() : QString());
 
   LiveManeuver l = steps.live();
   const bool finished = !l.recording;
@@ -329,6 +338,43 @@ QString ManeuverPage::turnsCheckText(const LiveManeuver& l) const {
       .arg(r.join(QStringLiteral(", ")));
 }
 
+QString ManeuverPage::typedValueWarning() const {
+  const CalibrationSteps& s = context_->steps();
+  const auto& m = s.maneuver(spec_.step);
+  const auto counted = s.counted_value(spec_.step);
+  if (!m || !counted || !s.typed_value_issue(spec_.step)) return {};
+  if (m->kind == ManeuverKind::spin)
+    return tr("You typed %1 turns, but the previous calibration of these mice measures %2 turns. "
+              "Count the turns again (laser mark).")
+        .arg(m->turns, 0, 'g', 4)
+        .arg(counted->value, 0, 'f', 3);
+  const double typed = std::abs(m->distance_m), off = typed / counted->value - 1.0;
+  return tr("You typed %1 m, but the mice counted ≈ %2 m: %3 % %4 (at their %5). "
+            "Measure the push again: a wrong distance makes every resolution and position wrong.")
+      .arg(typed, 0, 'f', 3)
+      .arg(counted->value, 0, 'f', 3)
+      .arg(std::abs(off) * 100, 0, 'f', 0)
+      .arg(off > 0 ? tr("more") : tr("less"))
+      .arg(counted->from_previous ? tr("previous calibration") : tr("nominal DPI"));
+}
+
+bool ManeuverPage::confirmTypedValue() {
+  const QString warning = typedValueWarning();
+  if (warning.isEmpty() || confirmed_value_ == value()) return true;
+  QMessageBox box(QMessageBox::Warning, tr("Check the value"), warning, QMessageBox::NoButton, this);
+  box.setObjectName(QStringLiteral("typed_value_question"));
+  const QString typed = spec_.step == CalibrationStep::spin ? tr("%1 turns").arg(std::abs(value()), 0, 'g', 4)
+                                                            : tr("%1 m").arg(std::abs(value()), 0, 'f', 3);
+  QPushButton* use = box.addButton(tr("Use %1").arg(typed), QMessageBox::AcceptRole);
+  QPushButton* check = box.addButton(tr("Check again"), QMessageBox::RejectRole);
+  box.setDefaultButton(check);  // Enter keeps the page: using a doubtful value takes a deliberate click
+  box.setEscapeButton(check);
+  box.exec();
+  if (box.clickedButton() != use) return false;
+  confirmed_value_ = value();
+  return true;
+}
+
 bool ManeuverPage::isComplete() const {
   if (!context_->hasSteps() || context_->busy()) return false;
   const CalibrationSteps& s = context_->steps();
@@ -339,6 +385,7 @@ bool ManeuverPage::isComplete() const {
 bool ManeuverPage::validatePage() {
   CalibrationSteps& s = context_->steps();
   if (s.step() != spec_.step) return true;
+  if (s.has_recording() && !confirmTypedValue()) return false;
   Status st = s.has_recording() ? s.next() : s.skip();
   if (!st) {
     showMessage(QString::fromStdString(st.error().message), true);

@@ -12,6 +12,8 @@
 #include <QTimer>
 #include <QWizardPage>
 
+#include <optional>
+
 #include "odomice/calibration_steps.hpp"
 
 class QComboBox;
@@ -66,6 +68,11 @@ class ManeuverPage : public QWizardPage {
   bool angleKnown() const;  // a previous calibration places some of these mice: the spin angle is shown
   QString noAngleText() const;
   QString turnsCheckText(const LiveManeuver& l) const;
+  // The typed distance / turns against what the counts say (CalibrationSteps::
+  // typed_value_issue): a warning under the box, and a question at Next
+  // that must be answered "use it" (the default keeps the page).
+  QString typedValueWarning() const;
+  bool confirmTypedValue();
 
   CalibrationContext* context_;
   ManeuverSpec spec_;
@@ -84,6 +91,8 @@ class ManeuverPage : public QWizardPage {
   QLabel* silent_ = nullptr;
   QLabel* paths_ = nullptr;        // spin: each mouse's path so far (cm)
   QLabel* turns_check_ = nullptr;  // spin, no previous calibration: the radii N implies, for a ruler
+  QLabel* typed_check_ = nullptr;  // the typed value disagrees with the counts
+  std::optional<double> confirmed_value_;  // used anyway, for this recording
   QTimer refresh_timer_;
 };
 

@@ -43,6 +43,7 @@ enum class CalibrationIssueCode {
   over_speed_mouse,       // a mouse exceeded its tracking speed: that maneuver is not used
   spin_turns_mismatch,    // the previous calibration measures other turns than given
   dpi_mismatch,           // a fitted resolution is far off udev's MOUSE_DPI
+  distance_mismatch,      // a push's typed distance is > 5 % off what its counts give (previous / nominal resolution)
 };
 
 // Stable lower-case name of the code, e.g. "crooked_push".

@@ -27,9 +27,10 @@
 // taken to be within 2 %) and the residual of each maneuver, and warn
 // (CalibrationResult::warnings, typed as odomice/calibration_issue.hpp; each
 // message also goes to log_warning()) about 2 mice, a collinear layout,
-// silent mice, crooked pushes and a spin that disagrees with the reference
-// calibration. A maneuver in which a mouse lifted off or went past its
-// tracking speed is left out (maneuver_tracking_issues() below).
+// silent mice, crooked pushes and a typed distance or turns that disagree
+// with the counts (check_typed_value() below). A maneuver in which a mouse
+// lifted off or went past its tracking speed is left out
+// (maneuver_tracking_issues() below).
 #pragma once
 
 #include <cstddef>
@@ -179,6 +180,30 @@ struct CalibrationResult {
 // has used = false) and warns; when it was the only forward push or spin
 // the solve fails (lifted_in_required / over_speed_in_required).
 std::vector<CalibrationIssue> maneuver_tracking_issues(const CalibrationInput& input, const Maneuver& maneuver);
+
+// What a maneuver's counts say about the value typed for it, at the
+// resolutions known before calibrating (each mouse's previous calibration,
+// by port, else udev's MOUSE_DPI; mice with neither are left out — a
+// 1000-dpi guess is no check): a push's distance (median of the mice's
+// displacements, m: a lifted mouse does not pull it down), a spin's signed turns (previous calibration only:
+// without the mice's positions the angle is unknown). None for a drive or
+// when no mouse's resolution (spin: position) is known.
+struct CountedValue {
+  double value = 0.0;
+  bool from_previous = false;  // a previous calibration gave (some of) the resolutions
+};
+std::optional<CountedValue> counted_value(const CalibrationInput& input, const Maneuver& maneuver);
+
+// A typed value further than this from counted_value() is reported: the
+// DPI of a real sensor on its surface is a few per cent off, a misread tape
+// (0.65 for 0.55 m) or a miscounted turn is more.
+inline constexpr double kTypedValueTolerance = 0.05;
+
+// The typed value's disagreement with counted_value(), beyond
+// kTypedValueTolerance (a spin: and 10°): distance_mismatch for a push,
+// spin_turns_mismatch for a spin, naming the maneuver and the per cent.
+// solve_calibration reports it as a warning; a wizard asks before using it.
+std::optional<CalibrationIssue> check_typed_value(const CalibrationInput& input, const Maneuver& maneuver);
 
 // The first reason solve_calibration refuses `input` (a code of the solve
 // error group: missing forward or spin, zero distance / turns, a mouse

@@ -96,6 +96,13 @@ class CalibrationSteps {
   // when it is fine or nothing is recorded. solve() leaves such a maneuver
   // out, and fails when it is the forward push or the spin.
   std::vector<CalibrationIssue> tracking_issues(CalibrationStep s) const;
+  // What a step's recorded counts say about the value typed for it
+  // (counted_value(): a push's distance, a spin's turns with a previous
+  // calibration) and the typed value's disagreement with it beyond 5 %
+  // (check_typed_value()), at the chosen mice's previous calibration or
+  // udev DPI; none when nothing is recorded or nothing is known to compare.
+  std::optional<CountedValue> counted_value(CalibrationStep s) const;
+  std::optional<CalibrationIssue> typed_value_issue(CalibrationStep s) const;
   const std::optional<Calibration>& previous() const noexcept { return previous_; }
   const std::string& save_path() const noexcept { return save_path_; }
   void set_save_path(std::string path) { save_path_ = std::move(path); }

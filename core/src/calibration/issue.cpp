@@ -29,6 +29,7 @@ const char* to_string(CalibrationIssueCode code) noexcept {
     case C::over_speed_mouse: return "over_speed_mouse";
     case C::spin_turns_mismatch: return "spin_turns_mismatch";
     case C::dpi_mismatch: return "dpi_mismatch";
+    case C::distance_mismatch: return "distance_mismatch";
   }
   return "unknown";
 }

@@ -36,11 +36,6 @@ constexpr double kSilentFraction = 0.05;
 // mice of 400 and 3200 DPI differ by 8x, so the bar is lower.
 constexpr double kSilentForwardFraction = 0.01;
 
-// The spin disagrees with the reference when the angle the reference
-// calibration measures is this far from 2πN (5 %, at least 10°).
-constexpr double kSpinMismatchFraction = 0.05;
-constexpr double kSpinMismatchMinRad = 10.0 * kDeg;
-
 // udev's MOUSE_DPI is a nominal value; sensors on a real surface differ by
 // several per cent, a wrong distance unit (cm for m) by 100x.
 constexpr double kDpiMismatchFraction = 0.25;
@@ -298,31 +293,6 @@ void check_straight(const CalibrationInput& in, const Maneuver& m, const std::ve
          fmt("%.1f", max_offset * 1e3) + " mm; the calibration assumes a straight push, so push it again along a ruler");
 }
 
-// With a previous calibration, the spin's angle can be measured; its own
-// counts cannot tell: scaling every position by s and Ω by 1/s fits a spin
-// (and any drive) equally well, so N is taken on trust.
-void check_spin(const CalibrationInput& in, const Maneuver& m, Warnings& warn) {
-  if (!in.reference) return;
-  double num = 0.0, den = 0.0;
-  for (std::size_t i = 0; i < in.mice.size(); ++i) {
-    const MouseModel* ref = nullptr;
-    for (const MouseModel& r : in.reference->mice)
-      if (!r.device.port.empty() && r.device.port == in.mice[i].port) ref = &r;
-    if (!ref && i < in.reference->mice.size() && in.mice[i].port.empty()) ref = &in.reference->mice[i];
-    if (!ref) continue;
-    const Vec2 d = ref->displacement_m(m.total[i].dx, m.total[i].dy);
-    num += ref->position_m.x * d.y - ref->position_m.y * d.x;
-    den += ref->position_m.x * ref->position_m.x + ref->position_m.y * ref->position_m.y;
-  }
-  if (den <= 0.0) return;
-  const double measured = num / den, given = 2.0 * std::numbers::pi * m.turns;
-  if (std::abs(measured - given) > std::max(kSpinMismatchFraction * std::abs(given), kSpinMismatchMinRad))
-    warn(Code::spin_turns_mismatch, ManeuverKind::spin,
-         m.origin + ": the previous calibration measures this spin as " +
-         fmt("%.3f", measured / (2.0 * std::numbers::pi)) + " turns, not " + fmt("%g", m.turns) +
-         "; positions scale with the turns given, so check the number of turns and the laser mark");
-}
-
 }  // namespace
 
 const char* to_string(CalibrationMethod method) noexcept {
@@ -467,7 +437,10 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
     if (!rejected.usable(j)) continue;
     if (m.kind == ManeuverKind::forward || m.kind == ManeuverKind::lateral)
       check_straight(in, m, mice, active[j], warn);
-    if (m.kind == ManeuverKind::spin) check_spin(in, m, warn);
+    // A spin's own counts cannot tell N: scaling every position by s and Ω
+    // by 1/s fits it (and any drive) equally well; nor can a push's tell its
+    // length. Both are taken on trust unless a known resolution disagrees.
+    if (auto typed = check_typed_value(in, m)) warn(typed->code, typed->maneuver, std::move(typed->message));
   }
   for (std::size_t i = 0; i < k && i < in.mouse_dpi.size(); ++i) {
     if (!in.mouse_dpi[i] || *in.mouse_dpi[i] <= 0) continue;

@@ -7,6 +7,7 @@ target_sources(odomice_core PRIVATE
   src/calibration/problem.cpp
   src/calibration/paper_method.cpp
   src/calibration/solver.cpp
+  src/calibration/typed_value.cpp
   src/calibration/export.cpp
   src/calibration/steps.cpp
   src/calibration/umbmark.cpp)

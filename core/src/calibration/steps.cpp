@@ -231,6 +231,18 @@ std::vector<CalibrationIssue> CalibrationSteps::tracking_issues(CalibrationStep 
   return maneuver_tracking_issues(input_without_maneuvers(), *m);
 }
 
+std::optional<CountedValue> CalibrationSteps::counted_value(CalibrationStep s) const {
+  const std::optional<Maneuver>& m = maneuver(s);
+  if (!m) return std::nullopt;
+  return odomice::counted_value(input_without_maneuvers(), *m);
+}
+
+std::optional<CalibrationIssue> CalibrationSteps::typed_value_issue(CalibrationStep s) const {
+  const std::optional<Maneuver>& m = maneuver(s);
+  if (!m) return std::nullopt;
+  return check_typed_value(input_without_maneuvers(), *m);
+}
+
 Status CalibrationSteps::solve(CalibrationMethod method) {
   if (step_ != CalibrationStep::solve) return wrong_step("solve");
   input_ = input_without_maneuvers();
