@@ -81,8 +81,8 @@ PathView::PathView(const TrackingSession* session, QWidget* parent)
   outliers_->setName(tr("outlier (a mouse rejected)"));
   outliers_->setLineStyle(QCPCurve::lsNone);
   // Translucent dots under the mouse tracks: a faulty mouse has a mark on
-  // (nearly) every cell of its track, and opaque 9 px crosses over it hid
-  // the track they mark; now the track line runs on top of a light red band.
+  // (nearly) every cell of its track, and opaque marks over it would hide
+  // the track they mark; the track line runs on top of a light red band.
   outliers_->setScatterStyle(
       // (ssCircle with a brush: ssDisc fills with the pen's colour; a scatter
       // style without a pen draws with the curve's, so the curve has none.)

@@ -53,8 +53,6 @@ struct MouseState {
   double return_until_us = kNever;  // stamp of its first report after being lost
   bool return_seen = false;         // that report arrived
 
-  // Persistent noise: exponentially weighted mean of the squared residual
-  // over the steps in which the mouse was a moving measurement.
   // Persistent noise: its deleted residuals (against the fit of the trusted
   // others) over the last noise_steps moving steps, a ring of lengths for a
   // median (robust to the one spike of a lift-off step), and exponentially
