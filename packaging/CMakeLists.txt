@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # What the package installs besides the programs and the library: the CMake
 # package for find_package(odomice), the udev rule, and (with the GUI) the
 # desktop entry, its icon and the AppStream metainfo. CPack: cpack.cmake.
@@ -16,7 +17,7 @@ configure_package_config_file(odomiceConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/odomiceConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/odomiceConfigVersion.cmake
   DESTINATION ${ODOMICE_CMAKE_DIR})
 
-# --- udev: the `input` group reads mice (DESIGN.md; device_discovery.hpp) ----
+# --- udev: the `input` group reads mice (docs/design.md#sources; device_discovery.hpp) ----
 # lib/udev/rules.d under the prefix: /usr/lib/udev/rules.d in the package
 # (merged /usr, kUdevRuleInstalledPath).
 install(FILES 70-odomice.rules DESTINATION lib/udev/rules.d)

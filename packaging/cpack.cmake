@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # One Debian package with everything: `cpack -G DEB` in the build directory
 # (or `cmake --build BUILD --target package`) writes odomice_VERSION_ARCH.deb.
 # Included from the top-level CMakeLists.txt, after every install() rule.

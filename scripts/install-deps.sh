@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs every Debian 12 package odomice needs to build, run and test.
 # Idempotent: packages already present are skipped by apt.
 set -euo pipefail

@@ -90,7 +90,7 @@ include(packaging/packaging.cmake)  # CMake package + example, .desktop, metainf
 include(interop/interop.cmake)  # MCAP export (writer bytes; @mcap/core read-back)
 include(device/device.cmake)
 include(unit/fuzz_regressions.cmake)  # reliability: fuzz, faults (after device: uses its test bed)
-include(lint/lint.cmake)  # source checks: documentation links
+include(lint/lint.cmake)  # source checks: documentation links, SPDX lines
 if(ODOMICE_BUILD_GUI)
   include(gui/gui.cmake)
 endif()

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 add_executable(odomice
   main.cpp
   command_line.cpp

@@ -1,4 +1,5 @@
-// The command line of odomice (DESIGN.md §6): every subcommand's options,
+// SPDX-License-Identifier: MIT
+// The command line of odomice (docs/design.md#command-line): every subcommand's options,
 // parsed into the structs of commands.hpp, then the chosen one is run.
 //
 // This is the only file that uses CLI11. CLI11 2.1 is header-only, and the

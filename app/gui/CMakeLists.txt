@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_executable(odomice-gui main.cpp ${PROJECT_SOURCE_DIR}/resources/odomice.qrc)
 set_target_properties(odomice-gui PROPERTIES AUTORCC ON)
 target_link_libraries(odomice-gui PRIVATE odomice_ui odomice_warnings)

@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // odomice-gui — the desktop application. Thin: parses the command line
-// (DESIGN.md §6), picks the first source (startup_spec: the simulator when no
+// (docs/design.md#command-line), picks the first source (startup_spec: the simulator when no
 // mice are plugged in), builds the session and the main window.
 #include <QApplication>
 #include <QCoreApplication>

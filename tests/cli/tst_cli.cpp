@@ -1,4 +1,5 @@
-// End-to-end tests of the odomice command line (DESIGN.md §6): real
+// SPDX-License-Identifier: MIT
+// End-to-end tests of the odomice command line (docs/design.md#command-line): real
 // processes, real files, exit codes and the one-line error contract.
 #include <QTemporaryDir>
 #include <QTest>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The command-line habits of `odomice` (issue 15): --version prints the
 // project version, and `odomice` alone prints the help to stdout with exit 0
 // (a new user's first try), the same text as --help.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The calibration wizard driven as a user drives it (offscreen): clicks on
 // its buttons, values typed into its boxes, on the simulator's maneuvers.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the calibration wizard tells a first-time user when it cannot give a
 // number, driven as a user drives it (offscreen, the simulator at full speed):
 //  - a solve that fails marks Results (and the maneuver it names) "needs

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the calibration-wizard tests share: a wizard on the simulator at
 // full speed, and a user's actions on it (clicks, typed values, Next, a
 // recorded maneuver) — each a QTest step that fails the test where it stops.

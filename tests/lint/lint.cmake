@@ -11,10 +11,12 @@ add_test(NAME tst_doc_links_fixture
 set_tests_properties(tst_doc_links tst_doc_links_fixture PROPERTIES LABELS unit)
 # Every source file's first line names its licence; the fixture has a
 # missing line and a wrong licence that the check must name.
+add_test(NAME tst_spdx_lines
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_LIST_DIR}/spdx_lines.cmake)
 add_test(NAME tst_spdx_lines_fixture
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_LIST_DIR}/fixtures/spdx
                  -P ${CMAKE_CURRENT_LIST_DIR}/spdx_lines.cmake)
 # Passes when the check names both bad files (its exit code is then 1).
 set_tests_properties(tst_spdx_lines_fixture PROPERTIES PASS_REGULAR_EXPRESSION
   "core/no_line\\.hpp:1: want '// SPDX-License-Identifier: MIT'.*ui/wrong_licence\\.cpp:1: want '// SPDX-License-Identifier: GPL-3\\.0-or-later', found '// SPDX-License-Identifier: MIT'")
-set_tests_properties(tst_spdx_lines_fixture PROPERTIES LABELS unit)
+set_tests_properties(tst_spdx_lines tst_spdx_lines_fixture PROPERTIES LABELS unit)

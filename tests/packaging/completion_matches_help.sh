@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The bash completion (packaging/bash-completion/odomice) against the program:
 #  - `odomice <TAB>` offers exactly the subcommands `odomice --help` lists;
 #  - `odomice SUB -<TAB>` offers exactly the options `odomice SUB --help` lists;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The .deb, built from a staged install (cmake -P; tests/packaging/packaging.cmake):
 #  1. `cmake --install` the build into WORK_DIR/stage, as CPack's own install
 #     step would (CPack's would first build every target, tests included);

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The man pages and docs/cli.md against the programs:
 #  - `man -l` renders odomice.1.gz and odomice-gui.1.gz (the pages as
 #    installed: version filled in, gzipped) without a warning, with the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Packaging tests (label packaging; CI runs them: `ctest -LE bench`).
 #  - the installed CMake package builds and runs examples/robot-runtime;
 #  - the .desktop entry and the AppStream metainfo pass their validators;

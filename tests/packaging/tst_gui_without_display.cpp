@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `odomice-gui --version` and `--help` on a computer without a display (a
 // headless robot, ssh, a package smoke test): no DISPLAY, no WAYLAND_DISPLAY,
 // no QT_QPA_PLATFORM. They answer on stdout with exit 0 instead of aborting

@@ -1,4 +1,5 @@
-// Calibration against the simulator's truth (DESIGN.md §4, issue 3's
+// SPDX-License-Identifier: MIT
+// Calibration against the simulator's truth (docs/design.md#calibration, issue 3's
 // targets): the paper's Eq. 6–9 and the joint least squares on exact data,
 // on noisy 125 Hz maneuvers of 4 mice at general mount angles, without a
 // lateral push, the warnings and solve errors (their codes and maneuvers),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "calibration_wizard/calibration_wizard.hpp"
 
 #include "calibration_wizard/discard_question.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one question before the wizard throws recorded maneuvers away (Cancel,
 // Esc, closing its window): pushing a robot along a tape and spinning it
 // takes minutes, a slipped key must not cost them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ManeuverPage: what the forward push, spin, lateral push and free drive
 // pages share — the measured value, the controls that record the maneuver
 // from the wizard's origin (a "Simulate" button, a recording chooser, or

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The calibration wizard (issue 6): one page per file, all bound to the
 # core's CalibrationSteps through CalibrationContext.
 target_sources(odomice_ui PRIVATE

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "calibration_wizard/wizard_context.hpp"
 
 #include "calibration_wizard/frame_feed.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CalibrationContext: what every wizard page shares — the core step machine
 // (CalibrationSteps), where the frames come from (the simulator, one
 // recording per step, or live mice), and each step's state as the side

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/calibration_issue.hpp — what the calibration solver says about its
 // input: a warning next to a usable calibration, or the reason it gave none.
 //

@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: MIT
 // odomice/calibration_solver.hpp — from recorded maneuvers to a calibration.
 //
-// DESIGN.md §4. A maneuver is what the mice counted during one recorded
+// docs/design.md#calibration. A maneuver is what the mice counted during one recorded
 // motion of known kind: a forward push of measured length, a lateral push, a
 // spin of N turns about the robot origin, or a free drive. Its summed counts
 // per mouse obey, over ANY motion in between (each mouse integrates in its
-// own rotating frame, DESIGN.md §3),
+// own rotating frame, docs/design.md#estimation),
 //     d_i(θ_i, c_i; counts) = V + Ω·J·m_i
 // with (V, Ω) the integrated body twist: ((d, 0), 0) for a push, ((0, d), 0)
 // for a lateral push, ((0, 0), 2πN) for a spin. A free drive's twist is not
@@ -19,7 +20,7 @@
 //    (θ, mx, my, c_x, c_y), free drives through variable projection (each
 //    step's twist fitted in closed form). Without a lateral push c_x = c_y is
 //    enforced: a common stretch of the lateral axis is then (nearly)
-//    unobservable, DESIGN.md §4. Weights follow the count-noise model of the
+//    unobservable, docs/design.md#why-a-lateral-push. Weights follow the count-noise model of the
 //    simulator and estimator: σ² = (5e-4 m/√m)²·path + (1 count)².
 // Both report a 1σ uncertainty per parameter (the noise model's (JᵀWJ)⁻¹,
 // scaled by the residual variance when the residuals' χ² exceeds its 99 %

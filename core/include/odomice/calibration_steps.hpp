@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // odomice/calibration_steps.hpp — the guided calibration as a GUI-free step
 // machine (the wizard's pages only bind to it; cf. QGroundControl's
 // SensorCalibrationStateMachineBase, kept apart from its widgets).

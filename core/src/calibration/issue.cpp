@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Names of the calibration issue codes. to_string has no default: a code
 // added to the enum without a name here is a -Wswitch warning.
 #include "odomice/calibration_issue.hpp"

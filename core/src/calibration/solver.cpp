@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // solve_calibration: checks the maneuvers, runs the chosen method, derives
 // uncertainties and residuals, and says what the user should worry about.
 #include <algorithm>
@@ -385,7 +386,7 @@ Result<CalibrationResult> solve_calibration(const CalibrationInput& in, Calibrat
     if (result.axes_tied)
       warn(Code::axes_tied, ManeuverKind::lateral,
            "no lateral push: c_x = c_y is enforced for every mouse, because a common stretch of the robot's "
-           "lateral axis is (nearly) invisible to a robot that never moves sideways (DESIGN.md §4); "
+           "lateral axis is (nearly) invisible to a robot that never moves sideways (docs/design.md#why-a-lateral-push); "
            "record a sideways (lateral) push to fit both axes");
     const Problem problem(in.maneuvers, active, start, result.axes_tied);
     Eigen::VectorXd p = problem.pack(start);

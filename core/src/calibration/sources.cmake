@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Calibration area: maneuvers, the paper's and the joint solver, export, steps.
 target_sources(odomice_core PRIVATE
   src/calibration/issue.cpp

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: MIT
 // Cross-checks of the values a person types after a maneuver — a push's
 // tape distance, a spin's turns — against what the mice counted, at the
 // resolutions known before calibrating. The solver cannot catch a wrong
