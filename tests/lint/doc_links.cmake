@@ -7,7 +7,8 @@
 #    the same page) is a heading of the target Markdown file;
 #  - in the code (core/, app/, ui/, remote/, examples/, tests/, scripts/,
 #    packaging/, CMake files), every `docs/<page>.md` or `docs/<page>.md#anchor`
-#    names an existing file and a heading in it (the fixture of the
+#    names an existing file and a heading in it, and nothing cites the
+#    external DESIGN notes of the project's start (the fixture of the
 #    negative test, fixtures/doc_links/, and its driver are not searched).
 # Anchors follow GitHub's rules: the heading's text, lower case, Markdown
 # markup and punctuation dropped, each space a '-', a repeated heading gets
@@ -216,7 +217,7 @@ foreach(f IN LISTS code_files)
     continue()
   endif()
   file(READ "${ROOT}/${f}" text)
-  if(NOT text MATCHES "docs/[A-Za-z0-9_./-]+\\.md")
+  if(NOT text MATCHES "docs/[A-Za-z0-9_./-]+\\.md" AND NOT text MATCHES "DESIGN\\.md")
     continue()
   endif()
   set(current_file "${ROOT}/${f}")
@@ -224,6 +225,11 @@ foreach(f IN LISTS code_files)
   set(n 0)
   foreach(line IN LISTS lines)
     math(EXPR n "${n} + 1")
+    if(line MATCHES "DESIGN\\.md")
+      # The external design notes are not in the repository.
+      string(APPEND broken "\n  ${f}:${n}: DESIGN" ".md: not in the repository, "
+                           "name the docs/design.md#<section> instead")
+    endif()
     if(NOT line MATCHES "docs/")
       continue()
     endif()
