@@ -34,6 +34,7 @@ struct MouseState {
   est::ReportPeriod period;
   std::int64_t t_prev_us = -1;   // last motion frame
   double rate_x = 0.0, rate_y = 0.0;  // its counts per µs
+  double report_speed_mps = 0.0;      // sensor speed of its latest report
 
   bool removed = false;
   bool removed_in_step = false;
@@ -323,6 +324,13 @@ struct Estimator::Impl {
       unsure = std::max(0.0, std::abs(dx - rx * len) - 1.0) + std::max(0.0, std::abs(dy - ry * len) - 1.0);
       m.rate_x = len > 0.0 ? dx / len : 0.0;
       m.rate_y = len > 0.0 ? dy / len : 0.0;
+      // Its sensor speed over the time the report covers — not over the part
+      // of it still open (closed steps clamp `begin`), which would depend on
+      // when the steps were closed (a live source's idle clock) and not on
+      // the mouse.
+      const double covered_us = end - (continued ? static_cast<double>(m.t_prev_us) : end - p);
+      m.report_speed_mps = covered_us > 0.0
+          ? std::hypot(dx * m.m_per_count_x, dy * m.m_per_count_y) / covered_us * 1e6 : 0.0;
     }
     m.t_prev_us = t;
     // Back from being lost: every step this report's interval reaches holds
@@ -508,11 +516,6 @@ struct Estimator::Impl {
         newly_lifted[i] = 1;
       }
     }
-  }
-
-  // The sensor speed of a mouse's latest report, m/s.
-  double report_speed_mps(const MouseState& m) const {
-    return std::hypot(m.rate_x * m.m_per_count_x, m.rate_y * m.m_per_count_y) * 1e6;
   }
 
   // Saturation: a sensor the fit says moves faster than kSaturationFraction
@@ -707,7 +710,7 @@ struct Estimator::Impl {
       if (!measured[i] || d[i].x != 0.0 || d[i].y != 0.0) continue;
       const double quiet_us = m.t_prev_us >= 0 ? s1 - static_cast<double>(m.t_prev_us) : 0.0;
       if (quiet_us > 2.0 * m.period.estimate_us() &&
-          report_speed_mps(m) > kSaturationFraction * m.max_speed_mps)
+          m.report_speed_mps > kSaturationFraction * m.max_speed_mps)
         m.saturated = true;
       if (m.saturated) {
         eligible[i] = measured[i] = 0;
