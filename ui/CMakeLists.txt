@@ -51,6 +51,7 @@ target_sources(odomice_ui PRIVATE
 # fields, the replay bar and the toolbar's source combo.
 target_sources(odomice_ui PRIVATE
   views/mice_table_model.cpp views/mice_table_model.hpp
+  views/feed_line.cpp views/feed_line.hpp
   views/cached_curve.cpp views/cached_curve.hpp
   views/path_view.cpp views/path_view.hpp
   views/time_plot.cpp views/time_plot.hpp

@@ -18,6 +18,7 @@
 #include "actions/window_actions.hpp"
 #include "app_settings.hpp"
 #include "tracking_session.hpp"
+#include "views/feed_line.hpp"
 #include "views/health_timeline.hpp"
 #include "views/live_status.hpp"
 #include "views/mice_table_model.hpp"
@@ -83,7 +84,9 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   residual_plot_->setMinimumHeight(110);
   twist_plot_->setMinimumHeight(110);
 
-  auto* mice_dock = dock(this, tr("Mice"), QStringLiteral("mice_dock"), stacked(this, {mice_view_, speed_gauge_}));
+  feed_line_ = new FeedLine(session, this);
+  auto* mice_dock =
+      dock(this, tr("Mice"), QStringLiteral("mice_dock"), stacked(this, {mice_view_, feed_line_, speed_gauge_}));
   auto* residual_dock = dock(this, tr("Residuals and health"), QStringLiteral("residual_dock"),
                              stacked(this, {residual_plot_, health_timeline_}));
   auto* twist_dock = dock(this, tr("Twist"), QStringLiteral("twist_dock"), twist_plot_);
@@ -126,7 +129,11 @@ MainWindow::MainWindow(TrackingSession* session, QWidget* parent)
   connect(session, &TrackingSession::updated, this, &MainWindow::onUpdated);
   connect(session, &TrackingSession::failed, status_, &StatusLine::showError);
   connect(session, &TrackingSession::finished, this,
-          [this] { status_->showNews(tr("End of %1").arg(session_->description()), 10000); });
+          [this] {
+            status_->showNews(tr("End of %1").arg(session_->description()), 10000);
+            feed_line_->refresh();  // updated() came just before the run was marked finished
+            mice_model_->refresh();
+          });
   connect(path_view_, &PathView::endErrorChanged, status_, [this](const QString& text) { status_->showReply(text, 10000); });
   connect(ab_, &AbCompareAction::finished, this, &MainWindow::abFinished);
 
@@ -144,6 +151,7 @@ MainWindow::~MainWindow() = default;
 
 bool MainWindow::openSource(const SourceSpec& spec) { return sources_->open(spec); }
 QLabel* MainWindow::liveLabel() const { return live_status_->label(); }
+QLabel* MainWindow::feedLine() const { return feed_line_; }
 void MainWindow::showError(const QString& message) { status_->showError(message); }
 void MainWindow::showNews(const QString& message, int timeout_ms) { status_->showNews(message, timeout_ms); }
 bool MainWindow::exportCsvTo(const QString& path) { return exports_->exportCsvTo(path); }
@@ -170,6 +178,7 @@ void MainWindow::onSourceChanged() {
   speed_gauge_->sourceChanged();
   replay_bar_->refresh();
   live_status_->refresh();
+  feed_line_->refresh();
   path_view_->estimatedCurve()->setName(tr("estimated path (A: %1, %2)")
                                             .arg(calibration, QString::fromUtf8(to_string(session_->spec().estimator.method))));
 }
@@ -184,6 +193,7 @@ void MainWindow::onUpdated() {
   status_->showCoasting(session_->history().last_coasted(), session_->history().coasted_steps());
   replay_bar_->refresh();
   live_status_->refresh();
+  feed_line_->refresh();
   status_->showPose(session_->history().pose());
 }
 

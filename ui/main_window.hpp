@@ -26,6 +26,7 @@ class AppSettings;
 class CalibrationActions;
 class CalibrationWizard;
 class ExportActions;
+class FeedLine;
 class HealthTimeline;
 class LiveStatus;
 class MiceTableModel;
@@ -58,6 +59,7 @@ class MainWindow : public QMainWindow {
   SourceCombo* sourceCombo() const { return source_combo_; }
   ReplayBar* replayBar() const { return replay_bar_; }
   QLabel* liveLabel() const;
+  QLabel* feedLine() const;  // above the mice table: why its values are not current
 
   // The status line's (views/status_line.hpp): errors stay up against news.
   void showError(const QString& message);
@@ -94,6 +96,7 @@ class MainWindow : public QMainWindow {
   ReplayBar* replay_bar_ = nullptr;
   StatusLine* status_ = nullptr;
   LiveStatus* live_status_ = nullptr;
+  FeedLine* feed_line_ = nullptr;
   SourceActions* sources_ = nullptr;
   ExportActions* exports_ = nullptr;
   AbCompareAction* ab_ = nullptr;

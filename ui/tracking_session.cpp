@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "model/acquisition_worker.hpp"
+#include "remote/remote_source.hpp"
 #include "odomice/speed_limit.hpp"
 
 namespace odomice::ui {
@@ -114,6 +115,7 @@ void TrackingSession::take(const StepBatch& batch) {
     activity_.reset(history_.mouse_count());  // its report rates are over stream time, which went back
     stream_time_s_ = history_.t_s().empty() ? 0.0 : history_.t_s().back();
   }
+  since_news_.start();
   history_.append(batch);
   activity_.add(batch);
   frames_read_ += batch.frames_total;
@@ -143,6 +145,25 @@ void TrackingSession::take(const StepBatch& batch) {
     timer_.stop();
     emit finished();
   }
+}
+
+FeedState TrackingSession::feedState() const {
+  if (finished_) return FeedState::ended;
+  if (!worker_) return history_.t_s().empty() ? FeedState::closed : FeedState::ended;
+  if (paused_) return FeedState::paused;
+  if (spec_.kind == SourceKind::remote) {
+    const auto st = RemoteSource::latest_status();
+    if (st && st->ended) return FeedState::ended;
+    if (!st || !st->connected) return FeedState::connection_lost;
+  }
+  return FeedState::running;
+}
+
+double TrackingSession::clockS() const {
+  if (feedState() != FeedState::running || !since_news_.isValid()) return stream_time_s_;
+  const double wall_s = double(since_news_.elapsed()) * 1e-3;
+  if (real_time_) return stream_time_s_ + wall_s;
+  return speed_ > 0 ? stream_time_s_ + speed_ * wall_s : stream_time_s_;  // flat out: frames never pause
 }
 
 double TrackingSession::endTimeS() const {

@@ -17,6 +17,7 @@
 // and joins the previous worker first.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -34,6 +35,10 @@
 namespace odomice::ui {
 
 class AcquisitionWorker;
+
+// Whether what the views show is current: the source delivers (running), or
+// why it does not — the views grey out and say so.
+enum class FeedState { running, paused, ended, connection_lost, closed };
 
 class TrackingSession : public QObject {
   Q_OBJECT
@@ -75,6 +80,12 @@ class TrackingSession : public QObject {
   // e.g. 6075 s) count from their first frame.
   double timeOriginS() const { return real_time_ ? start_time_s_ : 0.0; }
   double streamTimeS() const { return stream_time_s_; }
+  // The stream time the source has reached now, although no frame may have
+  // come since streamTimeS(): a running source's clock goes on (live: with
+  // the wall clock; a paced replay: at its speed) — what tells a silent
+  // mouse's "no data" from its last report. streamTimeS() when not running.
+  double clockS() const;
+  FeedState feedState() const;
   double endTimeS() const;  // known end (simulator) or the furthest seen
   bool isFinished() const { return finished_; }
   quint64 framesRead() const { return frames_read_; }
@@ -128,6 +139,7 @@ class TrackingSession : public QObject {
   bool real_time_ = false;
   double start_time_s_ = 0.0, stream_time_s_ = 0.0, furthest_s_ = 0.0;
   bool finished_ = false;
+  QElapsedTimer since_news_;  // wall time since take() last had something
   quint64 frames_read_ = 0;
   std::optional<LiveCounters> live_counters_;
   double speed_ = 1.0;

@@ -15,6 +15,8 @@
 namespace odomice::ui {
 namespace {
 
+const QColor kGrey(150, 150, 150);
+
 QIcon light(const QColor& color) {
   QPixmap pixmap(14, 14);
   pixmap.fill(Qt::transparent);
@@ -31,6 +33,23 @@ QIcon light(const QColor& color) {
 MiceTableModel::MiceTableModel(const TrackingSession* session, QObject* parent)
     : QAbstractTableModel(parent), session_(session) {
   reload();
+  recheck_.setInterval(kRecheckMs);
+  connect(&recheck_, &QTimer::timeout, this, [this] {
+    if (rows_ > 0) emit dataChanged(index(0, 0), index(rows_ - 1, ColumnCount - 1));
+  });
+  recheck_.start();
+}
+
+// The states that are about the silence itself keep their word for it.
+bool MiceTableModel::noData(std::size_t mouse) const {
+  if (session_->feedState() != FeedState::running) return false;
+  const MouseHealth h = session_->history().health(mouse);
+  if (h == MouseHealth::silent || h == MouseHealth::removed || h == MouseHealth::saturated) return false;
+  return session_->activity().no_data(mouse, std::int64_t(session_->clockS() * 1e6));
+}
+
+bool MiceTableModel::greyed(std::size_t mouse) const {
+  return session_->feedState() != FeedState::running || noData(mouse);
 }
 
 int MiceTableModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : rows_; }
@@ -44,6 +63,18 @@ QString MiceTableModel::tooltip(std::size_t mouse) const {
   const MouseModel& model = history.mice()[mouse];
   const MouseHealth health = history.health(mouse);
   QStringList lines;
+  const double shown_t = session_->streamTimeS() - session_->timeOriginS();
+  switch (session_->feedState()) {
+    case FeedState::paused: lines << tr("Paused: values at t = %1 s").arg(shown_t, 0, 'f', 1); break;
+    case FeedState::ended: lines << tr("Replay ended: values at t = %1 s").arg(shown_t, 0, 'f', 1); break;
+    case FeedState::connection_lost: lines << tr("Connection lost: values at t = %1 s").arg(shown_t, 0, 'f', 1); break;
+    case FeedState::closed: break;
+    case FeedState::running:
+      if (noData(mouse))
+        lines << tr("No data: no report for %1 s (a still mouse sends nothing); last state below")
+                     .arg(session_->activity().silent_for_s(mouse, std::int64_t(session_->clockS() * 1e6)), 0, 'f', 1);
+      break;
+  }
   if (session_->activity().moving_alone(mouse)) lines << tr("Only this mouse is moving");
   // Which device: the calibration's record of it (what was matched).
   lines << tr("%1 — port %2, node %3")
@@ -69,6 +100,7 @@ QVariant MiceTableModel::data(const QModelIndex& index, int role) const {
   const MouseModel& model = history.mice()[mouse];
   const MouseHealth health = history.health(mouse);
   const bool alone = session_->activity().moving_alone(mouse);
+  const bool no_data = noData(mouse), grey = greyed(mouse);
   switch (role) {
     case Qt::DisplayRole:
       switch (index.column()) {
@@ -76,18 +108,21 @@ QVariant MiceTableModel::data(const QModelIndex& index, int role) const {
           return model.device.name.empty() ? tr("mouse %1").arg(index.row() + 1)
                                            : QString::fromStdString(model.device.name);
         case Port: return QString::fromStdString(model.device.port);
-        case Status: return health_label(health);
-        case Rate: return QStringLiteral("%1 Hz").arg(session_->activity().rate_hz(mouse), 0, 'f', 0);
+        case Status: return no_data ? tr("no data") : health_label(health);
+        case Rate: return QStringLiteral("%1 Hz").arg(grey ? 0.0 : session_->activity().rate_hz(mouse), 0, 'f', 0);
         case Residual:
           return QStringLiteral("%1 mm").arg(history.last_residual_m(mouse) * 1e3, 0, 'f', 3);
       }
       break;
     case Qt::DecorationRole:
-      if (index.column() == Status) return light(health_color(health));
+      if (index.column() == Status) return light(grey ? kGrey : health_color(health));
       if (index.column() == Name) return light(mouse_color(mouse));
       break;
     case Qt::BackgroundRole:
-      if (alone) return QBrush(QColor(255, 240, 150));
+      if (alone && !grey) return QBrush(QColor(255, 240, 150));
+      break;
+    case Qt::ForegroundRole:
+      if (grey) return QBrush(kGrey);
       break;
     case Qt::ToolTipRole: return tooltip(mouse);
     case Qt::TextAlignmentRole:
@@ -96,6 +131,7 @@ QVariant MiceTableModel::data(const QModelIndex& index, int role) const {
       break;
     case HealthRole: return int(health);
     case MovingAloneRole: return alone;
+    case NoDataRole: return grey;
   }
   return {};
 }

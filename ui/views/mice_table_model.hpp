@@ -7,9 +7,17 @@
 // numbers: its sensor speed against its limit, its residual against the
 // threshold. The row of a mouse moving alone is highlighted, so a user can
 // rub one mouse and see which row it is.
+//
+// Nothing stale looks current: a mouse without a report for more than
+// MouseActivity::kNoDataAfterS while the source runs shows "no data" (grey,
+// 0 Hz) instead of its last state; while the source is paused, ended or
+// disconnected every row is greyed, 0 Hz, its tooltip saying why (the
+// FeedLine above the table says it in words). A timer re-reads the rows:
+// a silent source sends no update.
 #pragma once
 
 #include <QAbstractTableModel>
+#include <QTimer>
 
 #include <vector>
 
@@ -25,6 +33,8 @@ class MiceTableModel : public QAbstractTableModel {
   enum Column { Name, Port, Status, Rate, Residual, ColumnCount };
   static constexpr int HealthRole = Qt::UserRole + 1;     // MouseHealth as int
   static constexpr int MovingAloneRole = Qt::UserRole + 2;  // bool
+  static constexpr int NoDataRole = Qt::UserRole + 3;       // bool: no report lately, or the source stopped
+  static constexpr int kRecheckMs = 250;
 
   explicit MiceTableModel(const TrackingSession* session, QObject* parent = nullptr);
 
@@ -43,8 +53,12 @@ class MiceTableModel : public QAbstractTableModel {
   QString tooltip(std::size_t mouse) const;  // the row's tooltip
 
  private:
+  bool noData(std::size_t mouse) const;  // its own silence while the source runs
+  bool greyed(std::size_t mouse) const;  // noData(), or the source does not run
+
   const TrackingSession* session_;
   int rows_ = 0;
+  QTimer recheck_;
 };
 
 }  // namespace odomice::ui
