@@ -28,6 +28,7 @@
 #include "gui_test_support.hpp"
 #include "actions/exporters.hpp"
 #include "main_window.hpp"
+#include "views/mice_table_model.hpp"
 #include "views/path_view.hpp"
 #include "remote/remote_source.hpp"
 #include "views/replay_bar.hpp"
@@ -325,6 +326,17 @@ class TestRemoteSource : public QObject {
                               qPrintable(window.liveLabel()->text()), 10000);
     QTRY_COMPARE_WITH_TIMEOUT(window.pathView()->gapMarkCount(), std::size_t{1}, 10000);
     QVERIFY(window.liveLabel()->text().contains(QStringLiteral("gaps: 1")));
+    // The mice table is greyed, 0 Hz, and the line above it says why (issue 16).
+    QTRY_VERIFY2(window.feedLine()->text().startsWith(QStringLiteral("Connection lost: the mice's values are those at t = ")),
+                 qPrintable(window.feedLine()->text()));
+    QVERIFY(window.feedLine()->isVisibleTo(&window));
+    for (int r = 0; r < window.miceModel()->rowCount(); ++r) {
+      const QModelIndex rate = window.miceModel()->index(r, MiceTableModel::Rate);
+      QVERIFY(window.miceModel()->data(rate, MiceTableModel::NoDataRole).toBool());
+      QCOMPARE(window.miceModel()->data(rate).toString(), QStringLiteral("0 Hz"));
+      QVERIFY2(window.miceModel()->tooltip(std::size_t(r)).startsWith(QStringLiteral("Connection lost: values at t = ")),
+               qPrintable(window.miceModel()->tooltip(std::size_t(r))));
+    }
 
     // The server comes back on the same port; the robot drove on meanwhile.
     on_thread(&server, [&] {
@@ -341,6 +353,7 @@ class TestRemoteSource : public QObject {
     QVERIFY2(session.history().size() > before + 1000, qPrintable(QString::number(session.history().size())));
     QTRY_VERIFY_WITH_TIMEOUT(window.liveLabel()->text().startsWith(QStringLiteral("streaming from")), 10000);
     QCOMPARE(window.pathView()->gapMarkCount(), std::size_t{1});
+    QTRY_VERIFY(!window.feedLine()->isVisibleTo(&window));
     session.close();
   }
 
@@ -373,6 +386,7 @@ class TestRemoteSource : public QObject {
              qPrintable(window.liveLabel()->text()));
     QVERIFY2(window.liveLabel()->text().contains(QStringLiteral("gaps: 0")), qPrintable(window.liveLabel()->text()));
     QCOMPARE(window.pathView()->gapMarkCount(), std::size_t{0});
+    QTRY_VERIFY2(window.feedLine()->text().startsWith(QStringLiteral("Replay ended")), qPrintable(window.feedLine()->text()));
 
     const auto want = steps_of(batches_, 0, n, rec_.toStdString(), cal_.toStdString());
     QVERIFY(want.size() > 250);
