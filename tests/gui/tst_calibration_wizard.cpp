@@ -272,6 +272,7 @@ class TestCalibrationWizard : public QObject {
     const QString warning = page_text(w.currentPage(), "typed_check");
     const QRegularExpression said(QStringLiteral("You typed 0.650 m, but the mice counted ≈ 0.5(\\d\\d) m: (\\d+) % more"));
     const auto hit = said.match(warning);
+    qInfo("%s", qPrintable(warning));
     QVERIFY2(hit.hasMatch(), qPrintable(warning));
     QVERIFY2(hit.captured(2).toInt() >= 15 && hit.captured(2).toInt() <= 21, qPrintable(warning));  // 0.65/0.55: 18 %, DPI ± 3 %
 
@@ -296,6 +297,7 @@ class TestCalibrationWizard : public QObject {
     QCOMPARE(it->maneuver, std::optional<ManeuverKind>(ManeuverKind::forward));
     const QString message = QString::fromStdString(it->message);
     const auto pct = QRegularExpression(QStringLiteral("forward push distance typed, 0.650 m, is (\\d+) % more")).match(message);
+    qInfo("%s", qPrintable(message));
     QVERIFY2(pct.hasMatch() && pct.captured(1).toInt() >= 15 && pct.captured(1).toInt() <= 21, qPrintable(message));
     QVERIFY2(warnings(w).contains(message), qPrintable(warnings(w).join(QLatin1Char('\n'))));
     cancel(w);
@@ -322,6 +324,35 @@ class TestCalibrationWizard : public QObject {
     QCOMPARE(w.currentId(), int(W::kSpin));
     // Retyped right: no warning, no question.
     type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value")), 1.0);
+    QCOMPARE(page_text(w.currentPage(), "typed_check"), QString());
+    next(w, W::kLateral);
+    cancel(w);
+  }
+
+  // No previous calibration: the turns' check is a ruler. Mouse 1's true
+  // distance from the centre typed, 2 turns typed for the 1 simulated: the
+  // page warns with ≈ 1 turn, Next asks; retyped 1, it goes on.
+  void typed_turns_against_the_ruler() {
+    W w(simulator_options(path("ruler.json").toStdString()));
+    w.show();
+    next(w, W::kForward);
+    record_push_and_spin(w);
+    auto* turns = w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("value"));
+    type_into(turns, 2.0);
+    QCOMPARE(page_text(w.currentPage(), "typed_check"), QString());  // nothing measured: nothing to compare
+    const Vec2 p = default_simulated_robot().mice[0].truth.position_m;
+    const double radius_cm = std::round(std::hypot(p.x, p.y) * 1000) / 10;
+    type_into(w.currentPage()->findChild<QDoubleSpinBox*>(QStringLiteral("ruler_cm")), radius_cm);
+    const QString warning = page_text(w.currentPage(), "typed_check");
+    const auto hit = QRegularExpression(QStringLiteral("You typed 2 turns, but mouse 1 slid .* cm from the centre: ≈ (\\d\\.\\d\\d) turns"))
+                         .match(warning);
+    qInfo("%s", qPrintable(warning));
+    QVERIFY2(hit.hasMatch() && std::abs(hit.captured(1).toDouble() - 1.0) < 0.04, qPrintable(warning));
+    auto enter = answer_next_question();
+    QTest::mouseClick(w.button(QWizard::NextButton), Qt::LeftButton);
+    QCOMPARE(enter->clicked, QStringLiteral("Check again"));
+    QCOMPARE(w.currentId(), int(W::kSpin));
+    type_into(turns, 1.0);
     QCOMPARE(page_text(w.currentPage(), "typed_check"), QString());
     next(w, W::kLateral);
     cancel(w);

@@ -10,6 +10,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -51,6 +52,25 @@ ManeuverPage::ManeuverPage(CalibrationContext* context, ManeuverSpec spec, QWidg
     direction_->addItems({tr("counter-clockwise (seen from above)"), tr("clockwise (seen from above)")});
     form->addRow(tr("Direction:"), direction_);
     connect(direction_, &QComboBox::currentIndexChanged, this, [this] { applyMeasured(); valueChanged(); });
+    // The ruler check of the turns (see turnsCheckText()), typed: one
+    // mouse's distance from the centre of rotation.
+    ruler_mouse_ = new QSpinBox(this);
+    ruler_mouse_->setObjectName(QStringLiteral("ruler_mouse"));
+    ruler_mouse_->setRange(1, 1);
+    ruler_mouse_->setPrefix(tr("mouse "));
+    ruler_cm_ = new QDoubleSpinBox(this);
+    ruler_cm_->setObjectName(QStringLiteral("ruler_cm"));
+    ruler_cm_->setRange(0, 100);
+    ruler_cm_->setDecimals(1);
+    ruler_cm_->setSuffix(tr(" cm"));
+    ruler_cm_->setSpecialValueText(tr("not measured"));
+    ruler_cm_->setToolTip(tr("Sensor to centre of rotation, measured with a ruler: checks the turns typed"));
+    auto* ruler = new QHBoxLayout;
+    ruler->addWidget(ruler_mouse_);
+    ruler->addWidget(ruler_cm_, 1);
+    form->addRow(tr("Ruler (optional):"), ruler);
+    connect(ruler_mouse_, &QSpinBox::valueChanged, this, [this] { refresh(); });
+    connect(ruler_cm_, &QDoubleSpinBox::valueChanged, this, [this] { refresh(); });
   }
   if (context_->origin() == WizardOrigin::simulator && spec_.simulated_duration_s > 0) {
     duration_ = new QDoubleSpinBox(this);
@@ -256,6 +276,7 @@ void ManeuverPage::refresh() {
   record_->setEnabled(here && (!busy || context_->origin() == WizardOrigin::live));
   if (context_->origin() == WizardOrigin::live) record_->setText(busy ? tr("Stop recording") : tr("Start recording"));
   redo_->setEnabled(here && !busy && steps.has_recording());
+  if (ruler_mouse_) ruler_mouse_->setMaximum(std::max<int>(1, int(steps.chosen().size())));
   typed_check_->setText(here && !busy ? typedValueWarning() : QString());
 
   LiveManeuver l = steps.live();
@@ -339,10 +360,32 @@ QString ManeuverPage::turnsCheckText(const LiveManeuver& l) const {
       .arg(r.join(QStringLiteral(", ")));
 }
 
+// Without a previous calibration the ruler is the turns' only check: the
+// mouse's path (nominal resolution, a few per cent off) over 2π × its
+// measured radius.
+QString ManeuverPage::rulerWarning() const {
+  const auto& m = context_->steps().maneuver(spec_.step);
+  const auto last = context_->lastLive(spec_.step);
+  if (!ruler_cm_ || ruler_cm_->value() <= 0 || !m || !last || m->turns == 0) return {};
+  const auto i = std::size_t(ruler_mouse_->value() - 1);
+  if (i >= last->mouse_path_m.size()) return {};
+  const double ruler_turns = last->mouse_path_m[i] / (2 * M_PI * ruler_cm_->value() * 1e-2);
+  if (ruler_turns <= 0) return {};  // a mouse at the centre: nothing to compare
+  if (std::abs(std::abs(m->turns) / ruler_turns - 1.0) <= kTypedValueTolerance) return {};
+  return tr("You typed %1 turns, but mouse %2 slid %3 cm at %4 cm from the centre: ≈ %5 turns. "
+            "Count the turns again (laser mark), or measure again.")
+      .arg(std::abs(m->turns), 0, 'g', 4)
+      .arg(i + 1)
+      .arg(last->mouse_path_m[i] * 100, 0, 'f', 1)
+      .arg(ruler_cm_->value(), 0, 'f', 1)
+      .arg(ruler_turns, 0, 'f', 2);
+}
+
 QString ManeuverPage::typedValueWarning() const {
   const CalibrationSteps& s = context_->steps();
   const auto& m = s.maneuver(spec_.step);
   const auto counted = s.counted_value(spec_.step);
+  if (m && !counted && m->kind == ManeuverKind::spin) return rulerWarning();
   if (!m || !counted || !s.typed_value_issue(spec_.step)) return {};
   if (m->kind == ManeuverKind::spin)
     return tr("You typed %1 turns, but the previous calibration of these mice measures %2 turns. "

@@ -22,6 +22,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QSpinBox;
 class QVBoxLayout;
 
 namespace odomice::ui {
@@ -73,6 +74,7 @@ class ManeuverPage : public QWizardPage {
   // typed_value_issue): a warning under the box, and a question at Next
   // that must be answered "use it" (the default keeps the page).
   QString typedValueWarning() const;
+  QString rulerWarning() const;  // spin without a previous calibration: N against a ruler's radius
   bool confirmTypedValue();
 
   CalibrationContext* context_;
@@ -81,6 +83,8 @@ class ManeuverPage : public QWizardPage {
   QDoubleSpinBox* value_ = nullptr;
   QDoubleSpinBox* duration_ = nullptr;
   QComboBox* direction_ = nullptr;
+  QSpinBox* ruler_mouse_ = nullptr;       // spin: the mouse measured with a ruler…
+  QDoubleSpinBox* ruler_cm_ = nullptr;    // …and its distance from the centre (0: not measured)
   QPushButton* record_ = nullptr;
   QPushButton* redo_ = nullptr;
   QLabel* state_ = nullptr;
