@@ -352,6 +352,26 @@ class TestPathDecimator : public QObject {
     QVERIFY2(log.bytes() <= 4 * 65536 * 12 + 65536 * 24 + 4096, qPrintable(QString::number(log.bytes())));
   }
 
+  // "no data" (issue 16): 0.5 s after a mouse's last report on the stream
+  // clock, counted from the run's first frame for one that never reported.
+  void mouse_without_reports_has_no_data() {
+    MouseActivity a;
+    a.reset(2);
+    StepBatch b(2);
+    QCOMPARE(a.silent_for_s(0, 5'000'000), 0.0);  // no frame yet: no clock to judge by
+    b.reset(2);
+    b.first_us = 1'000'000;
+    b.stream_us = 1'010'000;
+    b.frames_total = 1;
+    b.frames[0] = 1;
+    a.add(b);
+    QCOMPARE(a.silent_for_s(0, 1'400'000), 0.39);
+    QVERIFY(!a.no_data(0, 1'510'000));
+    QVERIFY(a.no_data(0, 1'511'000));
+    QVERIFY(!a.no_data(1, 1'500'000));  // never reported: from the first frame, 0.5 s
+    QVERIFY(a.no_data(1, 1'501'000));
+  }
+
   void mouse_moving_alone_is_flagged() {
     MouseActivity a;
     a.reset(3);
