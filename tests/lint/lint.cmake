@@ -20,3 +20,7 @@ add_test(NAME tst_spdx_lines_fixture
 set_tests_properties(tst_spdx_lines_fixture PROPERTIES PASS_REGULAR_EXPRESSION
   "core/no_line\\.hpp:1: want '// SPDX-License-Identifier: MIT'.*ui/wrong_licence\\.cpp:1: want '// SPDX-License-Identifier: GPL-3\\.0-or-later', found '// SPDX-License-Identifier: MIT'")
 set_tests_properties(tst_spdx_lines tst_spdx_lines_fixture PROPERTIES LABELS unit)
+# The `default` preset is what scripts/build.sh configures.
+add_test(NAME tst_default_preset
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_LIST_DIR}/default_preset.cmake)
+set_tests_properties(tst_default_preset PROPERTIES LABELS unit)
