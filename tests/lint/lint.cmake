@@ -24,3 +24,8 @@ set_tests_properties(tst_spdx_lines tst_spdx_lines_fixture PROPERTIES LABELS uni
 add_test(NAME tst_default_preset
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_LIST_DIR}/default_preset.cmake)
 set_tests_properties(tst_default_preset PROPERTIES LABELS unit)
+# CHANGELOG.md's newest release is the project's version.
+add_test(NAME tst_changelog_version
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+                 -P ${CMAKE_CURRENT_LIST_DIR}/changelog_version.cmake)
+set_tests_properties(tst_changelog_version PROPERTIES LABELS unit)
