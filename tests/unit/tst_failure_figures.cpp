@@ -139,11 +139,6 @@ CaseFigures run_case(const FailureCase& c) {
       int coasted = 0;
       for (const Step& st : all.steps) coasted += st.coasted;
       qInfo("  seed %d: %.2f mm vs %.2f mm;%s coasted=%d", seed, all.error_m * 1e3, reference_m * 1e3, h.constData(), coasted);
-      for (std::size_t i = 0; i < n; ++i) {
-        double r2 = 0, thr = 0; int k = 0;
-        for (const Step& st : all.steps) if (st.sensor_speed_mps[i] > 0.05) { r2 += st.residual_m[i]*st.residual_m[i]; thr += st.threshold_m; ++k; }
-        qInfo("    m%zu rms residual %.1f um, mean threshold %.1f um over %d moving steps", i + 1, std::sqrt(r2 / std::max(1, k)) * 1e6, thr / std::max(1, k) * 1e6, k);
-      }
     }
     f.error_mm.push_back(all.error_m * 1e3);
     f.reference_mm.push_back(reference_m * 1e3);

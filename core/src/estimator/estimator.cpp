@@ -569,15 +569,7 @@ struct Estimator::Impl {
       const Vec2& p = mice[i].position_m;
       // In units of one mouse's error: the others' fit extrapolated far
       // from them (a lever) adds theirs (as StepFitter's deleted residuals).
-      double mx = 0.0, my = 0.0, saa = 0.0;
-      for (std::size_t q = 0; q < k; ++q) {
-        mx += loo_pos[q].x / static_cast<double>(k);
-        my += loo_pos[q].y / static_cast<double>(k);
-      }
-      for (std::size_t q = 0; q < k; ++q)
-        saa += (loo_pos[q].x - mx) * (loo_pos[q].x - mx) + (loo_pos[q].y - my) * (loo_pos[q].y - my);
-      const double lever = saa > 1e-18 ? ((p.x - mx) * (p.x - mx) + (p.y - my) * (p.y - my)) / saa : 0.0;
-      const double gain = std::sqrt(1.0 + 1.0 / static_cast<double>(k) + lever);
+      const double gain = est::deleted_residual_gain(loo_pos.data(), k, p);
       const Vec2 r{(d[i].x - (t.vx_m - t.omega_rad * p.y)) / gain, (d[i].y - (t.vy_m + t.omega_rad * p.x)) / gain};
       m.deleted_ring_m[m.deleted_next] = std::hypot(r.x, r.y);
       m.deleted_next = (m.deleted_next + 1) % noise_steps;

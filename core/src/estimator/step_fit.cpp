@@ -20,6 +20,7 @@ StepFitter::StepFitter(Method method, std::vector<Vec2> positions_m, std::vector
   q_.resize(n);
   w_.resize(n);
   len_.resize(n);
+  gain_pos_.resize(n);
 }
 
 StepModel StepFitter::fit(Method method, const std::vector<Vec2>& d, const std::vector<int>& set,
@@ -167,29 +168,31 @@ double StepFitter::threshold(const std::vector<Vec2>& d, const std::vector<doubl
   return options_.outlier_fraction * l + noise_part_;
 }
 
-double StepFitter::deleted_residual_gain(const std::vector<int>& set, std::size_t j) const {
+double deleted_residual_gain(const Vec2* others_m, std::size_t k, const Vec2& mouse_m) noexcept {
   // A deleted residual is the mouse's own error minus the others' fit
   // extrapolated to it: its std-dev is σ·sqrt(1 + 1/k' + |m_j − m̄'|² / Σ'|m − m̄'|²)
   // (the prediction variance of the linear fit over the k' others). Far
   // from the others, the same noise gives a larger deleted residual.
   double mx = 0.0, my = 0.0;
-  std::size_t k = 0;
-  for (std::size_t s = 0; s < set.size(); ++s) {
-    if (s == j) continue;
-    mx += pos_[set[s]].x;
-    my += pos_[set[s]].y;
-    ++k;
+  for (std::size_t s = 0; s < k; ++s) {
+    mx += others_m[s].x;
+    my += others_m[s].y;
   }
   mx /= static_cast<double>(k);
   my /= static_cast<double>(k);
   double saa = 0.0;
-  for (std::size_t s = 0; s < set.size(); ++s) {
-    if (s == j) continue;
-    saa += (pos_[set[s]].x - mx) * (pos_[set[s]].x - mx) + (pos_[set[s]].y - my) * (pos_[set[s]].y - my);
-  }
-  const double ax = pos_[set[j]].x - mx, ay = pos_[set[j]].y - my;
+  for (std::size_t s = 0; s < k; ++s)
+    saa += (others_m[s].x - mx) * (others_m[s].x - mx) + (others_m[s].y - my) * (others_m[s].y - my);
+  const double ax = mouse_m.x - mx, ay = mouse_m.y - my;
   const double lever = saa > 1e-18 ? (ax * ax + ay * ay) / saa : 0.0;
   return std::sqrt(1.0 + 1.0 / static_cast<double>(k) + lever);
+}
+
+double StepFitter::deleted_residual_gain(const std::vector<int>& set, std::size_t j) {
+  std::size_t k = 0;
+  for (std::size_t s = 0; s < set.size(); ++s)
+    if (s != j) gain_pos_[k++] = pos_[set[s]];
+  return est::deleted_residual_gain(gain_pos_.data(), k, pos_[set[j]]);
 }
 
 void StepFitter::reject(Method method, const std::vector<Vec2>& d, std::vector<int>& set,

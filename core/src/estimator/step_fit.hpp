@@ -25,6 +25,11 @@
 
 namespace odomice::est {
 
+// How much larger than one mouse's own error the residual of a mouse at
+// `mouse_m` against the (unweighted) twist fit of k >= 1 others at
+// `others_m` is expected to be: sqrt(1 + 1/k + lever) (step_fit.cpp).
+double deleted_residual_gain(const Vec2* others_m, std::size_t k, const Vec2& mouse_m) noexcept;
+
 // The fitted motion of one step, as a predictor of sensor displacements.
 struct StepModel {
   Method method = Method::twist;
@@ -74,7 +79,7 @@ class StepFitter {
   StepModel fit(Method method, const std::vector<Vec2>& d, const std::vector<int>& set, int skip);
   double threshold(const std::vector<Vec2>& d, const std::vector<double>* path,
                    const std::vector<int>& set);
-  double deleted_residual_gain(const std::vector<int>& set, std::size_t j) const;
+  double deleted_residual_gain(const std::vector<int>& set, std::size_t j);
   void reject(Method method, const std::vector<Vec2>& d, std::vector<int>& set, double threshold_m,
               const std::vector<double>* timing_m, std::size_t& budget,
               std::vector<std::uint8_t>& outlier);
@@ -116,6 +121,7 @@ class StepFitter {
   std::vector<int> set_, wset_;
   std::vector<Vec2> p_, q_;
   std::vector<double> w_, len_;
+  std::vector<Vec2> gain_pos_;  // deleted_residual_gain()'s others
   double noise_part_ = 0.0;  // quantisation + noise part of the last threshold()
   SetGeometry geometry_[2];  // the window's and the step's set, usually the same
   std::uint64_t geometry_clock_ = 0;
